@@ -1,0 +1,225 @@
+"""The acquisition engine: one worker thread between a device and a recording.
+
+The worker reads blocks from the device and hands each one, whole, to the recording (which
+keeps every sample) and to the display ring buffer (which keeps the latest). It does no GUI
+work: the GUI polls :meth:`Engine.status` and the ring on its own timer. Stop is cooperative:
+a flag checked between reads, which never wait longer than ``READ_TIMEOUT_S``.
+"""
+
+from __future__ import annotations
+
+import enum
+import logging
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from datetime import datetime, timezone
+
+from gyrosoft.acquisition.device import Block, Device, DeviceError, DeviceInfo, Event, StreamFormat
+from gyrosoft.acquisition.recording import Gap, RecordingEnd, RecordingInfo, RecordingSink
+from gyrosoft.acquisition.ring import RingBuffer
+from gyrosoft.settings import AcquisitionSettings
+
+log = logging.getLogger(__name__)
+
+READ_TIMEOUT_S = 0.1
+DISPLAY_RING_SAMPLES = 1 << 21  # per channel: 2 M samples (5.8 h at 100 S/s, 84 s at 25 kS/s)
+
+
+class State(enum.Enum):
+    IDLE = "idle"
+    STARTING = "starting"
+    RUNNING = "running"
+    STOPPING = "stopping"
+    FINISHED = "finished"
+    FAILED = "failed"
+
+
+@dataclass(frozen=True)
+class Status:
+    """A snapshot for the status bar and the CLI."""
+
+    state: State
+    device: str
+    sample_rate_hz: float
+    channels: int
+    samples_recorded: int
+    samples_lost: int
+    elapsed_s: float
+    message: str = ""
+
+
+StateCallback = Callable[[State, str], None]
+
+
+class Engine:
+    """Runs one acquisition: create, :meth:`start`, then :meth:`stop` (or let the length end it)."""
+
+    def __init__(
+        self,
+        device: Device,
+        settings: AcquisitionSettings,
+        recording: RecordingSink,
+        on_state: StateCallback | None = None,
+        ring_samples: int = DISPLAY_RING_SAMPLES,
+    ) -> None:
+        self.device = device
+        self.settings = settings
+        self.recording = recording
+        self.ring: RingBuffer | None = None
+        self.info: DeviceInfo | None = None
+        self.stream: StreamFormat | None = None
+        self._on_state = on_state
+        self._ring_samples = ring_samples
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+        self._state = State.IDLE
+        self._message = ""
+        self._recorded = 0
+        self._lost = 0
+        self._next = 0  # recording index expected next
+        self._offset = 0  # recording index = device index + offset (changes at a device restart)
+        self._t_start = 0.0
+        self._t_end: float | None = None
+        self._t_last_block = 0.0
+
+    # --- control (any thread) ------------------------------------------------------------
+    def start(self) -> None:
+        if self._thread is not None:
+            raise RuntimeError("an Engine runs once; make a new one for the next run")
+        self._set_state(State.STARTING)
+        self._thread = threading.Thread(target=self._run, name="gyrosoft-acquisition", daemon=True)
+        self._thread.start()
+
+    def request_stop(self) -> None:
+        """Ask the worker to stop, without waiting (it ends within one read timeout)."""
+        self._stop.set()
+
+    def stop(self, timeout_s: float = 1.0) -> bool:
+        """Ask the worker to stop and wait for it; True if it has ended."""
+        self._stop.set()
+        return self.wait(timeout_s)
+
+    def wait(self, timeout_s: float | None = None) -> bool:
+        if self._thread is None:
+            return True
+        self._thread.join(timeout_s)
+        return not self._thread.is_alive()
+
+    @property
+    def stop_requested(self) -> bool:
+        return self._stop.is_set()
+
+    @property
+    def state(self) -> State:
+        return self._state
+
+    @property
+    def running(self) -> bool:
+        return self._state in (State.STARTING, State.RUNNING, State.STOPPING)
+
+    def status(self) -> Status:
+        stream = self.stream
+        end = self._t_end if self._t_end is not None else time.monotonic()
+        return Status(
+            state=self._state,
+            device=self.info.description if self.info else "",
+            sample_rate_hz=stream.sample_rate_hz if stream else self.settings.sample_rate_hz,
+            channels=stream.channels if stream else self.settings.channels,
+            samples_recorded=self._recorded,
+            samples_lost=self._lost,
+            elapsed_s=(end - self._t_start) if self._t_start else 0.0,
+            message=self._message,
+        )
+
+    # --- the worker ------------------------------------------------------------------------
+    def _set_state(self, state: State, message: str = "") -> None:
+        self._state, self._message = state, message
+        if self._on_state is not None:
+            self._on_state(state, message)
+
+    def _run(self) -> None:
+        reason = "stopped by the user"
+        started = False
+        try:
+            self.info = self.device.open()
+            self.stream = self.device.configure(self.settings)
+            if self.stream.channels != self.settings.channels:
+                raise DeviceError(
+                    f"{self.info.description} delivers {self.stream.channels} channels, "
+                    f"{self.settings.channels} were asked for"
+                )
+            self.ring = RingBuffer(self._ring_samples, self.stream.channels)
+            self.recording.begin(
+                RecordingInfo(self.settings, self.stream, self.info, datetime.now(timezone.utc))
+            )
+            started = True
+            self.device.start()
+            self._t_start = self._t_last_block = time.monotonic()
+            self._set_state(State.RUNNING)
+            target = self.settings.target_samples
+            while not self._stop.is_set():
+                block = self.device.read_block(READ_TIMEOUT_S)
+                if block is not None:
+                    self._take(block, target)
+                if target is not None and self._next >= target:
+                    reason = "recording length reached"
+                    break
+            self._set_state(State.STOPPING)
+            self.device.stop()
+        except DeviceError as exc:
+            reason = f"device error: {exc}"
+            self._message = str(exc)
+        except Exception as exc:  # a bug must not leave the run hanging: report and end
+            log.exception("acquisition failed")
+            reason = f"internal error: {exc!r}"
+            self._message = f"Internal error in acquisition: {exc!r}"
+        finally:
+            self._t_end = time.monotonic()
+            try:
+                self.device.close()
+            except Exception:  # closing a broken device must not hide the original problem
+                log.exception("closing the device failed")
+            if started:
+                self.recording.finish(
+                    RecordingEnd(
+                        ended_utc=datetime.now(timezone.utc),
+                        reason=reason,
+                        elapsed_s=self._t_end - self._t_start,
+                        counters={"samples_recorded": self._recorded, "samples_lost": self._lost},
+                    )
+                )
+            failed = reason.startswith(("device error", "internal error"))
+            self._set_state(State.FAILED if failed else State.FINISHED, self._message if failed else reason)
+
+    def _take(self, block: Block, target: int | None) -> None:
+        now = time.monotonic()
+        index = block.first_index + self._offset
+        if block.new_segment or index < self._next:
+            # The device restarted: its count began again. Place the new segment after the old
+            # one, leaving a gap as long as the clock says the device was silent.
+            assert self.stream is not None
+            silent = max(0, round((now - self._t_last_block) * self.stream.sample_rate_hz) - block.n)
+            self._offset = self._next + silent - block.first_index
+            index = self._next + silent
+            if silent:
+                self._record_gap(Gap(self._next, silent, estimated=True))
+            self.recording.add_event(Event(index, "segment", {"device_index": block.first_index}))
+        elif index > self._next:
+            self._record_gap(Gap(self._next, index - self._next))
+        codes = block.codes
+        if target is not None and index + block.n > target:
+            codes = codes[: max(0, target - index)]
+        for event in block.events:
+            self.recording.add_event(replace(event, index=event.index + self._offset))
+        self.recording.append(index, codes)
+        assert self.ring is not None
+        self.ring.write(index, codes)
+        self._recorded += codes.shape[0]
+        self._next = index + codes.shape[0]
+        self._t_last_block = now
+
+    def _record_gap(self, gap: Gap) -> None:
+        self.recording.add_gap(gap)
+        self._lost += gap.count

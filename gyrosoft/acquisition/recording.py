@@ -1,0 +1,206 @@
+"""Where every acquired sample goes: the recording interface and its in-memory implementation.
+
+The engine writes through :class:`RecordingSink`; a later backend keeps the same interface on
+disk. Samples are stored as raw codes in arrival order ("rows"); a row's sample index (and so
+its time) follows from the runs of consecutive indices, so gaps cost nothing to store and can
+never be closed up by accident.
+"""
+
+from __future__ import annotations
+
+import bisect
+import threading
+from dataclasses import dataclass, field
+from datetime import datetime
+from typing import Any, Protocol
+
+import numpy as np
+
+from gyrosoft.acquisition.adc import Conversion
+from gyrosoft.acquisition.device import DeviceInfo, Event, StreamFormat
+from gyrosoft.settings import AcquisitionSettings
+
+
+@dataclass(frozen=True)
+class Gap:
+    """Samples the device lost: ``count`` samples from ``index`` on."""
+
+    index: int
+    count: int
+    estimated: bool = False  # True when the device restarted and the length was taken from the clock
+
+
+@dataclass(frozen=True)
+class RecordingInfo:
+    """What is known when a recording begins."""
+
+    settings: AcquisitionSettings
+    stream: StreamFormat
+    device: DeviceInfo
+    started_utc: datetime
+
+
+@dataclass
+class RecordingEnd:
+    """What is known when it ends."""
+
+    ended_utc: datetime
+    reason: str
+    elapsed_s: float
+    counters: dict[str, Any] = field(default_factory=dict)
+
+
+class RecordingSink(Protocol):
+    def begin(self, info: RecordingInfo) -> None: ...
+
+    def append(self, index: int, codes: np.ndarray) -> None:
+        """Store consecutive samples starting at sample *index* (never before the last one)."""
+        ...
+
+    def add_gap(self, gap: Gap) -> None: ...
+
+    def add_event(self, event: Event) -> None: ...
+
+    def finish(self, end: RecordingEnd) -> None: ...
+
+
+class RecordingView(Protocol):
+    """The read side of a recording, as exports and the GUI use it."""
+
+    info: RecordingInfo | None
+    end: RecordingEnd | None
+    gaps: list[Gap]
+    events: list[Event]
+
+    @property
+    def n_samples(self) -> int: ...
+
+    @property
+    def samples_lost(self) -> int: ...
+
+    @property
+    def clipped(self) -> list[int]: ...
+
+    @property
+    def conversion(self) -> Conversion: ...
+
+    @property
+    def sample_rate_hz(self) -> float: ...
+
+    @property
+    def channels(self) -> int: ...
+
+    def rows(self, r0: int, r1: int) -> tuple[np.ndarray, np.ndarray]: ...
+
+
+class MemoryRecording:
+    """A recording held in memory; safe to read from one thread while another appends."""
+
+    def __init__(self) -> None:
+        self.info: RecordingInfo | None = None
+        self.end: RecordingEnd | None = None
+        self.gaps: list[Gap] = []
+        self.events: list[Event] = []
+        self._codes = np.zeros((0, 1), dtype=np.uint16)
+        self._rows = 0
+        self._run_rows: list[int] = []  # first row of each run of consecutive indices
+        self._run_index: list[int] = []  # sample index of that row
+        self._clipped: np.ndarray = np.zeros(0, dtype=np.int64)
+        self._lock = threading.Lock()
+
+    # --- RecordingSink ---------------------------------------------------------------
+    def begin(self, info: RecordingInfo) -> None:
+        self.info = info
+        self._codes = np.zeros((1024, info.stream.channels), dtype=np.uint16)
+        self._clipped = np.zeros(info.stream.channels, dtype=np.int64)
+
+    def append(self, index: int, codes: np.ndarray) -> None:
+        n = codes.shape[0]
+        if n == 0:
+            return
+        assert self.info is not None, "begin() first"
+        max_code = self.info.stream.conversion.max_code
+        clipped = np.count_nonzero((codes == 0) | (codes == max_code), axis=0)
+        with self._lock:
+            if self._rows and index < self.next_index:
+                raise ValueError(f"samples at {index} would overlap those up to {self.next_index}")
+            if not self._rows or index != self.next_index:
+                self._run_rows.append(self._rows)
+                self._run_index.append(index)
+            if self._rows + n > self._codes.shape[0]:
+                grown = np.zeros((max(2 * self._codes.shape[0], self._rows + n), codes.shape[1]), np.uint16)
+                grown[: self._rows] = self._codes[: self._rows]
+                self._codes = grown
+            self._codes[self._rows : self._rows + n] = codes
+            self._rows += n
+            self._clipped += clipped
+
+    def add_gap(self, gap: Gap) -> None:
+        with self._lock:
+            self.gaps.append(gap)
+
+    def add_event(self, event: Event) -> None:
+        with self._lock:
+            self.events.append(event)
+
+    def finish(self, end: RecordingEnd) -> None:
+        self.end = end
+
+    # --- reading ---------------------------------------------------------------------
+    @property
+    def n_samples(self) -> int:
+        """Samples recorded per channel (gaps not counted)."""
+        return self._rows
+
+    @property
+    def next_index(self) -> int:
+        """Sample index just after the last recorded sample."""
+        if not self._rows:
+            return 0
+        return self._run_index[-1] + (self._rows - self._run_rows[-1])
+
+    @property
+    def samples_lost(self) -> int:
+        return sum(g.count for g in self.gaps)
+
+    @property
+    def clipped(self) -> list[int]:
+        """Per channel, how many codes sat at either end of the ADC's range."""
+        return [int(c) for c in self._clipped]
+
+    @property
+    def conversion(self) -> Conversion:
+        assert self.info is not None
+        return self.info.stream.conversion
+
+    @property
+    def sample_rate_hz(self) -> float:
+        assert self.info is not None
+        return self.info.stream.sample_rate_hz
+
+    @property
+    def channels(self) -> int:
+        assert self.info is not None
+        return self.info.stream.channels
+
+    def rows(self, r0: int, r1: int) -> tuple[np.ndarray, np.ndarray]:
+        """Sample indices (int64) and a copy of the codes for rows r0 … r1 − 1."""
+        with self._lock:
+            r0, r1 = max(0, r0), min(r1, self._rows)
+            if r1 <= r0:
+                return np.zeros(0, np.int64), np.zeros((0, self._codes.shape[1]), np.uint16)
+            codes = self._codes[r0:r1].copy()
+            run_rows, run_index = list(self._run_rows), list(self._run_index)
+        index = np.empty(r1 - r0, dtype=np.int64)
+        k = bisect.bisect_right(run_rows, r0) - 1
+        row = r0
+        while row < r1:
+            stop = run_rows[k + 1] if k + 1 < len(run_rows) else r1
+            stop = min(stop, r1)
+            index[row - r0 : stop - r0] = run_index[k] + np.arange(row - run_rows[k], stop - run_rows[k])
+            row, k = stop, k + 1
+        return index, codes
+
+    def times(self, index: np.ndarray) -> np.ndarray:
+        """Seconds since the start for sample indices."""
+        return index / self.sample_rate_hz

@@ -1,0 +1,117 @@
+"""A bounded circular buffer of raw codes that feeds the live display.
+
+The worker thread writes blocks; the GUI's display timer reads envelopes of whatever span is in
+view. The buffer holds the latest ``capacity`` sample slots and counts the samples it has pushed
+out (they remain in the recording, which keeps everything). Gaps the device reported stay gaps:
+they are tracked by index and never drawn as data.
+"""
+
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass
+
+import numpy as np
+
+from gyrosoft.analysis.envelope import bin_size_for, minmax_envelope
+
+
+@dataclass(frozen=True)
+class Run:
+    """Envelope of one gap-free stretch: positions in sample-index units, codes per channel."""
+
+    index: np.ndarray
+    codes: np.ndarray
+
+
+class RingBuffer:
+    def __init__(self, capacity: int, channels: int) -> None:
+        if capacity < 1 or channels < 1:
+            raise ValueError("capacity and channels must be positive")
+        self.capacity = capacity
+        self.channels = channels
+        self._data = np.zeros((capacity, channels), dtype=np.uint16)
+        self._start = 0  # absolute index of the oldest slot held
+        self._end = 0  # absolute index one past the newest slot
+        self._gaps: list[tuple[int, int]] = []  # [start, stop) spans with no data, inside the span
+        self._written = 0
+        self._lock = threading.Lock()
+
+    def write(self, first_index: int, codes: np.ndarray) -> None:
+        """Append a block that starts at or after the end of what is held."""
+        n = codes.shape[0]
+        if codes.ndim != 2 or codes.shape[1] != self.channels:
+            raise ValueError(f"expected codes of shape (n, {self.channels}), got {codes.shape}")
+        with self._lock:
+            if first_index < self._end:
+                raise ValueError(f"block at {first_index} overlaps data up to {self._end}")
+            if first_index - self._end >= self.capacity:
+                self._start = self._end = first_index
+                self._gaps.clear()
+            elif first_index > self._end:
+                self._gaps.append((self._end, first_index))
+            new_end = first_index + n
+            keep = codes[-self.capacity :] if n > self.capacity else codes
+            self._put(new_end - keep.shape[0], keep)
+            self._end = new_end
+            self._start = max(self._start, self._end - self.capacity)
+            self._gaps = [(max(a, self._start), b) for a, b in self._gaps if b > self._start]
+            self._written += n
+
+    def _put(self, index: int, codes: np.ndarray) -> None:
+        pos = index % self.capacity
+        first = min(codes.shape[0], self.capacity - pos)
+        self._data[pos : pos + first] = codes[:first]
+        self._data[: codes.shape[0] - first] = codes[first:]
+
+    def span(self) -> tuple[int, int]:
+        """Absolute [start, end) of the slots held (gaps included)."""
+        with self._lock:
+            return self._start, self._end
+
+    @property
+    def overwritten(self) -> int:
+        """Samples pushed out of the buffer by newer ones (still safe in the recording)."""
+        with self._lock:
+            held = self._end - self._start - sum(b - a for a, b in self._gaps)
+            return self._written - held
+
+    def envelope(self, i0: int, i1: int, max_bins: int) -> list[Run]:
+        """Min/max envelopes of the held data in [i0, i1), one per gap-free run."""
+        with self._lock:
+            i0, i1 = max(i0, self._start), min(i1, self._end)
+            if i1 <= i0:
+                return []
+            b = bin_size_for(i1 - i0, max_bins)
+            runs = []
+            for a, z in self._valid_spans(i0, i1):
+                parts = [minmax_envelope(view, start, b) for start, view in self._views(a, z)]
+                runs.append(Run(np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])))
+            return runs
+
+    def read(self, i0: int, i1: int) -> np.ndarray:
+        """A copy of the codes in [i0, i1), which must be held and gap-free."""
+        with self._lock:
+            if i0 < self._start or i1 > self._end or list(self._valid_spans(i0, i1)) != [(i0, i1)]:
+                raise IndexError(f"samples {i0}…{i1} are not all held")
+            return np.concatenate([v for _, v in self._views(i0, i1)])
+
+    def _valid_spans(self, i0: int, i1: int):
+        cursor = i0
+        for a, b in self._gaps:
+            if b <= cursor or a >= i1:
+                continue
+            if a > cursor:
+                yield cursor, a
+            cursor = max(cursor, b)
+        if cursor < i1:
+            yield cursor, i1
+
+    def _views(self, i0: int, i1: int):
+        """Contiguous views of the storage for [i0, i1): one, or two across the wrap."""
+        pos = i0 % self.capacity
+        n = i1 - i0
+        first = min(n, self.capacity - pos)
+        yield i0, self._data[pos : pos + first]
+        if n > first:
+            yield i0 + first, self._data[: n - first]

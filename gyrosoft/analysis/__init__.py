@@ -1,0 +1,1 @@
+"""Pure functions over recorded samples: they take arrays and return dataclasses or arrays."""

@@ -1,0 +1,1 @@
+"""Files: exports of recordings (and, later, the session file and imports)."""

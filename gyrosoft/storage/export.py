@@ -1,0 +1,106 @@
+"""Exporting a recording: choose the writer by extension, report progress, allow cancel.
+
+Writers stream the recording in chunks, so memory stays flat whatever its length, and write
+through :func:`atomic_output`, so a failed or cancelled export leaves nothing under the final
+name (and an existing file there untouched).
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from gyrosoft.acquisition.recording import RecordingView
+
+Progress = Callable[[int, int], None]  # (rows done, rows in all)
+CHUNK_ROWS = 65536
+
+
+class ExportError(Exception):
+    """An export that cannot be done; the message says why and names the file."""
+
+
+class ExportCancelled(Exception):
+    """The user cancelled; nothing was written."""
+
+
+@dataclass(frozen=True)
+class ExportOptions:
+    legacy_layout: bool = False  # xlsx only: the old Gyrosoft's channels-in-rows table
+
+
+@dataclass(frozen=True)
+class Chunk:
+    times: np.ndarray  # seconds, shape (n,)
+    index: np.ndarray  # sample index, shape (n,)
+    volts: np.ndarray  # shape (n, channels)
+
+
+class ChunkReader:
+    """Yields a recording's rows as volts, in chunks, reporting progress and honouring cancel."""
+
+    def __init__(
+        self,
+        rec: RecordingView,
+        progress: Progress | None = None,
+        cancel: threading.Event | None = None,
+        chunk_rows: int = CHUNK_ROWS,
+    ) -> None:
+        self.rec = rec
+        self.total = rec.n_samples  # a snapshot: rows appended during the export are not included
+        self._progress = progress
+        self._cancel = cancel
+        self._chunk_rows = chunk_rows
+
+    def __iter__(self) -> Iterator[Chunk]:
+        conv = self.rec.conversion
+        for r0 in range(0, self.total, self._chunk_rows):
+            self.check_cancel()
+            index, codes = self.rec.rows(r0, min(r0 + self._chunk_rows, self.total))
+            yield Chunk(index / self.rec.sample_rate_hz, index, conv.to_volts(codes))
+            if self._progress is not None:
+                self._progress(min(r0 + self._chunk_rows, self.total), self.total)
+
+    def check_cancel(self) -> None:
+        if self._cancel is not None and self._cancel.is_set():
+            raise ExportCancelled()
+
+
+def writers() -> dict[str, Callable[..., None]]:
+    from gyrosoft.storage.text_export import write_text
+    from gyrosoft.storage.xlsx_export import write_xlsx
+
+    return {".xlsx": write_xlsx, ".txt": write_text, ".tsv": write_text}
+
+
+def export_recording(
+    rec: RecordingView,
+    path: Path | str,
+    options: ExportOptions = ExportOptions(),
+    progress: Progress | None = None,
+    cancel: threading.Event | None = None,
+) -> Path:
+    """Write *rec* to *path*, the format chosen by its extension. Returns the path written."""
+    path = Path(path)
+    writer = writers().get(path.suffix.lower())
+    if writer is None:
+        raise ExportError(
+            f"{path.name}: unknown export format {path.suffix or '(no extension)'!r}; "
+            f"use one of {', '.join(sorted(writers()))}"
+        )
+    if rec.info is None or rec.n_samples == 0:
+        raise ExportError(f"{path.name}: the recording holds no samples yet")
+    if not path.parent.is_dir():
+        raise ExportError(f"{path}: the folder {path.parent} does not exist")
+    if options.legacy_layout and path.suffix.lower() != ".xlsx":
+        raise ExportError(f"{path.name}: the old program's layout is offered for .xlsx only")
+    reader = ChunkReader(rec, progress, cancel)
+    try:
+        writer(reader, path, options)
+    except OSError as exc:
+        raise ExportError(f"{path}: {exc.strerror or exc}") from exc
+    return path

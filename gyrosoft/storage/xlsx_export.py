@@ -1,0 +1,77 @@
+"""Excel workbooks, written with openpyxl's write-only mode (constant memory).
+
+Standard layout: sheet ``Data`` with a time column and one column per channel in volts; past
+Excel's 1,048,576 rows the data continues on ``Data 2``, ``Data 3`` …, each with its header;
+then sheet ``Metadata``. The old program's layout (for macros written for it) puts channels in
+rows and sample indices across, like the manual's example table; it is limited by Excel's
+16,384 columns.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from openpyxl import Workbook
+
+from gyrosoft.storage.atomic import atomic_output
+from gyrosoft.storage.export import ChunkReader, ExportError, ExportOptions
+from gyrosoft.storage.metadata import metadata_rows
+
+EXCEL_MAX_ROWS = 1_048_576
+EXCEL_MAX_COLUMNS = 16_384
+LEGACY_MAX_SAMPLES = EXCEL_MAX_COLUMNS - 1  # the first column holds the row labels
+LEGACY_TITLE = "Таблица"  # the old program's own words, kept as data: macros look for them
+LEGACY_CHANNEL = "Канал {}"
+
+
+def header(channels: int) -> list[str]:
+    return ["Time, s"] + [f"Channel {c}, V" for c in range(channels)]
+
+
+def write_xlsx(reader: ChunkReader, path: Path, options: ExportOptions) -> None:
+    if options.legacy_layout and reader.total > LEGACY_MAX_SAMPLES:
+        raise ExportError(
+            f"{path.name}: the old program's layout holds at most {LEGACY_MAX_SAMPLES:,} samples per "
+            f"channel (Excel's limit is {EXCEL_MAX_COLUMNS:,} columns); this recording has "
+            f"{reader.total:,}. Use the standard layout, which has no such limit."
+        )
+    wb = Workbook(write_only=True)
+    if options.legacy_layout:
+        _legacy_sheet(wb, reader)
+    else:
+        _data_sheets(wb, reader)
+    meta = wb.create_sheet("Metadata")
+    meta.append(["key", "value"])
+    for key, value in metadata_rows(reader.rec, 0, reader.total):
+        meta.append([key, value])
+    reader.check_cancel()
+    with atomic_output(path) as tmp:
+        wb.save(tmp)
+
+
+def _data_sheets(wb: Workbook, reader: ChunkReader) -> None:
+    names = header(reader.rec.channels)
+    per_sheet = EXCEL_MAX_ROWS - 1
+    sheet, room, number = None, 0, 0
+    for chunk in reader:
+        rows = [[t, *v] for t, v in zip(chunk.times.tolist(), chunk.volts.tolist(), strict=True)]
+        while rows:
+            if room == 0:
+                number += 1
+                sheet = wb.create_sheet("Data" if number == 1 else f"Data {number}")
+                sheet.append(names)
+                room = per_sheet
+            assert sheet is not None
+            take, rows = rows[:room], rows[room:]
+            for row in take:
+                sheet.append(row)
+            room -= len(take)
+
+
+def _legacy_sheet(wb: Workbook, reader: ChunkReader) -> None:
+    chunks = list(reader)
+    sheet = wb.create_sheet("Data")
+    sheet.append([LEGACY_TITLE])
+    sheet.append([None] + [int(i) for c in chunks for i in c.index.tolist()])
+    for ch in range(reader.rec.channels):
+        sheet.append([LEGACY_CHANNEL.format(ch)] + [v for c in chunks for v in c.volts[:, ch].tolist()])

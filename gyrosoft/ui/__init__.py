@@ -1,0 +1,1 @@
+"""The window: the only package that imports Qt. A thin view over the plain-Python model."""

@@ -1,0 +1,169 @@
+"""Exporting from the window: the dialog, and the worker thread that writes the file.
+
+The writing runs in a QThread (the standard wiring: ``moveToThread``, ``finished → quit →
+deleteLater``) with a progress dialog whose Cancel sets a flag the writer checks between
+chunks. A cancelled or failed export leaves no file behind (see :mod:`gyrosoft.storage.atomic`).
+"""
+
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass
+from pathlib import Path
+
+from PySide6.QtCore import QObject, Qt, QThread, Signal, Slot
+from PySide6.QtWidgets import (
+    QCheckBox,
+    QComboBox,
+    QDialog,
+    QDialogButtonBox,
+    QFileDialog,
+    QFormLayout,
+    QHBoxLayout,
+    QLineEdit,
+    QProgressDialog,
+    QPushButton,
+    QVBoxLayout,
+    QWidget,
+)
+
+from gyrosoft.acquisition.recording import RecordingView
+from gyrosoft.storage.export import ExportCancelled, ExportError, ExportOptions, export_recording
+
+
+@dataclass(frozen=True)
+class ExportRequest:
+    path: Path
+    options: ExportOptions
+    open_after: bool
+
+
+class ExportDialog(QDialog):
+    """Where to export, in which layout, and whether to open the file afterwards."""
+
+    def __init__(
+        self, suffix: str, suggested: Path, legacy: bool, open_after: bool, parent: QWidget | None = None
+    ) -> None:
+        super().__init__(parent)
+        self.setObjectName("export_dialog")
+        self.suffix = suffix
+        excel = suffix == ".xlsx"
+        self.setWindowTitle(self.tr("Export to Excel") if excel else self.tr("Export to text"))
+        self.path = QLineEdit(str(suggested), objectName="export_path")
+        self.path.textChanged.connect(self._revalidate)
+        browse = QPushButton(self.tr("Browse…"), objectName="export_browse")
+        browse.clicked.connect(self._browse)
+        row = QHBoxLayout()
+        row.addWidget(self.path, 1)
+        row.addWidget(browse)
+        self.layout_choice = QComboBox(objectName="export_layout")
+        self.layout_choice.addItem(self.tr("Time and one column per channel"), False)
+        self.layout_choice.addItem(self.tr("Old Gyrosoft: channels in rows (up to 16,383 samples)"), True)
+        self.layout_choice.setCurrentIndex(1 if legacy else 0)
+        self.open_after = QCheckBox(self.tr("Open the file when done"), objectName="export_open_after")
+        self.open_after.setChecked(open_after)
+        form = QFormLayout()
+        form.addRow(self.tr("File:"), row)
+        if excel:
+            form.addRow(self.tr("Layout:"), self.layout_choice)
+        form.addRow("", self.open_after)
+        self.buttons = QDialogButtonBox(
+            QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel
+        )
+        self.buttons.button(QDialogButtonBox.StandardButton.Ok).setText(self.tr("Export"))
+        self.buttons.accepted.connect(self.accept)
+        self.buttons.rejected.connect(self.reject)
+        layout = QVBoxLayout(self)
+        layout.addLayout(form)
+        layout.addWidget(self.buttons)
+        self.resize(560, self.sizeHint().height())
+        self._revalidate()
+
+    def _browse(self) -> None:
+        pattern = (
+            self.tr("Excel workbook (*.xlsx)") if self.suffix == ".xlsx" else self.tr("Text (*.txt *.tsv)")
+        )
+        name, _ = QFileDialog.getSaveFileName(self, self.windowTitle(), self.path.text(), pattern)
+        if name:
+            self.path.setText(name)
+
+    def _revalidate(self) -> None:
+        text = self.path.text().strip()
+        ok = bool(text) and Path(text).expanduser().parent.is_dir()
+        self.buttons.button(QDialogButtonBox.StandardButton.Ok).setEnabled(ok)
+        self.path.setToolTip("" if ok else self.tr("Choose a file in an existing folder."))
+
+    def request(self) -> ExportRequest:
+        path = Path(self.path.text().strip()).expanduser()
+        if path.suffix.lower() not in ((".xlsx",) if self.suffix == ".xlsx" else (".txt", ".tsv")):
+            path = path.with_name(path.name + self.suffix)
+        legacy = self.suffix == ".xlsx" and bool(self.layout_choice.currentData())
+        return ExportRequest(path, ExportOptions(legacy_layout=legacy), self.open_after.isChecked())
+
+
+class ExportWorker(QObject):
+    progress = Signal(int, int)
+    finished = Signal(str, str, bool)  # path written ("" if none), error message, cancelled
+
+    def __init__(self, recording: RecordingView, request: ExportRequest) -> None:
+        super().__init__()
+        self.recording = recording
+        self.request = request
+        self.cancel = threading.Event()
+
+    @Slot()
+    def run(self) -> None:
+        try:
+            path = export_recording(
+                self.recording, self.request.path, self.request.options, self.progress.emit, self.cancel
+            )
+        except ExportCancelled:
+            self.finished.emit("", "", True)
+        except ExportError as exc:
+            self.finished.emit("", str(exc), False)
+        except Exception as exc:  # report, never crash the window over an export
+            self.finished.emit("", f"{self.request.path.name}: {exc!r}", False)
+        else:
+            self.finished.emit(str(path), "", False)
+
+
+class ExportJob(QObject):
+    """One export running in its own thread, with a progress dialog."""
+
+    done = Signal(str, str, bool)  # as ExportWorker.finished
+
+    def __init__(self, recording: RecordingView, request: ExportRequest, parent: QWidget) -> None:
+        super().__init__(parent)
+        self.request = request
+        self._thread = QThread(self)
+        self.worker = ExportWorker(recording, request)
+        self.worker.moveToThread(self._thread)
+        self.dialog = QProgressDialog(
+            self.tr("Writing {0}…").format(request.path.name), self.tr("Cancel"), 0, 1000, parent
+        )
+        self.dialog.setObjectName("export_progress")
+        self.dialog.setWindowModality(Qt.WindowModality.WindowModal)
+        self.dialog.setMinimumDuration(300)
+        self.dialog.canceled.connect(self.worker.cancel.set)
+        self._thread.started.connect(self.worker.run)
+        self.worker.progress.connect(self._on_progress)
+        self.worker.finished.connect(self._on_finished)
+        self.worker.finished.connect(self._thread.quit)
+        self.worker.finished.connect(self.worker.deleteLater)
+        self._thread.finished.connect(self._thread.deleteLater)
+
+    def start(self) -> None:
+        self._thread.start()
+
+    def cancel_and_wait(self) -> None:
+        """Used when the window closes: stop writing (the partial file is removed) and wait."""
+        self.worker.cancel.set()
+        self._thread.wait()
+
+    def _on_progress(self, done: int, total: int) -> None:
+        self.dialog.setValue(int(1000 * done / max(1, total)))
+
+    def _on_finished(self, path: str, error: str, cancelled: bool) -> None:
+        self.dialog.reset()
+        self.dialog.deleteLater()
+        self.done.emit(path, error, cancelled)

@@ -1,0 +1,204 @@
+"""The Settings dialog: Step, Points, Channels, Gain, ADC input range, recording length.
+
+Every edit re-validates the whole set (through :meth:`AcquisitionSettings.validate`), shows the
+derived sample rate and period, puts each problem under its own field, and keeps OK disabled
+until there are none. Both ``.`` and ``,`` are accepted as the decimal mark.
+"""
+
+from __future__ import annotations
+
+from PySide6.QtCore import QCoreApplication
+from PySide6.QtWidgets import (
+    QComboBox,
+    QDialog,
+    QDialogButtonBox,
+    QFormLayout,
+    QHBoxLayout,
+    QLabel,
+    QLineEdit,
+    QSpinBox,
+    QVBoxLayout,
+    QWidget,
+)
+
+from gyrosoft.settings import CONTEXT, MAX_CHANNELS, RANGE_PRESETS, AcquisitionSettings, SettingError
+
+ERROR_STYLE = "color: #b00020;"
+FIELD_ERROR_STYLE = "border: 1px solid #b00020;"
+
+
+def translated(error: SettingError) -> str:
+    """A validation message in the user's language."""
+    return QCoreApplication.translate(CONTEXT, error.text).format(**error.params)
+
+
+def format_rate(rate_hz: float) -> str:
+    return f"{rate_hz:,.6g}".replace(",", " ")
+
+
+def format_period(period_s: float) -> str:
+    for unit, scale in (("s", 1.0), ("ms", 1e-3), ("µs", 1e-6)):
+        if period_s >= scale:
+            return f"{period_s / scale:.6g} {unit}"
+    return f"{period_s / 1e-6:.3g} µs"
+
+
+class SettingsDialog(QDialog):
+    def __init__(self, settings: AcquisitionSettings, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setObjectName("settings_dialog")
+        self.setWindowTitle(self.tr("Acquisition settings"))
+        self._result = settings
+
+        self.step = self._line("step_ms", f"{settings.step_ms:g}")
+        self.points = self._line("points", str(settings.points))
+        self.channels = QSpinBox(objectName="channels")
+        self.channels.setRange(1, MAX_CHANNELS)
+        self.channels.setValue(settings.channels)
+        self.channels.valueChanged.connect(self._revalidate)
+        self.gain = self._line("gain", f"{settings.gain:g}")
+        self.range = QComboBox(objectName="range")
+        for vmin, vmax in RANGE_PRESETS:
+            self.range.addItem(self.tr("{0:g} … {1:g} V").format(vmin, vmax), (vmin, vmax))
+        self.range.addItem(self.tr("Custom"), None)
+        self.vmin = self._line("vmin", f"{settings.vmin:g}")
+        self.vmax = self._line("vmax", f"{settings.vmax:g}")
+        preset = self.range.findData((settings.vmin, settings.vmax))
+        self.range.setCurrentIndex(preset if preset >= 0 else self.range.count() - 1)
+        self.range.currentIndexChanged.connect(self._on_range)
+        self.length = self._line("length_s", f"{settings.length_s:g}")
+        self.derived = QLabel(objectName="derived")
+
+        self.errors: dict[str, QLabel] = {}
+        form = QFormLayout()
+        form.addRow(self.tr("Step, ms:"), self._with_error("step_ms", self.step))
+        form.addRow(self.tr("Points per step:"), self._with_error("points", self.points))
+        form.addRow(self.tr("Sampling:"), self.derived)
+        form.addRow(self.tr("Channels:"), self._with_error("channels", self.channels))
+        form.addRow(self.tr("Gain:"), self._with_error("gain", self.gain))
+        custom = QHBoxLayout()
+        custom.addWidget(self.vmin)
+        custom.addWidget(QLabel("…"))
+        custom.addWidget(self.vmax)
+        custom.addWidget(QLabel(self.tr("V")))
+        self.custom_range = QWidget()
+        self.custom_range.setLayout(custom)
+        custom.setContentsMargins(0, 0, 0, 0)
+        form.addRow(self.tr("ADC input range:"), self.range)
+        form.addRow("", self._with_error("vmin", self.custom_range, also=("vmax",)))
+        form.addRow(self.tr("Recording length, s:"), self._with_error("length_s", self.length))
+        hint = QLabel(self.tr("0 records until Stop. The gain is divided out: values are sensor volts."))
+        hint.setWordWrap(True)
+        hint.setStyleSheet("color: palette(mid);")
+
+        self.buttons = QDialogButtonBox(
+            QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel
+        )
+        self.buttons.accepted.connect(self.accept)
+        self.buttons.rejected.connect(self.reject)
+        layout = QVBoxLayout(self)
+        layout.addLayout(form)
+        layout.addWidget(hint)
+        layout.addWidget(self.buttons)
+        self._on_range()
+
+    # --- building ------------------------------------------------------------------------------
+    def _line(self, name: str, text: str) -> QLineEdit:
+        edit = QLineEdit(text, objectName=name)
+        edit.textChanged.connect(self._revalidate)
+        return edit
+
+    def _with_error(self, name: str, field: QWidget, also: tuple[str, ...] = ()) -> QWidget:
+        box = QWidget()
+        column = QVBoxLayout(box)
+        column.setContentsMargins(0, 0, 0, 0)
+        column.setSpacing(2)
+        column.addWidget(field)
+        label = QLabel(objectName=f"error_{name}")
+        label.setStyleSheet(ERROR_STYLE)
+        label.setWordWrap(True)
+        label.hide()
+        column.addWidget(label)
+        for key in (name, *also):
+            self.errors[key] = label
+        return box
+
+    def _on_range(self) -> None:
+        preset = self.range.currentData()
+        if preset is not None:
+            self.vmin.setText(f"{preset[0]:g}")
+            self.vmax.setText(f"{preset[1]:g}")
+        self.custom_range.setEnabled(preset is None)
+        self._revalidate()
+
+    # --- validation ------------------------------------------------------------------------------
+    @property
+    def ok_button(self):
+        return self.buttons.button(QDialogButtonBox.StandardButton.Ok)
+
+    def _revalidate(self) -> None:
+        messages: dict[str, list[str]] = {}
+        values: dict[str, object] = {"channels": self.channels.value()}
+        for name, edit, kind in (
+            ("step_ms", self.step, float),
+            ("points", self.points, int),
+            ("gain", self.gain, float),
+            ("vmin", self.vmin, float),
+            ("vmax", self.vmax, float),
+            ("length_s", self.length, float),
+        ):
+            text = edit.text().strip().replace(",", ".")
+            try:
+                values[name] = kind(text)
+            except ValueError:
+                whole = self.tr("a whole number") if kind is int else self.tr("a number")
+                messages.setdefault(name, []).append(
+                    self.tr("“{0}” is not {1}.").format(edit.text(), whole)
+                    if text
+                    else self.tr("Enter {0}.").format(whole)
+                )
+        settings = None
+        if not messages:
+            settings = AcquisitionSettings(**values)  # type: ignore[arg-type]
+            for error in settings.validate():
+                messages.setdefault(error.field, []).append(translated(error))
+        shown: dict[QLabel, list[str]] = {}
+        for name, label in self.errors.items():
+            shown.setdefault(label, []).extend(messages.get(name, []))
+        for label, lines in shown.items():
+            label.setText("\n".join(dict.fromkeys(lines)))
+            label.setVisible(bool(lines))
+        for name, edit in (
+            ("step_ms", self.step),
+            ("points", self.points),
+            ("gain", self.gain),
+            ("vmin", self.vmin),
+            ("vmax", self.vmax),
+            ("length_s", self.length),
+        ):
+            edit.setStyleSheet(FIELD_ERROR_STYLE if name in messages else "")
+        if settings is not None and not messages:
+            self._result = settings
+            self.derived.setText(
+                self.tr("{0} samples/s per channel, one every {1}; {2} samples/s in all").format(
+                    format_rate(settings.sample_rate_hz),
+                    format_period(settings.sample_period_s),
+                    format_rate(settings.sample_rate_hz * settings.channels),
+                )
+            )
+        elif (
+            "step_ms" not in messages
+            and "points" not in messages
+            and "step_ms" in values
+            and "points" in values
+        ):
+            step, points = float(values["step_ms"]), int(values["points"])  # type: ignore[arg-type]
+            rate = points / (step / 1000.0) if step > 0 else float("nan")
+            self.derived.setText(self.tr("{0} samples/s per channel").format(format_rate(rate)))
+        else:
+            self.derived.setText("—")
+        self.ok_button.setEnabled(not messages)
+
+    def settings(self) -> AcquisitionSettings:
+        """The settings as entered (valid whenever OK is enabled)."""
+        return self._result

@@ -1,0 +1,120 @@
+"""The table of values: a model over the recording, so a million rows cost a few pages of memory.
+
+Rows are recorded samples (the vertical header shows each one's sample index, so a gap shows as
+a jump); columns are time and one per channel, in volts. Cells are fetched a page at a time
+from the recording and converted to volts on demand.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import OrderedDict
+
+import numpy as np
+from PySide6.QtCore import QAbstractTableModel, QModelIndex, QPersistentModelIndex, Qt
+
+from gyrosoft.acquisition.recording import RecordingView
+
+PAGE_ROWS = 512
+PAGES_KEPT = 16
+
+Index = QModelIndex | QPersistentModelIndex
+
+
+class SamplesTableModel(QAbstractTableModel):
+    def __init__(self, parent=None) -> None:
+        super().__init__(parent)
+        self._rec: RecordingView | None = None
+        self._rows = 0
+        self._channels = 0
+        self._pages: OrderedDict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = OrderedDict()
+        self._time_format = "{:.3f}"
+        self._volt_format = "{:.4f}"
+
+    def set_recording(self, rec: RecordingView | None) -> None:
+        self.beginResetModel()
+        self._rec = rec
+        self._rows = 0
+        self._pages.clear()
+        self._channels = rec.channels if rec is not None and rec.info is not None else 0
+        if rec is not None and rec.info is not None:
+            self._time_format = f"{{:.{_decimals(1.0 / rec.sample_rate_hz)}f}}"
+            self._volt_format = f"{{:.{_decimals(rec.conversion.lsb_volts)}f}}"
+        self.endResetModel()
+        self.refresh()
+
+    def refresh(self) -> int:
+        """Take in rows appended since the last refresh; returns how many arrived."""
+        rec = self._rec
+        if rec is None or rec.info is None:
+            return 0
+        if self._channels != rec.channels:
+            self.set_recording(rec)
+            return self._rows
+        n = rec.n_samples
+        added = n - self._rows
+        if added > 0:
+            last_page = (self._rows - 1) // PAGE_ROWS if self._rows else None
+            if last_page is not None:
+                self._pages.pop(last_page, None)  # it may have been cached while partly filled
+            self.beginInsertRows(QModelIndex(), self._rows, n - 1)
+            self._rows = n
+            self.endInsertRows()
+        return max(0, added)
+
+    # --- Qt model interface ----------------------------------------------------------------
+    def rowCount(self, parent: Index = QModelIndex()) -> int:
+        return 0 if parent.isValid() else self._rows
+
+    def columnCount(self, parent: Index = QModelIndex()) -> int:
+        return 0 if parent.isValid() or not self._channels else 1 + self._channels
+
+    def data(self, index: Index, role: int = Qt.ItemDataRole.DisplayRole):
+        if not index.isValid():
+            return None
+        if role == Qt.ItemDataRole.TextAlignmentRole:
+            return int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
+        if role not in (Qt.ItemDataRole.DisplayRole, Qt.ItemDataRole.ToolTipRole):
+            return None
+        _, times, volts = self._page_of(index.row())
+        r = index.row() % PAGE_ROWS
+        if index.column() == 0:
+            return self._time_format.format(times[r])
+        return self._volt_format.format(volts[r, index.column() - 1])
+
+    def headerData(self, section: int, orientation: Qt.Orientation, role: int = Qt.ItemDataRole.DisplayRole):
+        if role != Qt.ItemDataRole.DisplayRole:
+            return None
+        if orientation == Qt.Orientation.Horizontal:
+            if section == 0:
+                return self.tr("Time, s")
+            return self.tr("Channel {0}, V").format(section - 1)
+        if 0 <= section < self._rows:
+            index, _, _ = self._page_of(section)
+            return str(index[section % PAGE_ROWS])
+        return None
+
+    def sample(self, row: int) -> tuple[int, float, np.ndarray]:
+        """Sample index, time and volts of a row (for tests and tooltips)."""
+        index, times, volts = self._page_of(row)
+        r = row % PAGE_ROWS
+        return int(index[r]), float(times[r]), volts[r]
+
+    def _page_of(self, row: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        page = row // PAGE_ROWS
+        cached = self._pages.get(page)
+        if cached is not None:
+            self._pages.move_to_end(page)
+            return cached
+        assert self._rec is not None
+        index, codes = self._rec.rows(page * PAGE_ROWS, min((page + 1) * PAGE_ROWS, self._rows))
+        cached = (index, index / self._rec.sample_rate_hz, self._rec.conversion.to_volts(codes))
+        self._pages[page] = cached
+        while len(self._pages) > PAGES_KEPT:
+            self._pages.popitem(last=False)
+        return cached
+
+
+def _decimals(step: float) -> int:
+    """Decimals that show a quantity changing by *step* (one more than the step's own)."""
+    return max(1, min(9, math.ceil(-math.log10(step)) + 1))
