@@ -89,13 +89,6 @@ class RingBuffer:
                 runs.append(Run(np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])))
             return runs
 
-    def read(self, i0: int, i1: int) -> np.ndarray:
-        """A copy of the codes in [i0, i1), which must be held and gap-free."""
-        with self._lock:
-            if i0 < self._start or i1 > self._end or list(self._valid_spans(i0, i1)) != [(i0, i1)]:
-                raise IndexError(f"samples {i0}…{i1} are not all held")
-            return np.concatenate([v for _, v in self._views(i0, i1)])
-
     def _valid_spans(self, i0: int, i1: int):
         cursor = i0
         for a, b in self._gaps:

@@ -48,13 +48,13 @@ class ChunkReader:
         rec: RecordingView,
         progress: Progress | None = None,
         cancel: threading.Event | None = None,
-        chunk_rows: int = CHUNK_ROWS,
+        chunk_rows: int | None = None,
     ) -> None:
         self.rec = rec
         self.total = rec.n_samples  # a snapshot: rows appended during the export are not included
         self._progress = progress
         self._cancel = cancel
-        self._chunk_rows = chunk_rows
+        self._chunk_rows = chunk_rows or CHUNK_ROWS
 
     def __iter__(self) -> Iterator[Chunk]:
         conv = self.rec.conversion
@@ -64,6 +64,7 @@ class ChunkReader:
             yield Chunk(index / self.rec.sample_rate_hz, index, conv.to_volts(codes))
             if self._progress is not None:
                 self._progress(min(r0 + self._chunk_rows, self.total), self.total)
+        self.check_cancel()  # a cancel during the last chunk still counts
 
     def check_cancel(self) -> None:
         if self._cancel is not None and self._cancel.is_set():

@@ -36,17 +36,33 @@ def write_xlsx(reader: ChunkReader, path: Path, options: ExportOptions) -> None:
             f"{reader.total:,}. Use the standard layout, which has no such limit."
         )
     wb = Workbook(write_only=True)
-    if options.legacy_layout:
-        _legacy_sheet(wb, reader)
-    else:
-        _data_sheets(wb, reader)
-    meta = wb.create_sheet("Metadata")
-    meta.append(["key", "value"])
-    for key, value in metadata_rows(reader.rec, 0, reader.total):
-        meta.append([key, value])
-    reader.check_cancel()
+    try:
+        if options.legacy_layout:
+            _legacy_sheet(wb, reader)
+        else:
+            _data_sheets(wb, reader)
+        meta = wb.create_sheet("Metadata")
+        meta.append(["key", "value"])
+        for key, value in metadata_rows(reader.rec, 0, reader.total):
+            meta.append([key, value])
+        reader.check_cancel()
+    except BaseException:
+        _discard(wb)
+        raise
     with atomic_output(path) as tmp:
         wb.save(tmp)
+
+
+def _discard(wb: Workbook) -> None:
+    """Close an unsaved write-only workbook and delete its sheets' temporary files now.
+
+    openpyxl would otherwise keep them (as large as the data) until the program exits.
+    """
+    for ws in wb.worksheets:
+        ws.close()
+        writer = getattr(ws, "_writer", None)
+        if writer is not None:
+            writer.cleanup()
 
 
 def _data_sheets(wb: Workbook, reader: ChunkReader) -> None:

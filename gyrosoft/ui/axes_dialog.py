@@ -41,16 +41,14 @@ class AxesDialog(QDialog):
         group = QButtonGroup(self)
         for button in (self.x_all, self.x_follow, self.x_fixed):
             group.addButton(button)
-            button.toggled.connect(self._revalidate)
-        {"all": self.x_all, "follow": self.x_follow, "fixed": self.x_fixed}[axes.x_mode].setChecked(True)
         self.x_window = self._line("x_window", axes.x_window_s)
         self.x_min = self._line("x_min", axes.x_min)
         self.x_max = self._line("x_max", axes.x_max)
         self.y_auto = QCheckBox(self.tr("Scale automatically"), objectName="y_auto")
         self.y_auto.setChecked(axes.y_auto)
-        self.y_auto.toggled.connect(self._revalidate)
         self.y_min = self._line("y_min", axes.y_min)
         self.y_max = self._line("y_max", axes.y_max)
+        {"all": self.x_all, "follow": self.x_follow, "fixed": self.x_fixed}[axes.x_mode].setChecked(True)
         self.error = QLabel(objectName="error")
         self.error.setStyleSheet(ERROR_STYLE)
         self.error.setWordWrap(True)
@@ -85,12 +83,14 @@ class AxesDialog(QDialog):
         layout.addWidget(y_box)
         layout.addWidget(self.error)
         layout.addWidget(self.buttons)
+        for button in (self.x_all, self.x_follow, self.x_fixed, self.y_auto):
+            button.toggled.connect(self._revalidate)
+        for edit in (self.x_window, self.x_min, self.x_max, self.y_min, self.y_max):
+            edit.textChanged.connect(self._revalidate)
         self._revalidate()
 
     def _line(self, name: str, value: float) -> QLineEdit:
-        edit = QLineEdit(f"{value:g}", objectName=name)
-        edit.textChanged.connect(self._revalidate)
-        return edit
+        return QLineEdit(f"{value:g}", objectName=name)
 
     def _number(self, edit: QLineEdit, what: str, problems: list[str]) -> float:
         try:

@@ -13,8 +13,9 @@ from datetime import datetime
 from pathlib import Path
 
 import pyqtgraph.exporters as pg_exporters
-from PySide6.QtCore import QObject, Qt, QTimer, QUrl, Signal
-from PySide6.QtGui import QAction, QCloseEvent, QDesktopServices, QKeySequence
+from PySide6.QtCore import QObject, QRect, Qt, QTimer, QUrl, Signal
+from PySide6.QtGui import QAction, QCloseEvent, QDesktopServices, QKeySequence, QPainter
+from PySide6.QtSvg import QSvgGenerator
 from PySide6.QtWidgets import (
     QDialog,
     QDockWidget,
@@ -405,18 +406,32 @@ class MainWindow(QMainWindow):
     def save_picture(self, path: Path) -> None:
         """The plots as PNG (at twice the screen's resolution) or SVG, chosen by extension."""
         path = Path(path)
-        if path.suffix.lower() == ".svg":
-            exporter = pg_exporters.SVGExporter(self.plots.ci)
-        else:
-            exporter = pg_exporters.ImageExporter(self.plots.ci)
-            exporter.parameters()["width"] = max(800, 2 * int(self.plots.width()))
         try:
             with atomic_output(path) as tmp:
-                exporter.export(str(tmp))
+                if path.suffix.lower() == ".svg":
+                    self._render_svg(tmp)
+                else:
+                    exporter = pg_exporters.ImageExporter(self.plots.ci)
+                    exporter.parameters()["width"] = max(800, 2 * int(self.plots.width()))
+                    exporter.export(str(tmp))
         except OSError as exc:
             self._warn(self.tr("Save picture"), f"{path}: {exc.strerror or exc}")
             return
         self.statusBar().showMessage(self.tr("Saved the picture as {0}").format(path), 10000)
+
+    def _render_svg(self, path: Path) -> None:
+        # Qt's own SVG painter: pyqtgraph's SVG exporter cannot parse the paths Qt 6.12 writes.
+        size = self.plots.size()
+        generator = QSvgGenerator()
+        generator.setFileName(str(path))
+        generator.setSize(size)
+        generator.setViewBox(QRect(0, 0, size.width(), size.height()))
+        generator.setTitle(self.windowTitle())
+        painter = QPainter(generator)
+        try:
+            self.plots.render(painter)
+        finally:
+            painter.end()
 
     def _export_folder(self) -> Path:
         folder = Path(self.prefs.get("export_folder", str(Path.home())))

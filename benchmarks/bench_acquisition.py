@@ -1,0 +1,139 @@
+"""Live acquisition benchmark: does the real GUI keep up with 100,000 samples/s?
+
+The offscreen main window (1280×800) records from the real-time-paced simulator at 4 channels ×
+25,000 samples/s for ``--seconds`` (30 by default) while its 30 Hz display timer draws. We check:
+
+* no data lost: nothing reported lost, every sample the device released is in the recording,
+  and the recording's indices run 0 … n−1 without a hole;
+* display updates per second (``MainWindow.frames`` / duration), goal ≥ 30;
+* GUI event-loop latency: a separate 10 ms precise timer notes how late each timeout arrives
+  against when it was due; goal: 99th percentile ≤ 50 ms (what a user feels as lag);
+* CPU use of the process (all threads) as a percentage of one core.
+
+The event loop runs under ``app.exec()`` (a busy ``processEvents`` loop would distort the
+latency). Usage: ``python benchmarks/bench_acquisition.py [--seconds 30]``. Exits 0 even when
+a goal is missed; the result is printed as readable lines and as one JSON line.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import resource
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+os.environ["QT_QPA_PLATFORM"] = "offscreen"
+CONFIG_DIR = os.environ["GYROSOFT_CONFIG_DIR"] = tempfile.mkdtemp(prefix="gyrosoft-bench-")
+
+import numpy as np
+import pyqtgraph
+import PySide6
+from PySide6.QtCore import Qt, QTimer, qVersion
+
+from gyrosoft.settings import AcquisitionSettings, SettingsFile
+from gyrosoft.ui.app import make_application
+from gyrosoft.ui.main_window import MainWindow
+
+CHANNELS, RATE_HZ = 4, 25_000.0  # per channel: 100 kS/s in total
+PROBE_MS = 10
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seconds", type=float, default=30.0, help="how long to record (default 30)")
+    seconds = parser.parse_args().seconds
+
+    app = make_application([sys.argv[0]])
+    window = MainWindow(
+        device_spec="sim:seed=1", settings_file=SettingsFile(Path(CONFIG_DIR, "settings.json"))
+    )
+    window.apply_settings(AcquisitionSettings(step_ms=500, points=12_500, channels=CHANNELS, length_s=0))
+    assert window.settings.sample_rate_hz == RATE_HZ
+    window.resize(1280, 800)
+    window.show()
+
+    lateness: list[float] = []  # seconds each probe timeout came after it was due
+    probe = QTimer(timerType=Qt.TimerType.PreciseTimer, singleShot=True, interval=PROBE_MS)
+    due = [0.0]
+
+    def on_probe() -> None:
+        now = time.perf_counter()
+        lateness.append(now - due[0])
+        due[0] = now + PROBE_MS / 1000
+        probe.start()
+
+    probe.timeout.connect(on_probe)
+    t: dict[str, float] = {}  # wall and CPU seconds, frames drawn, whether the engine ended
+
+    def begin() -> None:
+        stopper.start()
+        t["wall"], t["cpu"] = time.perf_counter(), time.process_time()
+        window.action_start.trigger()
+        due[0] = time.perf_counter() + PROBE_MS / 1000
+        probe.start()
+
+    def end() -> None:
+        try:
+            t["wall"], t["cpu"] = time.perf_counter() - t["wall"], time.process_time() - t["cpu"]
+            t["frames"] = window.frames
+            probe.stop()
+            window.action_stop.trigger()
+            t["ended"] = window.engine is not None and window.engine.wait(10.0)
+        finally:
+            app.exit(0)  # not quit(): in Qt 6 that also closes the window, asking to discard
+
+    # A precise timer: a coarse one may be 5 % off, 1.5 s in 30 s.
+    stopper = QTimer(timerType=Qt.TimerType.PreciseTimer, singleShot=True, interval=round(seconds * 1000))
+    stopper.timeout.connect(end)
+    QTimer.singleShot(500, begin)  # let the window lay itself out first
+    app.exec()
+    app.processEvents()  # deliver the engine's final state change
+
+    engine, rec = window.engine, window.recording
+    assert engine is not None and rec is not None and t["ended"], "the engine did not finish"
+    status, n = engine.status(), rec.n_samples
+    released = engine.device._next  # samples the simulator handed out (private: the ground truth)
+    contiguous = bool(np.array_equal(rec.rows(0, n)[0], np.arange(n)))
+    lost = max(status.samples_lost, rec.samples_lost)
+    p50, p99, pmax = (round(float(np.percentile(lateness, q)) * 1000, 2) for q in (50, 99, 100))
+    fps = round(t["frames"] / t["wall"], 2)
+    goals = {
+        "no_loss": lost == 0 and contiguous and n == released == status.samples_recorded,
+        "frames_per_s>=30": fps >= 30,
+        "latency_p99<=50ms": p99 <= 50,
+    }
+    v = {k: "goal met" if ok else "goal MISSED" for k, ok in goals.items()}
+    r = dict(seconds=round(t["wall"], 3), channels=CHANNELS, rate_per_channel_hz=RATE_HZ)
+    r |= dict(samples_recorded_per_channel=n, samples_released_by_device=released)
+    r |= dict(samples_due_by_clock=round(status.elapsed_s * RATE_HZ), samples_lost=lost)
+    r |= dict(indices_contiguous=contiguous, frames=int(t["frames"]), frames_per_s=fps)
+    r |= dict(latency_ms={"p50": p50, "p99": p99, "max": pmax}, latency_probes=len(lateness))
+    r |= dict(cpu_percent_of_one_core=round(100 * t["cpu"] / t["wall"], 1), cpu_cores=os.cpu_count())
+    r |= dict(max_rss_mb=round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1))
+    r |= dict(python=platform.python_version(), pyside6=PySide6.__version__, qt=qVersion())
+    r |= dict(pyqtgraph=pyqtgraph.__version__, numpy=np.__version__, platform=platform.platform())
+    r |= dict(goals_met=goals)
+    print(
+        f"{r['seconds']} s at {CHANNELS} ch × {RATE_HZ:,.0f} S/s on {r['platform']}, {r['cpu_cores']} cores\n"
+        f"  Python {r['python']}, PySide6 {r['pyside6']} (Qt {r['qt']}), pyqtgraph {r['pyqtgraph']}, "
+        f"numpy {r['numpy']}\n"
+        f"  samples per channel: {n:,} recorded, {released:,} released by the device, "
+        f"{r['samples_due_by_clock']:,} due by the clock; lost {lost:,}; indices contiguous 0…n−1: "
+        f"{contiguous} -> {v['no_loss']} (no loss)\n"
+        f"  display updates: {r['frames']} = {fps:.2f}/s -> {v['frames_per_s>=30']} (≥ 30/s)\n"
+        f"  event-loop latency: median {p50:.2f} ms, p99 {p99:.2f} ms, max {pmax:.2f} ms "
+        f"({len(lateness)} probes) -> {v['latency_p99<=50ms']} (p99 ≤ 50 ms)\n"
+        f"  CPU: {r['cpu_percent_of_one_core']}% of one core; peak RSS {r['max_rss_mb']} MB"
+    )
+    print(json.dumps(r))
+    window.exported_rows = n  # close without asking whether to discard the recording
+    window.close()
+
+
+if __name__ == "__main__":
+    main()

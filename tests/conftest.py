@@ -1,0 +1,41 @@
+"""Shared test setup: Qt offscreen, settings in a temporary folder, seeded data."""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+import pytest
+
+from gyrosoft.acquisition.engine import Engine
+from gyrosoft.acquisition.recording import MemoryRecording
+from gyrosoft.acquisition.sim_model import SimParams
+from gyrosoft.acquisition.simulator import SimulatorDevice
+from gyrosoft.settings import AcquisitionSettings
+
+
+@pytest.fixture(autouse=True)
+def config_dir(tmp_path, monkeypatch):
+    """Every test gets its own settings folder; none touches the user's."""
+    folder = tmp_path / "config"
+    monkeypatch.setenv("GYROSOFT_CONFIG_DIR", str(folder))
+    return folder
+
+
+def record(settings: AcquisitionSettings, **params) -> MemoryRecording:
+    """A finished recording from the simulator at fast pace (seed 1 unless given)."""
+    params.setdefault("seed", 1)
+    params.setdefault("pace", "fast")
+    rec = MemoryRecording()
+    engine = Engine(SimulatorDevice(SimParams(**params)), settings, rec)
+    engine.start()
+    assert engine.wait(60), "the engine did not finish"
+    assert engine.status().message in ("recording length reached", "stopped by the user"), engine.status()
+    return rec
+
+
+@pytest.fixture
+def short_recording() -> MemoryRecording:
+    """2 channels, 100 S/s, 20 s."""
+    return record(AcquisitionSettings(step_ms=500, points=50, channels=2, length_s=20))
