@@ -17,6 +17,7 @@ from PySide6.QtCore import Signal
 from gyrosoft.acquisition.adc import Conversion
 from gyrosoft.acquisition.ring import RingBuffer
 
+LEFT_AXIS_PX = 72
 PALETTE = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2")
 
 
@@ -92,6 +93,7 @@ class LivePlots(pg.GraphicsLayoutWidget):
             plot = self.addPlot(row=c, col=0)
             plot.showGrid(x=True, y=True, alpha=0.25)
             plot.setLabel("left", self.tr("Channel {0}").format(c), units="V")
+            plot.getAxis("left").setWidth(LEFT_AXIS_PX)  # equal widths keep the linked time axes aligned
             plot.setMenuEnabled(True)
             if self.plots:
                 plot.setXLink(self.plots[0])
