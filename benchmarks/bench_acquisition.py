@@ -22,6 +22,7 @@ import json
 import os
 import platform
 import resource
+import shutil
 import sys
 import tempfile
 import time
@@ -133,6 +134,7 @@ def main() -> None:
     print(json.dumps(r))
     window.exported_rows = n  # close without asking whether to discard the recording
     window.close()
+    shutil.rmtree(CONFIG_DIR, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -301,3 +301,84 @@ def test_closing_while_acquiring_stops_the_engine(qtbot, window, monkeypatch):
     monkeypatch.setattr(window, "_confirm", lambda title, text: True)
     assert window.close()
     assert not engine.running and engine.state is State.FINISHED
+
+
+def big_recording(rows: int, channels: int = 2):
+    """A recording of *rows* samples made without a device (a ramp of codes)."""
+    from datetime import datetime, timezone
+
+    from gyrosoft.acquisition.adc import Conversion
+    from gyrosoft.acquisition.device import DeviceInfo, StreamFormat
+    from gyrosoft.acquisition.recording import MemoryRecording, RecordingInfo
+
+    rec = MemoryRecording()
+    settings = AcquisitionSettings(step_ms=10, points=1, channels=channels)
+    rec.begin(
+        RecordingInfo(
+            settings,
+            StreamFormat(channels, 100.0, Conversion(12, -5, 5, 1)),
+            DeviceInfo("test", "Test"),
+            datetime.now(timezone.utc),
+        )
+    )
+    rec.append(0, ramp(0, rows, channels))
+    return rec
+
+
+def test_table_of_a_million_samples_reads_only_the_pages_shown(qtbot):
+    from gyrosoft.ui.table_model import PAGES_KEPT, SamplesTableModel
+
+    model = SamplesTableModel()
+    model.set_recording(big_recording(1_000_000))
+    assert model.rowCount() == 1_000_000
+    last = model.index(999_999, 1)
+    assert model.data(last) == f"{(999_999 % 4096) * 10 / 4096 - 5:.4f}"
+    assert model.headerData(999_999, Qt.Orientation.Vertical) == "999999"
+    for row in range(0, 1_000_000, 10_007):
+        model.data(model.index(row, 2))
+    assert len(model._pages) <= PAGES_KEPT
+
+
+def test_an_hour_of_data_is_drawn_in_a_few_thousand_points(qtbot):
+    from gyrosoft.acquisition.ring import RingBuffer
+    from gyrosoft.ui.plots import LivePlots
+
+    rec = big_recording(3600 * 100)
+    ring = RingBuffer(1 << 21, 2)
+    ring.write(0, rec.rows(0, rec.n_samples)[1])
+    plots = LivePlots()
+    qtbot.addWidget(plots)
+    plots.resize(1000, 600)
+    plots.show()
+    qtbot.waitExposed(plots)
+    plots.set_source(ring, 100.0, rec.conversion, 2)
+    plots.redraw()
+    assert 0 < plots.points_drawn() <= 4 * 1000
+    x, y = plots.curves[0].getData()
+    assert x.min() < 1 and x.max() > 3599
+    assert y.min() == pytest.approx(-5.0) and y.max() == pytest.approx(5 - 10 / 4096)  # every extreme kept
+    assert not plots.redraw()  # nothing changed: nothing redrawn
+
+
+def test_cancelling_a_long_export_leaves_no_file(qtbot, window, tmp_path):
+    window.recording = big_recording(300_000)
+    target = tmp_path / "long.xlsx"
+    job = window.run_export(ExportRequest(target, ExportOptions(), open_after=False))
+    job.dialog.canceled.emit()  # what its Cancel button sends
+    with qtbot.waitSignal(job.done, timeout=20_000) as blocker:
+        pass
+    assert blocker.args == ["", "", True]
+    assert list(tmp_path.iterdir()) == []
+    assert "cancelled" in window.statusBar().currentMessage()
+
+
+def test_open_after_export_hands_the_file_to_the_system(qtbot, window, tmp_path, monkeypatch):
+    opened = []
+    monkeypatch.setattr(
+        main_window_module.QDesktopServices, "openUrl", lambda url: opened.append(url.toLocalFile())
+    )
+    acquire(qtbot, window, 10)
+    job = window.run_export(ExportRequest(tmp_path / "o.txt", ExportOptions(), open_after=True))
+    with qtbot.waitSignal(job.done, timeout=10_000):
+        pass
+    assert opened == [str(tmp_path / "o.txt")]

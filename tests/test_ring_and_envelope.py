@@ -84,3 +84,20 @@ def test_recording_rows_know_their_indices_across_gaps(short_recording):
     assert codes[:, 0].tolist() == [0, 0, 1, 1, 1, 2, 2]
     with pytest.raises(ValueError):
         rec.append(22, np.zeros((1, 2), np.uint16))
+
+
+def test_recording_chunks_join_seamlessly(short_recording, monkeypatch):
+    from gyrosoft.acquisition import recording as recording_module
+
+    monkeypatch.setattr(recording_module, "CHUNK_ROWS", 7)
+    rec = MemoryRecording()
+    rec.begin(short_recording.info)
+    expected = []
+    for start, n in ((0, 3), (3, 9), (12, 1), (13, 20)):
+        block = (np.arange(start, start + n)[:, None] * [1, 2]).astype(np.uint16)
+        rec.append(start, block)
+        expected.append(block)
+    expected = np.concatenate(expected)
+    for r0, r1 in ((0, 33), (5, 8), (6, 7), (7, 14), (13, 33), (30, 99)):
+        index, codes = rec.rows(r0, r1)
+        assert np.array_equal(codes, expected[r0:r1]) and index.tolist() == list(range(r0, min(r1, 33)))

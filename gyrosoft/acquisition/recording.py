@@ -93,15 +93,22 @@ class RecordingView(Protocol):
     def rows(self, r0: int, r1: int) -> tuple[np.ndarray, np.ndarray]: ...
 
 
+CHUNK_ROWS = 65536
+
+
 class MemoryRecording:
-    """A recording held in memory; safe to read from one thread while another appends."""
+    """A recording held in memory; safe to read from one thread while another appends.
+
+    Samples live in fixed-size chunks, so appending never copies what is already stored (a
+    growing array would, stalling the worker for longer the longer the recording).
+    """
 
     def __init__(self) -> None:
         self.info: RecordingInfo | None = None
         self.end: RecordingEnd | None = None
         self.gaps: list[Gap] = []
         self.events: list[Event] = []
-        self._codes = np.zeros((0, 1), dtype=np.uint16)
+        self._chunks: list[np.ndarray] = []
         self._rows = 0
         self._run_rows: list[int] = []  # first row of each run of consecutive indices
         self._run_index: list[int] = []  # sample index of that row
@@ -111,7 +118,6 @@ class MemoryRecording:
     # --- RecordingSink ---------------------------------------------------------------
     def begin(self, info: RecordingInfo) -> None:
         self.info = info
-        self._codes = np.zeros((1024, info.stream.channels), dtype=np.uint16)
         self._clipped = np.zeros(info.stream.channels, dtype=np.int64)
 
     def append(self, index: int, codes: np.ndarray) -> None:
@@ -127,12 +133,15 @@ class MemoryRecording:
             if not self._rows or index != self.next_index:
                 self._run_rows.append(self._rows)
                 self._run_index.append(index)
-            if self._rows + n > self._codes.shape[0]:
-                grown = np.zeros((max(2 * self._codes.shape[0], self._rows + n), codes.shape[1]), np.uint16)
-                grown[: self._rows] = self._codes[: self._rows]
-                self._codes = grown
-            self._codes[self._rows : self._rows + n] = codes
-            self._rows += n
+            done = 0
+            while done < n:
+                pos = self._rows % CHUNK_ROWS
+                if pos == 0:
+                    self._chunks.append(np.empty((CHUNK_ROWS, codes.shape[1]), dtype=np.uint16))
+                take = min(n - done, CHUNK_ROWS - pos)
+                self._chunks[-1][pos : pos + take] = codes[done : done + take]
+                done += take
+                self._rows += take
             self._clipped += clipped
 
     def add_gap(self, gap: Gap) -> None:
@@ -188,8 +197,14 @@ class MemoryRecording:
         with self._lock:
             r0, r1 = max(0, r0), min(r1, self._rows)
             if r1 <= r0:
-                return np.zeros(0, np.int64), np.zeros((0, self._codes.shape[1]), np.uint16)
-            codes = self._codes[r0:r1].copy()
+                return np.zeros(0, np.int64), np.zeros((0, self.channels), np.uint16)
+            first, last = r0 // CHUNK_ROWS, (r1 - 1) // CHUNK_ROWS
+            codes = np.concatenate(
+                [
+                    self._chunks[c][max(r0 - c * CHUNK_ROWS, 0) : min(r1 - c * CHUNK_ROWS, CHUNK_ROWS)]
+                    for c in range(first, last + 1)
+                ]
+            )
             run_rows, run_index = list(self._run_rows), list(self._run_index)
         index = np.empty(r1 - r0, dtype=np.int64)
         k = bisect.bisect_right(run_rows, r0) - 1

@@ -77,17 +77,28 @@ class RingBuffer:
             return self._written - held
 
     def envelope(self, i0: int, i1: int, max_bins: int) -> list[Run]:
-        """Min/max envelopes of the held data in [i0, i1), one per gap-free run."""
+        """Min/max envelopes of the held data in [i0, i1), one per gap-free run.
+
+        The reduction runs outside the lock, so the worker never waits on the display. The
+        writer only overwrites the oldest slots: if it pushed the start past i0 meanwhile, the
+        points of bins that may hold overwritten samples are dropped.
+        """
         with self._lock:
             i0, i1 = max(i0, self._start), min(i1, self._end)
             if i1 <= i0:
                 return []
             b = bin_size_for(i1 - i0, max_bins)
-            runs = []
-            for a, z in self._valid_spans(i0, i1):
-                parts = [minmax_envelope(view, start, b) for start, view in self._views(a, z)]
-                runs.append(Run(np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])))
-            return runs
+            spans = [list(self._views(a, z)) for a, z in self._valid_spans(i0, i1)]
+        runs = []
+        for views in spans:
+            parts = [minmax_envelope(view, start, b) for start, view in views]
+            runs.append(Run(np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])))
+        with self._lock:
+            start_now = self._start
+        if start_now > i0:
+            keep = [r.index >= start_now + b for r in runs]  # a bin's centre lies within b of its start
+            runs = [Run(r.index[k], r.codes[k]) for r, k in zip(runs, keep, strict=True) if k.any()]
+        return runs
 
     def _valid_spans(self, i0: int, i1: int):
         cursor = i0

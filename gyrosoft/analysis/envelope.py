@@ -50,9 +50,11 @@ def minmax_envelope(values: np.ndarray, first_index: int, bin_size: int) -> tupl
             part.max(0, keepdims=True),
         )
     if full:
-        body = values[head : head + full * b].reshape(full, b, values.shape[1])
+        # Reduce along the last, contiguous axis: numpy is an order of magnitude faster so
+        # than across a short channel axis.
+        body = np.ascontiguousarray(values[head : head + full * b].T).reshape(values.shape[1], full, b)
         starts = first_index + head + b * np.arange(full, dtype=np.float64)
-        add(starts, np.full(full, float(b)), body.min(1), body.max(1))
+        add(starts, np.full(full, float(b)), body.min(2).T, body.max(2).T)
     tail = n - head - full * b
     if tail:
         part = values[n - tail :]

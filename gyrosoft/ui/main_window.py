@@ -43,7 +43,7 @@ from gyrosoft.ui.plots import AxesConfig, LivePlots
 from gyrosoft.ui.settings_dialog import SettingsDialog, format_rate
 from gyrosoft.ui.table_model import SamplesTableModel
 
-DISPLAY_INTERVAL_MS = 33  # ≈ 30 redraws a second
+DISPLAY_INTERVAL_MS = 30  # ≈ 33 redraws a second: a margin over the 30 a smooth display needs
 
 
 class EngineBridge(QObject):
@@ -75,6 +75,7 @@ class MainWindow(QMainWindow):
         self._build_status_bar()
         self.timer = QTimer(self)
         self.timer.setInterval(DISPLAY_INTERVAL_MS)
+        self.timer.setTimerType(Qt.TimerType.PreciseTimer)
         self.timer.timeout.connect(self.tick)
         self.resize(1280, 800)
         self._update_title()

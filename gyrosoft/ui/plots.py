@@ -81,10 +81,11 @@ class LivePlots(pg.GraphicsLayoutWidget):
         """Show *ring* (or nothing yet); rebuilds the plots when the channel count changes."""
         self._ring, self._rate, self._conversion = ring, rate, conversion
         self._drawn_key = None
-        if len(self.plots) != channels:
-            self._build(channels)
         for curve in self.curves:
             curve.setData([], [])
+        if len(self.plots) != channels:
+            self._build(channels)
+        self.redraw()
 
     def _build(self, channels: int) -> None:
         self.clear()
@@ -97,9 +98,9 @@ class LivePlots(pg.GraphicsLayoutWidget):
             plot.setMenuEnabled(True)
             if self.plots:
                 plot.setXLink(self.plots[0])
+            # Clipping to the view and downsampling are done before setData (see redraw), so
+            # pyqtgraph's own would only repeat the work on every range change.
             curve = plot.plot(pen=pg.mkPen(PALETTE[c % len(PALETTE)], width=1))
-            curve.setClipToView(True)
-            curve.setDownsampling(auto=True, method="peak")
             plot.getViewBox().sigRangeChangedManually.connect(self._on_manual_range)
             plot.getViewBox().sigXRangeChanged.connect(self._on_x_range_changed)
             self.plots.append(plot)
