@@ -10,6 +10,10 @@ The offscreen main window (1280×800) records from the real-time-paced simulator
   against when it was due; goal: 99th percentile ≤ 50 ms (what a user feels as lag);
 * CPU use of the process (all threads) as a percentage of one core.
 
+A baseline of the same figures with the window shown but idle, for ``IDLE_S`` seconds before
+the acquisition, in the same process, is printed beside them with the ratio of the two: on a
+shared machine the ratio says more than the absolute figure.
+
 The event loop runs under ``app.exec()`` (a busy ``processEvents`` loop would distort the
 latency). Usage: ``python benchmarks/bench_acquisition.py [--seconds 30]``. Exits 0 even when
 a goal is missed; the result is printed as readable lines and as one JSON line.
@@ -42,6 +46,7 @@ from gyrosoft.ui.main_window import MainWindow
 
 CHANNELS, RATE_HZ = 4, 25_000.0  # per channel: 100 kS/s in total
 PROBE_MS = 10
+IDLE_S = 3.0
 
 
 def main() -> None:
@@ -71,12 +76,22 @@ def main() -> None:
     probe.timeout.connect(on_probe)
     t: dict[str, float] = {}  # wall and CPU seconds, frames drawn, whether the engine ended
 
+    idle: list[float] = []
+
+    def begin_idle() -> None:
+        t["idle_wall"], t["idle_cpu"] = time.perf_counter(), time.process_time()
+        due[0] = time.perf_counter() + PROBE_MS / 1000
+        probe.start()
+        QTimer.singleShot(round(IDLE_S * 1000), begin)
+
     def begin() -> None:
+        t["idle_wall"] = time.perf_counter() - t["idle_wall"]
+        t["idle_cpu"] = time.process_time() - t["idle_cpu"]
+        idle.extend(lateness)
+        lateness.clear()
         stopper.start()
         t["wall"], t["cpu"] = time.perf_counter(), time.process_time()
         window.action_start.trigger()
-        due[0] = time.perf_counter() + PROBE_MS / 1000
-        probe.start()
 
     def end() -> None:
         try:
@@ -91,7 +106,7 @@ def main() -> None:
     # A precise timer: a coarse one may be 5 % off, 1.5 s in 30 s.
     stopper = QTimer(timerType=Qt.TimerType.PreciseTimer, singleShot=True, interval=round(seconds * 1000))
     stopper.timeout.connect(end)
-    QTimer.singleShot(500, begin)  # let the window lay itself out first
+    QTimer.singleShot(500, begin_idle)  # let the window lay itself out first
     app.exec()
     app.processEvents()  # deliver the engine's final state change
 
@@ -103,6 +118,8 @@ def main() -> None:
     lost = max(status.samples_lost, rec.samples_lost)
     p50, p99, pmax = (round(float(np.percentile(lateness, q)) * 1000, 2) for q in (50, 99, 100))
     fps = round(t["frames"] / t["wall"], 2)
+    i50, i99 = (round(float(np.percentile(idle, q)) * 1000, 2) for q in (50, 99))
+    idle_cpu = round(100 * t["idle_cpu"] / t["idle_wall"], 1)
     goals = {
         "no_loss": lost == 0 and contiguous and n == released == status.samples_recorded,
         "frames_per_s>=30": fps >= 30,
@@ -114,6 +131,8 @@ def main() -> None:
     r |= dict(samples_due_by_clock=round(status.elapsed_s * RATE_HZ), samples_lost=lost)
     r |= dict(indices_contiguous=contiguous, frames=int(t["frames"]), frames_per_s=fps)
     r |= dict(latency_ms={"p50": p50, "p99": p99, "max": pmax}, latency_probes=len(lateness))
+    r |= dict(idle_latency_ms={"p50": i50, "p99": i99}, idle_cpu_percent_of_one_core=idle_cpu)
+    r |= dict(latency_p99_ratio_to_idle=round(p99 / max(i99, 1e-3), 1))
     r |= dict(cpu_percent_of_one_core=round(100 * t["cpu"] / t["wall"], 1), cpu_cores=os.cpu_count())
     r |= dict(max_rss_mb=round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1))
     r |= dict(python=platform.python_version(), pyside6=PySide6.__version__, qt=qVersion())
@@ -129,6 +148,8 @@ def main() -> None:
         f"  display updates: {r['frames']} = {fps:.2f}/s -> {v['frames_per_s>=30']} (≥ 30/s)\n"
         f"  event-loop latency: median {p50:.2f} ms, p99 {p99:.2f} ms, max {pmax:.2f} ms "
         f"({len(lateness)} probes) -> {v['latency_p99<=50ms']} (p99 ≤ 50 ms)\n"
+        f"  idle baseline ({IDLE_S:g} s, same process): latency median {i50:.2f} ms, p99 {i99:.2f} ms "
+        f"(acquiring/idle p99: {r['latency_p99_ratio_to_idle']}×); CPU {idle_cpu}% of one core\n"
         f"  CPU: {r['cpu_percent_of_one_core']}% of one core; peak RSS {r['max_rss_mb']} MB"
     )
     print(json.dumps(r))

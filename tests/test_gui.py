@@ -65,7 +65,7 @@ def acquire(qtbot, window, samples):
         lambda: window.recording is not None and window.recording.n_samples >= samples, timeout=10_000
     )
     click(qtbot, window, "action_stop")
-    qtbot.waitUntil(lambda: not window.running, timeout=2_000)
+    qtbot.waitUntil(lambda: not window.running and window.action_start.isEnabled(), timeout=2_000)
 
 
 def when_modal(qtbot, handler):
@@ -111,7 +111,9 @@ def test_start_shows_data_in_plot_table_and_status_then_stop(qtbot, window):
     assert window.status_labels["lost"].text() == "Lost: 0"
     assert "1 000 S/s × 2 ch" in window.status_labels["rate"].text()
     click(qtbot, window, "action_stop")
-    qtbot.waitUntil(lambda: window.engine.state is State.FINISHED, timeout=1000)
+    qtbot.waitUntil(
+        lambda: window.engine.state is State.FINISHED and window.action_start.isEnabled(), timeout=1000
+    )
     assert window.action_start.isEnabled() and not window.action_stop.isEnabled()
     assert window.action_export_excel.isEnabled()
     recorded = window.recording.n_samples
@@ -355,7 +357,7 @@ def test_an_hour_of_data_is_drawn_in_a_few_thousand_points(qtbot):
     plots.redraw()
     assert 0 < plots.points_drawn() <= 4 * 1000
     x, y = plots.curves[0].getData()
-    assert x.min() < 1 and x.max() > 3599
+    assert x.min() < 3.6 and x.max() > 3596.4  # within a pixel (3.6 s) of both ends
     assert y.min() == pytest.approx(-5.0) and y.max() == pytest.approx(5 - 10 / 4096)  # every extreme kept
     assert not plots.redraw()  # nothing changed: nothing redrawn
 
