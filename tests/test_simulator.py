@@ -178,3 +178,29 @@ def test_realtime_pace_gives_the_same_samples_as_fast():
     paced = record(settings, seed=9, pace="realtime")
     assert paced.n_samples == fast.n_samples == 500
     assert np.array_equal(fast.rows(0, 500)[1], paced.rows(0, 500)[1])
+
+
+def test_realtime_pacing_does_not_drift_with_sleep_errors():
+    """Every sleep oversleeps by 0–7 ms; after 5 minutes of reads the count still matches the clock."""
+    rng = np.random.default_rng(0)
+    now = [0.0]
+
+    def sleep(seconds):
+        now[0] += seconds + rng.uniform(0, 0.007)
+
+    device = simulator_module.SimulatorDevice(
+        simulator_module.SimParams(seed=1), clock=lambda: now[0], sleep=sleep
+    )
+    device.configure(AcquisitionSettings(step_ms=500, points=500, channels=1))  # 1 kS/s
+    device.start()
+    released = 0
+    sizes = []
+    while now[0] < 300:
+        block = device.read_block(0.1)
+        if block is not None:
+            assert block.first_index == released
+            released += block.n
+            sizes.append(block.n)
+    due = math.floor(now[0] * 1000)
+    assert due - 200 <= released <= due  # never ahead of the clock, behind by at most one block
+    assert min(sizes) >= 10 and max(sizes) <= 200  # blocks of 10 ms … 200 ms

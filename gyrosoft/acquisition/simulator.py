@@ -11,6 +11,7 @@ import math
 import secrets
 import threading
 import time
+from collections.abc import Callable
 
 from gyrosoft.acquisition.adc import Conversion
 from gyrosoft.acquisition.device import Block, DeviceError, DeviceInfo, Event, StreamFormat
@@ -26,8 +27,14 @@ MAX_BLOCK_S = 0.2  # … and at most 200 ms, so that a late reader catches up in
 class SimulatorDevice:
     """A seeded, reproducible AT-1104 bench behind the :class:`Device` interface."""
 
-    def __init__(self, params: SimParams | None = None) -> None:
+    def __init__(
+        self,
+        params: SimParams | None = None,
+        clock: Callable[[], float] = time.monotonic,
+        sleep: Callable[[float], None] = time.sleep,
+    ) -> None:
         self.params = params or SimParams()
+        self._clock, self._sleep = clock, sleep  # replaceable, to test pacing without waiting
         problems = self.params.validate()
         if problems:
             raise DeviceError("Simulator: " + "; ".join(problems))
@@ -81,7 +88,7 @@ class SimulatorDevice:
         )
         self._next = 0
         self._last_head = None
-        self._t0 = time.monotonic()
+        self._t0 = self._clock()
 
     def read_block(self, timeout_s: float) -> Block | None:
         if self._model is None or self._format is None:
@@ -106,19 +113,19 @@ class SimulatorDevice:
         """Sleep until enough samples are due (or the timeout passes); how many to release."""
         min_n = max(1, math.ceil(rate * MIN_LATENCY_S))
         max_n = max(min_n, math.ceil(rate * MAX_BLOCK_S))
-        deadline = time.monotonic() + timeout_s
+        deadline = self._clock() + timeout_s
         while True:
-            now = time.monotonic()
+            now = self._clock()
             due = math.floor((now - self._t0) * rate) - self._next
             if due >= min_n:
                 return min(due, max_n)
             ready_at = self._t0 + (self._next + min_n) / rate
             if ready_at > deadline:
                 if now < deadline:
-                    time.sleep(deadline - now)
-                due = math.floor((time.monotonic() - self._t0) * rate) - self._next
+                    self._sleep(deadline - now)
+                due = math.floor((self._clock() - self._t0) * rate) - self._next
                 return max(0, min(due, max_n))
-            time.sleep(max(0.0, ready_at - now))
+            self._sleep(max(0.0, ready_at - now))
 
     def _block(self, n: int) -> Block:
         assert self._model is not None and self._format is not None
