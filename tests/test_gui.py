@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import xml.etree.ElementTree as ET
+
 import numpy as np
 import pytest
 from fakes import ScriptedDevice, ramp
@@ -17,7 +19,7 @@ from gyrosoft.ui import main_window as main_window_module
 from gyrosoft.ui.axes_dialog import AxesDialog
 from gyrosoft.ui.export_flow import ExportRequest
 from gyrosoft.ui.main_window import MainWindow
-from gyrosoft.ui.plots import AxesConfig
+from gyrosoft.ui.plots import PALETTE, AxesConfig
 from gyrosoft.ui.settings_dialog import SettingsDialog
 
 ACTIONS = (
@@ -250,7 +252,11 @@ def test_save_picture_png_and_svg(qtbot, window, tmp_path):
     window.save_picture(tmp_path / "plot.png")
     window.save_picture(tmp_path / "plot.svg")
     assert (tmp_path / "plot.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert "<svg" in (tmp_path / "plot.svg").read_text(encoding="utf-8")[:2000]
+    svg = ET.parse(tmp_path / "plot.svg").getroot()
+    curves = [p for p in svg.iter("{http://www.w3.org/2000/svg}polyline") if p.get("stroke") in PALETTE]
+    assert len(curves) == 2 and len(curves[0].get("points").split()) > 20
+    labels = {t.text for t in svg.iter("{http://www.w3.org/2000/svg}text")}
+    assert "Channel 0 (V)" in labels and any(t.startswith("Time (") for t in labels)  # s or ms
     assert sorted(p.name for p in tmp_path.iterdir()) == ["plot.png", "plot.svg"]
 
 

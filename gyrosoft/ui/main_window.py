@@ -13,9 +13,8 @@ from datetime import datetime
 from pathlib import Path
 
 import pyqtgraph.exporters as pg_exporters
-from PySide6.QtCore import QObject, QRect, Qt, QTimer, QUrl, Signal
-from PySide6.QtGui import QAction, QCloseEvent, QDesktopServices, QKeySequence, QPainter
-from PySide6.QtSvg import QSvgGenerator
+from PySide6.QtCore import QObject, Qt, QTimer, QUrl, Signal
+from PySide6.QtGui import QAction, QCloseEvent, QDesktopServices, QKeySequence
 from PySide6.QtWidgets import (
     QDialog,
     QDockWidget,
@@ -35,6 +34,7 @@ from gyrosoft.acquisition.engine import Engine, State
 from gyrosoft.acquisition.recording import MemoryRecording
 from gyrosoft.settings import AcquisitionSettings, SettingsFile
 from gyrosoft.storage.atomic import atomic_output
+from gyrosoft.storage.svg_figure import figure_svg
 from gyrosoft.ui.axes_dialog import AxesDialog
 from gyrosoft.ui.export_flow import ExportDialog, ExportJob, ExportRequest
 from gyrosoft.ui.head_panel import HeadPanel
@@ -421,18 +421,9 @@ class MainWindow(QMainWindow):
         self.statusBar().showMessage(self.tr("Saved the picture as {0}").format(path), 10000)
 
     def _render_svg(self, path: Path) -> None:
-        # Qt's own SVG painter: pyqtgraph's SVG exporter cannot parse the paths Qt 6.12 writes.
         size = self.plots.size()
-        generator = QSvgGenerator()
-        generator.setFileName(str(path))
-        generator.setSize(size)
-        generator.setViewBox(QRect(0, 0, size.width(), size.height()))
-        generator.setTitle(self.windowTitle())
-        painter = QPainter(generator)
-        try:
-            self.plots.render(painter)
-        finally:
-            painter.end()
+        svg = figure_svg(size.width(), size.height(), self.plots.figure(), self.windowTitle())
+        path.write_text(svg, encoding="utf-8")
 
     def _export_folder(self) -> Path:
         folder = Path(self.prefs.get("export_folder", str(Path.home())))

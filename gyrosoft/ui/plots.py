@@ -16,6 +16,7 @@ from PySide6.QtCore import Signal
 
 from gyrosoft.acquisition.adc import Conversion
 from gyrosoft.acquisition.ring import RingBuffer
+from gyrosoft.storage.svg_figure import Axis, Curve, Panel
 
 LEFT_AXIS_PX = 72
 PALETTE = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2")
@@ -189,9 +190,46 @@ class LivePlots(pg.GraphicsLayoutWidget):
             curve.setData(t, volts[:, c], connect="finite" if gaps else "all", skipFiniteCheck=not gaps)
         return True
 
+    def figure(self) -> list[Panel]:
+        """What the plots show, as data for :func:`figure_svg`: geometry, axes, curves."""
+        panels = []
+        for plot, curve, colour in zip(self.plots, self.curves, PALETTE, strict=False):
+            vb = plot.getViewBox()
+            area = self.mapFromScene(vb.sceneBoundingRect()).boundingRect()
+            (x0, x1), (y0, y1) = vb.viewRange()
+            x, y = curve.getData()
+            panels.append(
+                Panel(
+                    area.left(),
+                    area.top(),
+                    area.width(),
+                    area.height(),
+                    _axis(plot.getAxis("bottom"), x0, x1, area.width()),
+                    _axis(plot.getAxis("left"), y0, y1, area.height()),
+                    [] if x is None else [Curve(x, y, colour)],
+                )
+            )
+        return panels
+
     def points_drawn(self) -> int:
         """How many points the first curve holds now (for tests and benchmarks)."""
         if not self.curves:
             return 0
         x, _ = self.curves[0].getData()
         return 0 if x is None else len(x)
+
+
+def _axis(axis: pg.AxisItem, lo: float, hi: float, length_px: float) -> Axis:
+    """An axis's major ticks and label as pyqtgraph draws them (SI prefixes included)."""
+    levels = axis.tickValues(lo, hi, length_px)
+    ticks: list[tuple[float, str]] = []
+    if levels:
+        spacing, values = levels[0]
+        values = [v for v in values if lo <= v <= hi]
+        strings = axis.tickStrings(values, axis.autoSIPrefixScale * axis.scale, spacing)
+        ticks = list(zip(values, strings, strict=True))
+    label = ""
+    if axis.isVisible() and axis.labelText:
+        units = f" ({axis.labelUnitPrefix}{axis.labelUnits})" if axis.labelUnits else ""
+        label = axis.labelText + units
+    return Axis(lo, hi, ticks, label if axis.label.isVisible() else "")
