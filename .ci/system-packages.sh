@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the system libraries Qt (PySide6) needs, when the machine lacks them.
+# Installs the system libraries Qt (PySide6) needs, when the machine lacks them: those of the
+# offscreen platform (tests, screenshots) and of the X11 (xcb) platform that shows the window.
 # A desktop Linux has them all; a bare server or container usually does not. Debian/Ubuntu only:
 # elsewhere it names what is missing and leaves the installing to you.
 set -euo pipefail
@@ -16,11 +17,28 @@ declare -A PROVIDER=(
   [libdbus-1.so.3]=libdbus-1-3
   [libX11.so.6]=libx11-6
   [libzstd.so.1]=libzstd1
+  [libX11-xcb.so.1]=libx11-xcb1
+  [libxcb.so.1]=libxcb1
+  [libxcb-cursor.so.0]=libxcb-cursor0
+  [libxcb-icccm.so.4]=libxcb-icccm4
+  [libxcb-image.so.0]=libxcb-image0
+  [libxcb-keysyms.so.1]=libxcb-keysyms1
+  [libxcb-randr.so.0]=libxcb-randr0
+  [libxcb-render.so.0]=libxcb-render0
+  [libxcb-render-util.so.0]=libxcb-render-util0
+  [libxcb-shape.so.0]=libxcb-shape0
+  [libxcb-shm.so.0]=libxcb-shm0
+  [libxcb-sync.so.1]=libxcb-sync1
+  [libxcb-util.so.1]=libxcb-util1
+  [libxcb-xfixes.so.0]=libxcb-xfixes0
+  [libxcb-xkb.so.1]=libxcb-xkb1
+  [libxkbcommon-x11.so.0]=libxkbcommon-x11-0
 )
 
 missing=()
 for lib in "${!PROVIDER[@]}"; do
-  if ! /sbin/ldconfig -p 2>/dev/null | grep -q " ${lib} "; then
+  # ldconfig -p lists "<tab>libname.so.N (arch) => path"
+  if ! /sbin/ldconfig -p 2>/dev/null | grep -q "[[:space:]]${lib} "; then
     missing+=("${PROVIDER[$lib]}")
   fi
 done

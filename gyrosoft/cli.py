@@ -21,9 +21,10 @@ from gyrosoft.acquisition.engine import Engine, State
 from gyrosoft.acquisition.recording import MemoryRecording
 from gyrosoft.settings import AcquisitionSettings
 from gyrosoft.storage.export import ExportError, ExportOptions, export_recording, writers
+from gyrosoft.storage.xlsx_export import LEGACY_MAX_SAMPLES
 
 DESCRIPTION = """\
-Gyrosoft: acquisition, calibration and noise analysis of an AT-1104 accelerometer.
+Gyrosoft: the lab program for an AT-1104 accelerometer on an optical dividing head.
 
 With no sub-command, opens the window (on the built-in simulator unless --device says
 otherwise). The sub-commands work without a display."""
@@ -38,6 +39,14 @@ ARGUMENT_OF = {
     "vmax": "--vmax",
     "length_s": "--seconds",
 }
+
+
+def number(text: str) -> float:
+    """A number with ``.`` or ``,`` as the decimal mark (as the window accepts)."""
+    try:
+        return float(text.replace(",", "."))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
 
 
 class Parser(argparse.ArgumentParser):
@@ -71,10 +80,10 @@ def build_parser() -> Parser:
         default="sim",
         help="device spec (default: sim); sim:pace=fast records as fast as possible",
     )
-    rec.add_argument("--seconds", type=float, required=True, metavar="S", help="recording length in seconds")
+    rec.add_argument("--seconds", type=number, required=True, metavar="S", help="recording length in seconds")
     rec.add_argument(
         "--step-ms",
-        type=float,
+        type=number,
         default=defaults.step_ms,
         metavar="MS",
         help=f"Step: duration of one measurement block (default {defaults.step_ms:g})",
@@ -94,18 +103,18 @@ def build_parser() -> Parser:
         help=f"channels, 1–8 (default {defaults.channels})",
     )
     rec.add_argument(
-        "--gain", type=float, default=defaults.gain, help=f"amplifier gain (default {defaults.gain:g})"
+        "--gain", type=number, default=defaults.gain, help=f"amplifier gain (default {defaults.gain:g})"
     )
     rec.add_argument(
         "--vmin",
-        type=float,
+        type=number,
         default=defaults.vmin,
         metavar="V",
         help=f"ADC input range, lower end (default {defaults.vmin:g})",
     )
     rec.add_argument(
         "--vmax",
-        type=float,
+        type=number,
         default=defaults.vmax,
         metavar="V",
         help=f"ADC input range, upper end (default {defaults.vmax:g})",
@@ -113,7 +122,9 @@ def build_parser() -> Parser:
     rec.add_argument(
         "--legacy-layout", action="store_true", help="xlsx: the old program's layout (channels in rows)"
     )
-    rec.add_argument("--out", type=Path, required=True, metavar="FILE", help="output file: .xlsx or .txt")
+    rec.add_argument(
+        "--out", type=Path, required=True, metavar="FILE", help="output file: .xlsx, .txt or .tsv"
+    )
     rec.set_defaults(command_parser=rec)
     return parser
 
@@ -150,11 +161,19 @@ def record(args: argparse.Namespace, parser: Parser) -> int:
     suffix = args.out.suffix.lower()
     if suffix not in writers():
         known = ", ".join(sorted(writers()))
-        parser.error(f"argument --out: unknown format {args.out.suffix or '(no extension)'!r}; use {known}")
+        what = f"unknown format {args.out.suffix!r}" if args.out.suffix else "the file name has no extension"
+        parser.error(f"argument --out: {what}; use {known}")
     if not args.out.parent.resolve().is_dir():
         parser.error(f"argument --out: the folder {args.out.parent} does not exist")
     if args.legacy_layout and suffix != ".xlsx":
         parser.error("argument --legacy-layout: offered for .xlsx output only")
+    if args.legacy_layout and (settings.target_samples or 0) > LEGACY_MAX_SAMPLES:
+        longest = LEGACY_MAX_SAMPLES / settings.sample_rate_hz
+        parser.error(
+            f"argument --legacy-layout: the old layout holds at most {LEGACY_MAX_SAMPLES:,} samples per "
+            f"channel, {longest:g} s at {settings.sample_rate_hz:g} S/s; --seconds {args.seconds:g} would "
+            f"give {settings.target_samples:,}"
+        )
     try:
         device = open_device(args.device)
     except DeviceSpecError as exc:
@@ -192,10 +211,17 @@ def record(args: argparse.Namespace, parser: Parser) -> int:
         "sample_rate_hz": status.sample_rate_hz,
         "samples_per_channel": recording.n_samples,
         "samples_lost": recording.samples_lost,
+        "clipped_samples": recording.clipped,
         "duration_s": recording.n_samples / status.sample_rate_hz,
         "stop_reason": recording.end.reason if recording.end else "",
     }
     print(json.dumps(summary))
+    if any(recording.clipped):
+        print(
+            f"gyrosoft record: warning: codes at the ends of the ADC range (clipped) per channel: "
+            f"{recording.clipped}; lower --gain or widen --vmin/--vmax",
+            file=sys.stderr,
+        )
     if status.state is State.FAILED:
         print(
             f"gyrosoft record: {status.message}; the samples recorded before it were written", file=sys.stderr

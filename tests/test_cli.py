@@ -34,6 +34,7 @@ def test_record_to_text(tmp_path):
         "sample_rate_hz": 100.0,
         "samples_per_channel": 500,
         "samples_lost": 0,
+        "clipped_samples": [0, 0],
         "duration_s": 5.0,
         "stop_reason": "recording length reached",
     }
@@ -64,7 +65,7 @@ def test_record_to_xlsx_in_process(tmp_path, capsys):
     rows = list(wb["Data"].iter_rows(values_only=True))
     assert rows[0] == ("Time, s", "Channel 0, V", "Channel 1, V", "Channel 2, V") and len(rows) == 201
     meta = dict(wb["Metadata"].iter_rows(min_row=2, values_only=True))
-    assert meta["gain"] == "2.0" and meta["channels"] == "3"
+    assert meta["gain"] == 2.0 and meta["channels"] == 3
 
 
 def test_realtime_record_takes_its_time(tmp_path):
@@ -87,9 +88,11 @@ def test_realtime_record_takes_its_time(tmp_path):
         (["--seconds", "1", "--device", "serial9"], "--device"),
         (["--seconds", "1", "--device", "sim:colour=red"], "--device"),
         (["--seconds", "1", "--out", "OUT.csv"], "--out"),
+        (["--seconds", "1", "--out", "OUT"], "--out"),
         (["--seconds", "1", "--out", "no/such/folder/x.txt"], "--out"),
         (["--seconds", "1", "--legacy-layout", "--out", "OUT.txt"], "--legacy-layout"),
         (["--out", "OUT.txt"], "--seconds"),
+        (["--seconds", "200", "--legacy-layout", "--out", "OUT.xlsx"], "--legacy-layout"),
     ],
 )
 def test_bad_arguments_exit_2_with_one_line_naming_it(tmp_path, args, named):
@@ -115,3 +118,14 @@ def test_help_explains_gui_and_sub_commands():
     assert result.returncode == 0
     assert "opens the window" in result.stdout and "record" in result.stdout
     assert "--seconds" in gyrosoft("record", "--help").stdout
+
+
+def test_comma_decimals_and_a_clipping_warning(tmp_path, capsys):
+    out = tmp_path / "c.txt"
+    code = main(
+        ["record", "--device", "sim:pace=fast", "--seconds", "0,5", "--gain", "10", "--out", str(out)]
+    )
+    assert code == 0
+    captured = capsys.readouterr()
+    assert json.loads(captured.out)["clipped_samples"] == [50, 50]
+    assert "clipped" in captured.err and "--gain" in captured.err

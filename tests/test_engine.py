@@ -7,7 +7,7 @@ import pytest
 from conftest import record
 from fakes import FailingOpenDevice, ScriptedDevice, ramp
 
-from gyrosoft.acquisition.device import Block, DeviceError, Event
+from gyrosoft.acquisition.device import Block, DeviceError, EndOfStream, Event
 from gyrosoft.acquisition.engine import Engine, State
 from gyrosoft.acquisition.recording import Gap, MemoryRecording
 from gyrosoft.acquisition.sim_model import BenchModel, SimParams
@@ -45,7 +45,7 @@ def test_fast_ten_second_run_loses_and_duplicates_nothing():
     expected = rec.conversion.to_codes(model.volts(0, n, specific_force(0.0, 0.0)))
     assert np.array_equal(codes, expected)
     assert rec.end.reason == "recording length reached"
-    assert rec.end.counters == {"samples_recorded": n, "samples_lost": 0}
+    assert rec.counters == {"samples_recorded": n, "samples_lost": 0}
 
 
 def test_recording_length_is_exact_even_mid_block():
@@ -115,10 +115,16 @@ def test_a_bug_in_a_device_is_reported_not_hung():
     assert rec.n_samples == 5
 
 
-def test_channel_count_mismatch_is_a_clear_error():
-    engine, _, _ = run(ScriptedDevice([], channels=3), AcquisitionSettings(channels=2))
-    assert engine.state is State.FAILED
-    assert "3 channels" in engine.status().message
+def test_the_recording_follows_the_devices_stream_format():
+    blocks = [Block(0, ramp(0, 10, channels=3))]
+    engine, rec, _ = run(ScriptedDevice(blocks, channels=3), AcquisitionSettings(channels=2), until_rows=10)
+    assert rec.channels == 3 and engine.ring.channels == 3 and engine.status().channels == 3
+
+
+def test_end_of_stream_ends_the_run_normally():
+    engine, rec, _ = run(ScriptedDevice([Block(0, ramp(0, 10)), EndOfStream()]))
+    assert engine.state is State.FINISHED and rec.n_samples == 10
+    assert rec.end.reason == "end of the device's data"
 
 
 def test_stop_is_cooperative_and_joins_within_a_second():

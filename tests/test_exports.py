@@ -55,7 +55,8 @@ def test_xlsx_export_reads_back(short_recording, tmp_path):
     t, v = recorded_volts(short_recording)
     assert np.allclose(data[:, 0], t) and np.array_equal(data[:, 1:], v)
     meta = dict(wb["Metadata"].iter_rows(min_row=2, values_only=True))
-    assert meta["samples_per_channel"] == "2000" and meta["adc_bits"] == "12"
+    assert meta["samples_per_channel"] == 2000 and meta["adc_bits"] == 12  # numbers, not text
+    assert meta["sample_rate_hz"] == 100.0 and meta["gaps"] == "[]"
 
 
 def test_xlsx_data_continues_on_further_sheets_past_the_row_limit(short_recording, tmp_path, monkeypatch):

@@ -248,6 +248,8 @@ def test_axes_dialog_refuses_an_empty_range(qtbot, window):
 
 
 def test_save_picture_png_and_svg(qtbot, window, tmp_path):
+    tmp_path = tmp_path / "pictures"
+    tmp_path.mkdir()
     acquire(qtbot, window, 30)
     window.save_picture(tmp_path / "plot.png")
     window.save_picture(tmp_path / "plot.svg")
@@ -369,6 +371,8 @@ def test_an_hour_of_data_is_drawn_in_a_few_thousand_points(qtbot):
 
 
 def test_cancelling_a_long_export_leaves_no_file(qtbot, window, tmp_path):
+    tmp_path = tmp_path / "exports"
+    tmp_path.mkdir()
     window.recording = big_recording(300_000)
     target = tmp_path / "long.xlsx"
     job = window.run_export(ExportRequest(target, ExportOptions(), open_after=False))
@@ -390,3 +394,26 @@ def test_open_after_export_hands_the_file_to_the_system(qtbot, window, tmp_path,
     with qtbot.waitSignal(job.done, timeout=10_000):
         pass
     assert opened == [str(tmp_path / "o.txt")]
+
+
+def test_before_start_the_plots_and_table_show_the_configured_channels(qtbot, window):
+    assert len(window.plots.plots) == 2
+    assert window.table_model.columnCount() == 3 and window.table_model.rowCount() == 0
+    window.apply_settings(AcquisitionSettings(channels=4))
+    assert len(window.plots.plots) == 4 and window.table_model.columnCount() == 5
+
+
+def test_the_next_session_opens_on_the_device_used_last(qtbot, window, config_dir):
+    acquire(qtbot, window, 5)
+    again = MainWindow(settings_file=SettingsFile(config_dir / "settings.json"))
+    qtbot.addWidget(again)
+    assert again.device_spec == "sim:seed=5"
+
+
+def test_the_settings_dialog_shows_the_range_preset_in_use(qtbot):
+    dialog = SettingsDialog(AcquisitionSettings(vmin=0.0, vmax=3.3))
+    qtbot.addWidget(dialog)
+    assert dialog.range.currentText() == "0 … 3.3 V" and not dialog.custom_range.isEnabled()
+    custom = SettingsDialog(AcquisitionSettings(vmin=-1.5, vmax=1.5))
+    qtbot.addWidget(custom)
+    assert custom.range.currentText() == "Custom" and custom.custom_range.isEnabled()

@@ -20,6 +20,10 @@ class DeviceError(Exception):
     """A device problem the user must see (port gone, device refused the settings…)."""
 
 
+class EndOfStream(Exception):
+    """The device has no more samples (a replayed file has ended): the run ends normally."""
+
+
 @dataclass(frozen=True)
 class Event:
     """Something that happened at a sample: the dividing head was set, a segment began…"""
@@ -74,12 +78,24 @@ class Device(Protocol):
     def start(self) -> None: ...
 
     def read_block(self, timeout_s: float) -> Block | None:
-        """The next block, or None if none arrived within *timeout_s* seconds."""
+        """The next block, or None if none arrived within *timeout_s* seconds.
+
+        Raises DeviceError when the device fails, EndOfStream when it has no more samples.
+        """
         ...
 
     def stop(self) -> None: ...
 
     def close(self) -> None: ...
+
+
+@runtime_checkable
+class SupportsLink(Protocol):
+    """A device with a link to watch: its counters (the protocol's) and what it is doing."""
+
+    note: str
+
+    def link_counters(self) -> dict[str, int]: ...
 
 
 @runtime_checkable

@@ -1,14 +1,23 @@
-"""Device spec strings, shared by the GUI and the CLI: ``sim`` or ``sim:seed=3,pace=fast``."""
+"""Device spec strings, shared by the GUI and the CLI.
+
+- ``sim`` or ``sim:seed=3,pace=fast``: the simulated bench, with any of its parameters;
+- ``serial:<pyserial URL>[?baud=921600&format=binary…]``: a measuring channel on a serial port.
+  The options this program knows (see :class:`SerialOptions`) are taken from the URL's query;
+  any others stay in the URL for pyserial (``socket://host:7000?logging=debug``).
+"""
 
 from __future__ import annotations
 
 from dataclasses import fields
+from urllib.parse import parse_qsl, urlencode
 
 from gyrosoft.acquisition.device import Device
+from gyrosoft.acquisition.serial_device import SerialDevice, SerialOptions
 from gyrosoft.acquisition.sim_model import SimParams
 from gyrosoft.acquisition.simulator import SimulatorDevice
 
-KINDS = ("sim",)
+KINDS = ("sim", "serial")
+_TRUE, _FALSE = ("1", "true", "yes", "on"), ("0", "false", "no", "off")
 
 
 class DeviceSpecError(ValueError):
@@ -25,6 +34,25 @@ def parse_options(spec: str, text: str) -> dict[str, str]:
     return options
 
 
+def _typed(spec: str, name: str, raw: str, kind: str) -> object:
+    """*raw* as the field type named *kind* ("int", "float | None", "bool | None", "str" …)."""
+    try:
+        if "bool" in kind:
+            if raw.lower() in _TRUE:
+                return True
+            if raw.lower() in _FALSE:
+                return False
+            raise ValueError
+        if "int" in kind:
+            return int(raw)
+        if "float" in kind:
+            return float(raw)
+        return raw
+    except ValueError:
+        what = "yes/no value (1/0)" if "bool" in kind else "whole number" if "int" in kind else "number"
+        raise DeviceSpecError(f"device spec {spec!r}: {name}={raw!r} is not a {what}") from None
+
+
 def sim_params(spec: str, options: dict[str, str]) -> SimParams:
     known = {f.name: f for f in fields(SimParams)}
     values: dict[str, object] = {}
@@ -34,17 +62,7 @@ def sim_params(spec: str, options: dict[str, str]) -> SimParams:
                 f"device spec {spec!r}: unknown simulator parameter {name!r} "
                 f"(known: {', '.join(sorted(known))})"
             )
-        kind = known[name].type
-        try:
-            if kind == "str":
-                values[name] = raw
-            elif "int" in kind:
-                values[name] = int(raw)
-            else:
-                values[name] = float(raw)
-        except ValueError:
-            what = "whole number" if "int" in kind else "number"
-            raise DeviceSpecError(f"device spec {spec!r}: {name}={raw!r} is not a {what}") from None
+        values[name] = _typed(spec, name, raw, str(known[name].type))
     params = SimParams(**values)  # type: ignore[arg-type]
     problems = params.validate()
     if problems:
@@ -52,9 +70,30 @@ def sim_params(spec: str, options: dict[str, str]) -> SimParams:
     return params
 
 
+def serial_options(spec: str, text: str) -> SerialOptions:
+    url, _, query = text.partition("?")
+    known = {f.name: f for f in fields(SerialOptions) if f.name != "url"}
+    ours: dict[str, object] = {}
+    theirs: list[tuple[str, str]] = []
+    for name, raw in parse_qsl(query, keep_blank_values=True):
+        if name in known:
+            ours[name] = _typed(spec, name, raw, str(known[name].type))
+        else:
+            theirs.append((name, raw))
+    if theirs:
+        url = f"{url}?{urlencode(theirs)}"
+    options = SerialOptions(url=url, **ours)  # type: ignore[arg-type]
+    problems = options.validate()
+    if problems:
+        raise DeviceSpecError(f"device spec {spec!r}: {problems[0]}")
+    return options
+
+
 def open_device(spec: str) -> Device:
     """A device for *spec*, not yet opened. Raises DeviceSpecError naming what is wrong."""
     kind, _, rest = spec.strip().partition(":")
     if kind == "sim":
         return SimulatorDevice(sim_params(spec, parse_options(spec, rest)))
+    if kind == "serial":
+        return SerialDevice(serial_options(spec, rest))
     raise DeviceSpecError(f"device spec {spec!r}: unknown device kind {kind!r} (known: {', '.join(KINDS)})")

@@ -13,10 +13,19 @@ import logging
 import threading
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from datetime import datetime, timezone
 
-from gyrosoft.acquisition.device import Block, Device, DeviceError, DeviceInfo, Event, StreamFormat
+from gyrosoft.acquisition.device import (
+    Block,
+    Device,
+    DeviceError,
+    DeviceInfo,
+    EndOfStream,
+    Event,
+    StreamFormat,
+    SupportsLink,
+)
 from gyrosoft.acquisition.recording import Gap, RecordingEnd, RecordingInfo, RecordingSink
 from gyrosoft.acquisition.ring import RingBuffer
 from gyrosoft.settings import AcquisitionSettings
@@ -48,6 +57,8 @@ class Status:
     samples_lost: int
     elapsed_s: float
     message: str = ""
+    link: dict[str, int] = field(default_factory=dict)  # the device link's counters, if it has a link
+    note: str = ""  # what the link is doing now ("reconnecting…"), if anything
 
 
 StateCallback = Callable[[State, str], None]
@@ -131,6 +142,8 @@ class Engine:
             samples_lost=self._lost,
             elapsed_s=(end - self._t_start) if self._t_start else 0.0,
             message=self._message,
+            link=self.device.link_counters() if isinstance(self.device, SupportsLink) else {},
+            note=self.device.note if isinstance(self.device, SupportsLink) else "",
         )
 
     # --- the worker ------------------------------------------------------------------------
@@ -144,12 +157,8 @@ class Engine:
         started = False
         try:
             self.info = self.device.open()
+            # The stream format is the device's word: a replayed file brings its own channels and rate.
             self.stream = self.device.configure(self.settings)
-            if self.stream.channels != self.settings.channels:
-                raise DeviceError(
-                    f"{self.info.description} delivers {self.stream.channels} channels, "
-                    f"{self.settings.channels} were asked for"
-                )
             self.ring = RingBuffer(self._ring_samples, self.stream.channels)
             self.recording.begin(
                 RecordingInfo(self.settings, self.stream, self.info, datetime.now(timezone.utc))
@@ -160,7 +169,11 @@ class Engine:
             self._set_state(State.RUNNING)
             target = self.settings.target_samples
             while not self._stop.is_set():
-                block = self.device.read_block(READ_TIMEOUT_S)
+                try:
+                    block = self.device.read_block(READ_TIMEOUT_S)
+                except EndOfStream:
+                    reason = "end of the device's data"
+                    break
                 if block is not None:
                     self._take(block, target)
                 if target is not None and self._next >= target:
@@ -182,13 +195,9 @@ class Engine:
             except Exception:  # closing a broken device must not hide the original problem
                 log.exception("closing the device failed")
             if started:
+                self.recording.update_counters(self._counters())
                 self.recording.finish(
-                    RecordingEnd(
-                        ended_utc=datetime.now(timezone.utc),
-                        reason=reason,
-                        elapsed_s=self._t_end - self._t_start,
-                        counters={"samples_recorded": self._recorded, "samples_lost": self._lost},
-                    )
+                    RecordingEnd(datetime.now(timezone.utc), reason, self._t_end - self._t_start)
                 )
             failed = reason.startswith(("device error", "internal error"))
             self._set_state(State.FAILED if failed else State.FINISHED, self._message if failed else reason)
@@ -214,11 +223,16 @@ class Engine:
         for event in block.events:
             self.recording.add_event(replace(event, index=event.index + self._offset))
         self.recording.append(index, codes)
+        self.recording.update_counters(self._counters())
         assert self.ring is not None
         self.ring.write(index, codes)
         self._recorded += codes.shape[0]
         self._next = index + codes.shape[0]
         self._t_last_block = now
+
+    def _counters(self) -> dict[str, int]:
+        link = self.device.link_counters() if isinstance(self.device, SupportsLink) else {}
+        return {"samples_recorded": self._recorded, "samples_lost": self._lost, **link}
 
     def _record_gap(self, gap: Gap) -> None:
         self.recording.add_gap(gap)

@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import bisect
 import threading
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from datetime import datetime
-from typing import Any, Protocol
+from typing import Protocol
 
 import numpy as np
 
@@ -40,14 +40,13 @@ class RecordingInfo:
     started_utc: datetime
 
 
-@dataclass
+@dataclass(frozen=True)
 class RecordingEnd:
     """What is known when it ends."""
 
     ended_utc: datetime
     reason: str
     elapsed_s: float
-    counters: dict[str, Any] = field(default_factory=dict)
 
 
 class RecordingSink(Protocol):
@@ -61,6 +60,10 @@ class RecordingSink(Protocol):
 
     def add_event(self, event: Event) -> None: ...
 
+    def update_counters(self, counters: dict[str, int]) -> None:
+        """The latest counters of the run and its link (samples recorded and lost, frames, CRC…)."""
+        ...
+
     def finish(self, end: RecordingEnd) -> None: ...
 
 
@@ -71,6 +74,7 @@ class RecordingView(Protocol):
     end: RecordingEnd | None
     gaps: list[Gap]
     events: list[Event]
+    counters: dict[str, int]
 
     @property
     def n_samples(self) -> int: ...
@@ -108,6 +112,7 @@ class MemoryRecording:
         self.end: RecordingEnd | None = None
         self.gaps: list[Gap] = []
         self.events: list[Event] = []
+        self.counters: dict[str, int] = {}
         self._chunks: list[np.ndarray] = []
         self._rows = 0
         self._run_rows: list[int] = []  # first row of each run of consecutive indices
@@ -151,6 +156,9 @@ class MemoryRecording:
     def add_event(self, event: Event) -> None:
         with self._lock:
             self.events.append(event)
+
+    def update_counters(self, counters: dict[str, int]) -> None:
+        self.counters = dict(counters)
 
     def finish(self, end: RecordingEnd) -> None:
         self.end = end

@@ -72,7 +72,9 @@ class SimParams:
         if self.seed is not None and self.seed < 0:
             problems.append(f"seed must be 0 or more (got {self.seed})")
         if not 0.0 <= self.h_deg <= 90.0:
-            problems.append(f"h_deg must be 0…90 (got {self.h_deg})")
+            problems.append(f"h_deg must be 0…90 (got {self.h_deg:g})")
+        if not 0.0 <= self.delta_deg < 360.0:
+            problems.append(f"delta_deg must be 0 or more and below 360 (got {self.delta_deg:g})")
         if not -90.0 <= self.latitude_deg <= 90.0:
             problems.append(f"latitude_deg must be −90…90 (got {self.latitude_deg})")
         for name in ("scale_ma_per_g", "load_ohm", "gm_tau_s", "temp_tau_s"):

@@ -1,8 +1,8 @@
 """The lab bench in software: the default device, so that Gyrosoft works on any machine.
 
-Pacing: in ``realtime`` pace, sample k is released once the monotonic clock has passed
-start + k/rate. The schedule is absolute, so sleep errors never accumulate into drift. In
-``fast`` pace blocks come as quickly as they can be computed (tests, benchmarks).
+Pacing: in ``realtime`` pace samples are released on the monotonic clock's schedule (see
+:mod:`gyrosoft.acquisition.pacing`); in ``fast`` pace blocks come as quickly as they can be
+computed (tests, benchmarks).
 """
 
 from __future__ import annotations
@@ -15,13 +15,12 @@ from collections.abc import Callable
 
 from gyrosoft.acquisition.adc import Conversion
 from gyrosoft.acquisition.device import Block, DeviceError, DeviceInfo, Event, StreamFormat
+from gyrosoft.acquisition.pacing import Pacer
 from gyrosoft.acquisition.sim_model import BenchModel, SimParams
 from gyrosoft.bench import specific_force
 from gyrosoft.settings import AcquisitionSettings
 
 FAST_BLOCK_SAMPLES = 8192
-MIN_LATENCY_S = 0.01  # realtime: release samples in blocks of at least ~10 ms …
-MAX_BLOCK_S = 0.2  # … and at most 200 ms, so that a late reader catches up in steps
 
 
 class SimulatorDevice:
@@ -45,7 +44,7 @@ class SimulatorDevice:
         self._model: BenchModel | None = None
         self._format: StreamFormat | None = None
         self._next = 0
-        self._t0 = 0.0
+        self._pacer: Pacer | None = None
         self._last_head: tuple[float, float] | None = None
 
     # --- controls usable from any thread -------------------------------------------------
@@ -88,16 +87,16 @@ class SimulatorDevice:
         )
         self._next = 0
         self._last_head = None
-        self._t0 = self._clock()
+        rate = self._format.sample_rate_hz
+        self._pacer = None if self.params.pace == "fast" else Pacer(rate, self._clock, self._sleep)
 
     def read_block(self, timeout_s: float) -> Block | None:
         if self._model is None or self._format is None:
             raise DeviceError("Simulator: read_block() before start()")
-        rate = self._format.sample_rate_hz
-        if self.params.pace == "fast":
+        if self._pacer is None:
             n = FAST_BLOCK_SAMPLES
         else:
-            n = self._wait_for_samples(rate, timeout_s)
+            n = self._pacer.due(self._next, timeout_s)
             if n == 0:
                 return None
         return self._block(n)
@@ -109,24 +108,6 @@ class SimulatorDevice:
         self._model = None
 
     # --- internals -----------------------------------------------------------------------
-    def _wait_for_samples(self, rate: float, timeout_s: float) -> int:
-        """Sleep until enough samples are due (or the timeout passes); how many to release."""
-        min_n = max(1, math.ceil(rate * MIN_LATENCY_S))
-        max_n = max(min_n, math.ceil(rate * MAX_BLOCK_S))
-        deadline = self._clock() + timeout_s
-        while True:
-            now = self._clock()
-            due = math.floor((now - self._t0) * rate) - self._next
-            if due >= min_n:
-                return min(due, max_n)
-            ready_at = self._t0 + (self._next + min_n) / rate
-            if ready_at > deadline:
-                if now < deadline:
-                    self._sleep(deadline - now)
-                due = math.floor((self._clock() - self._t0) * rate) - self._next
-                return max(0, min(due, max_n))
-            self._sleep(max(0.0, ready_at - now))
-
     def _block(self, n: int) -> Block:
         assert self._model is not None and self._format is not None
         head = self.head()

@@ -1,7 +1,7 @@
 """The description every export carries: settings, device, times, losses, events.
 
-Keys are stable, machine-readable names (documented in docs/file-formats.md); values are plain
-text, with lists and mappings as JSON so that they can be parsed back.
+Keys are stable, machine-readable names (documented in docs/file-formats.md). Values are numbers,
+text, or lists and mappings; :func:`as_text` writes the last as JSON so that they parse back.
 """
 
 from __future__ import annotations
@@ -17,9 +17,13 @@ FORMAT_NAME = "Gyrosoft recording"
 CONVERSION_RULE = "U = (adc_vmin_v + code*(adc_vmax_v - adc_vmin_v)/2**adc_bits)/gain"
 
 
+def as_text(value: Any) -> str:
+    return value if isinstance(value, str) else json.dumps(value, ensure_ascii=False)
+
+
 def metadata_rows(
     rec: RecordingView, first_row: int = 0, stop_row: int | None = None
-) -> list[tuple[str, str]]:
+) -> list[tuple[str, Any]]:
     """(key, value) pairs describing *rec*, or the span of rows [first_row, stop_row) of it."""
     info = rec.info
     if info is None:
@@ -51,8 +55,9 @@ def metadata_rows(
         ("samples_per_channel", stop_row - first_row),
         ("first_row", first_row),
         ("samples_lost", rec.samples_lost),
+        ("counters", rec.counters),
         ("gaps", [{"index": g.index, "count": g.count, "estimated": g.estimated} for g in rec.gaps]),
         ("clipped_samples", rec.clipped),
         ("events", [{"index": e.index, "kind": e.kind, **e.data} for e in rec.events]),
     ]
-    return [(k, v if isinstance(v, str) else json.dumps(v, ensure_ascii=False)) for k, v in rows]
+    return rows

@@ -15,7 +15,7 @@ from openpyxl import Workbook
 
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.export import ChunkReader, ExportError, ExportOptions
-from gyrosoft.storage.metadata import metadata_rows
+from gyrosoft.storage.metadata import as_text, metadata_rows
 
 EXCEL_MAX_ROWS = 1_048_576
 EXCEL_MAX_COLUMNS = 16_384
@@ -44,7 +44,8 @@ def write_xlsx(reader: ChunkReader, path: Path, options: ExportOptions) -> None:
         meta = wb.create_sheet("Metadata")
         meta.append(["key", "value"])
         for key, value in metadata_rows(reader.rec, 0, reader.total):
-            meta.append([key, value])
+            number = isinstance(value, (int, float)) and not isinstance(value, bool)
+            meta.append([key, value if number else as_text(value)])
         reader.check_cancel()
     except BaseException:
         _discard(wb)

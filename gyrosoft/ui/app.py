@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sys
 
 from PySide6.QtWidgets import QApplication
@@ -19,7 +20,26 @@ def make_application(argv: list[str] | None = None) -> QApplication:
     return app  # type: ignore[return-value]
 
 
+def no_display_reason() -> str | None:
+    """Why a window cannot be shown here, or None. Qt itself would abort with a cryptic message."""
+    if os.environ.get("QT_QPA_PLATFORM"):
+        return None  # the user chose a platform (offscreen, vnc …): trust it
+    if sys.platform.startswith("linux") and not (
+        os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+    ):
+        return (
+            "gyrosoft: no display (neither DISPLAY nor WAYLAND_DISPLAY is set), so the window cannot open. "
+            "Run it on a desktop, over ssh -X, or under xvfb-run; the headless commands work anywhere "
+            "(gyrosoft --help)."
+        )
+    return None
+
+
 def run_gui(device_spec: str | None = None) -> int:
+    reason = no_display_reason()
+    if reason:
+        print(reason, file=sys.stderr)
+        return 1
     app = make_application()
     from gyrosoft.ui.main_window import MainWindow
 

@@ -81,6 +81,7 @@ class MainWindow(QMainWindow):
         self._update_title()
         self._update_actions()
         self._show_idle_status()
+        self._show_empty()
         for note in (warning, settings_warning, spec_warning):
             if note:
                 self.statusBar().showMessage(note, 15000)
@@ -234,12 +235,17 @@ class MainWindow(QMainWindow):
         self.recording = MemoryRecording()
         self.exported_rows = 0
         self.engine = Engine(device, self.settings, self.recording, on_state=self._bridge.state_changed.emit)
-        self.plots.set_source(None, self.settings.sample_rate_hz, None, self.settings.channels)
-        self.table_model.set_recording(None)
+        self._show_empty()
+        self._save_pref("device", self.device_spec)  # the next session opens on it
         self.engine.start()
         self.timer.start()
         self._update_actions()
         self.statusBar().showMessage(self.tr("Starting…"))
+
+    def _show_empty(self) -> None:
+        """Empty plots and table for the configured channels, until data arrives."""
+        self.plots.set_source(None, self.settings.sample_rate_hz, None, self.settings.channels)
+        self.table_model.set_recording(None, self.settings.channels)
 
     def stop(self) -> None:
         if self.engine is not None:
@@ -353,6 +359,8 @@ class MainWindow(QMainWindow):
         self.settings_file.update("acquisition", settings.to_dict())
         if not self.running:
             self._show_idle_status()
+            if self.recording is None:
+                self._show_empty()
 
     def edit_axes(self) -> None:
         AxesDialog(self.plots.axes, self.apply_axes, self).exec()
@@ -511,8 +519,8 @@ class MainWindow(QMainWindow):
             self,
             self.tr("About Gyrosoft"),
             self.tr(
-                "Gyrosoft {0}\n\nAcquisition, calibration and noise analysis of the AT-1104 "
-                "accelerometer on an optical dividing head."
+                "Gyrosoft {0}\n\nThe lab program for the AT-1104 accelerometer on an optical dividing "
+                "head: acquisition and export today, calibration and noise analysis next."
             ).format(__version__),
         )
 

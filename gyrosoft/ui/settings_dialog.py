@@ -63,8 +63,10 @@ class SettingsDialog(QDialog):
         self.range.addItem(self.tr("Custom"), None)
         self.vmin = self._line("vmin", f"{settings.vmin:g}")
         self.vmax = self._line("vmax", f"{settings.vmax:g}")
-        preset = self.range.findData((settings.vmin, settings.vmax))
-        self.range.setCurrentIndex(preset if preset >= 0 else self.range.count() - 1)
+        # (findData compares tuples by identity, so look the preset up by value)
+        chosen = (settings.vmin, settings.vmax)
+        preset = RANGE_PRESETS.index(chosen) if chosen in RANGE_PRESETS else self.range.count() - 1
+        self.range.setCurrentIndex(preset)
         self.range.currentIndexChanged.connect(self._on_range)
         self.length = self._line("length_s", f"{settings.length_s:g}")
         self.derived = QLabel(objectName="derived")

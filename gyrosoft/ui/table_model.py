@@ -31,12 +31,13 @@ class SamplesTableModel(QAbstractTableModel):
         self._time_format = "{:.3f}"
         self._volt_format = "{:.4f}"
 
-    def set_recording(self, rec: RecordingView | None) -> None:
+    def set_recording(self, rec: RecordingView | None, channels: int = 0) -> None:
+        """Show *rec*; without one (or before it begins), empty columns for *channels*."""
         self.beginResetModel()
         self._rec = rec
         self._rows = 0
         self._pages.clear()
-        self._channels = rec.channels if rec is not None and rec.info is not None else 0
+        self._channels = rec.channels if rec is not None and rec.info is not None else channels
         if rec is not None and rec.info is not None:
             self._time_format = f"{{:.{_decimals(1.0 / rec.sample_rate_hz)}f}}"
             self._volt_format = f"{{:.{_decimals(rec.conversion.lsb_volts)}f}}"

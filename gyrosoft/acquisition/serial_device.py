@@ -1,0 +1,348 @@
+"""A measuring channel on a serial port (docs/protocol.md), opened from any pyserial URL.
+
+Commands mode when the device answers ``*IDN?`` within 0.5 s (then CONF, START, STOP as the
+contract says); listen-only otherwise (whatever it sends is parsed). Binary frames or ASCII
+lines, as chosen per device. Faults never crash and never produce a wrong sample: corrupt
+bytes are dropped and counted by the parsers, lost samples become gaps of exact length, a
+device restart starts a new segment, and a vanished port either ends the run with a message or,
+with ``reconnect``, is reopened as soon as it returns.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import serial
+import serial.tools.list_ports
+
+from gyrosoft.acquisition.adc import Conversion
+from gyrosoft.acquisition.ascii_lines import AsciiLineParser
+from gyrosoft.acquisition.device import Block, DeviceError, DeviceInfo, StreamFormat
+from gyrosoft.acquisition.protocol import FrameParser, LinkCounters, SequenceTracker
+from gyrosoft.settings import AcquisitionSettings
+
+IDN_TIMEOUT_S = 0.5  # the contract: no answer within 0.5 s means a listen-only source
+ANSWER_TIMEOUT_S = 2.0
+RECONNECT_EVERY_S = 0.5
+OFF_GRID_LSB = 0.25  # ASCII volts further than this from an ADC code are counted
+
+
+@dataclass(frozen=True)
+class SerialOptions:
+    url: str
+    baud: int = 921600
+    format: str = "binary"  # "binary" frames or "ascii" lines
+    values: str = "codes"  # ascii only: the numbers are ADC "codes" or "volts"
+    bits: int = 12  # ADC resolution (binary frames must say the same)
+    dtr: bool | None = None  # None leaves the line as the driver sets it
+    rts: bool | None = None
+    reconnect: bool = False
+    oversample: int = 1
+    silence_s: float = 5.0  # no data for this long ends the run with a message
+
+    def validate(self) -> list[str]:
+        problems = []
+        if not self.url:
+            problems.append("no port given")
+        if self.format not in ("binary", "ascii"):
+            problems.append(f"format must be binary or ascii (got {self.format!r})")
+        if self.values not in ("codes", "volts"):
+            problems.append(f"values must be codes or volts (got {self.values!r})")
+        if not 1 <= self.bits <= 16:
+            problems.append(f"bits must be 1…16 (got {self.bits})")
+        if not 50 <= self.baud <= 100_000_000:
+            problems.append(f"baud must be 50…100000000 (got {self.baud})")
+        if not 1 <= self.oversample <= 1024:
+            problems.append(f"oversample must be 1…1024 (got {self.oversample})")
+        if not self.silence_s > 0:
+            problems.append(f"silence_s must be positive (got {self.silence_s})")
+        return problems
+
+
+def list_ports() -> list[tuple[str, str]]:
+    """(device, description) of the serial ports present now."""
+    return [(p.device, p.description or "") for p in sorted(serial.tools.list_ports.comports())]
+
+
+class SerialDevice:
+    def __init__(
+        self,
+        options: SerialOptions,
+        open_port: Callable[..., serial.SerialBase] = serial.serial_for_url,
+        clock: Callable[[], float] = time.monotonic,
+    ) -> None:
+        self.options = options
+        self._open_port_fn = open_port
+        self._clock = clock
+        self.counters = LinkCounters()
+        self.note = ""  # what the link is doing, for the status bar ("reconnecting…")
+        self._port: serial.SerialBase | None = None
+        self._commands = False
+        self._identification: dict[str, str] = {}
+        self._format: StreamFormat | None = None
+        self._settings: AcquisitionSettings | None = None
+        self._pending = b""  # bytes read while waiting for an answer line, not yet parsed
+        self._queue: deque[Block] = deque()
+        self._frames = FrameParser(self.counters)
+        self._tracker = SequenceTracker(self.counters)
+        self._ascii: AsciiLineParser | None = None
+        self._ascii_next = 0
+        self._last_data = 0.0
+        self._next_reconnect = 0.0
+        self._restarted = False
+        self.values_off_grid = 0
+
+    @property
+    def name(self) -> str:
+        return self.options.url
+
+    # --- the Device interface ------------------------------------------------------------
+    def open(self) -> DeviceInfo:
+        self._port = self._open()
+        self._identify()
+        ident = self._identification
+        if self._commands:
+            description = f"{ident.get('vendor', '')} {ident.get('model', '')} on {self.name}".strip()
+        else:
+            description = f"Serial device on {self.name} (listen-only)"
+        return DeviceInfo(
+            kind="serial",
+            description=description,
+            identification={
+                **ident,
+                "url": self.options.url,
+                "baud": self.options.baud,
+                "format": self.options.format,
+                "values": self.options.values if self.options.format == "ascii" else "codes",
+                "mode": "commands" if self._commands else "listen-only",
+            },
+        )
+
+    def configure(self, settings: AcquisitionSettings) -> StreamFormat:
+        self._settings = settings
+        conversion = Conversion(self.options.bits, settings.vmin, settings.vmax, settings.gain)
+        self._format = StreamFormat(settings.channels, settings.sample_rate_hz, conversion)
+        if self._commands:
+            self._send_conf()
+        return self._format
+
+    def start(self) -> None:
+        if self._commands:
+            self._command("START")
+        self._reset_stream()
+
+    def read_block(self, timeout_s: float) -> Block | None:
+        if self._queue:
+            return self._queue.popleft()
+        if self._port is None:
+            self._try_reconnect(timeout_s)
+            return None
+        try:
+            self._set_timeout(timeout_s)
+            data = self._pending + self._port.read(max(1, self._port.in_waiting))
+            self._pending = b""
+            if data and self._port.in_waiting:
+                data += self._port.read(self._port.in_waiting)
+        except (serial.SerialException, OSError) as exc:
+            self._lost(exc)
+            return None
+        now = self._clock()
+        if data:
+            self._last_data = now
+            self._decode(data)
+        elif now - self._last_data > self.options.silence_s:
+            raise DeviceError(
+                f"No data from {self.name} for {self.options.silence_s:g} s: is the device connected and "
+                f"sending? (baud {self.options.baud}, {self.options.format} format)"
+            )
+        return self._queue.popleft() if self._queue else None
+
+    def stop(self) -> None:
+        if self._port is None or not self._commands:
+            return
+        try:
+            self._port.write(b"STOP\n")
+            # Frames still in flight are discarded up to the answer, as the contract says.
+            self._read_answer(ANSWER_TIMEOUT_S, discard=True)
+        except (serial.SerialException, OSError):
+            pass  # the port went away as we stopped: nothing left to stop
+
+    def close(self) -> None:
+        if self._port is not None:
+            try:
+                self._port.close()
+            finally:
+                self._port = None
+
+    def link_counters(self) -> dict[str, int]:
+        return {**self.counters.to_dict(), "values_off_grid": self.values_off_grid}
+
+    # --- opening, identifying, commands --------------------------------------------------
+    def _open(self) -> serial.SerialBase:
+        o = self.options
+        try:
+            port = self._open_port_fn(o.url, baudrate=o.baud, timeout=0.05, do_not_open=True)
+            if o.dtr is not None:
+                port.dtr = o.dtr
+            if o.rts is not None:
+                port.rts = o.rts
+            port.open()
+        except (serial.SerialException, OSError, ValueError) as exc:
+            raise DeviceError(f"Cannot open {o.url}: {exc}") from exc
+        return port
+
+    def _identify(self) -> None:
+        assert self._port is not None
+        self._port.reset_input_buffer()
+        self._port.write(b"*IDN?\n")
+        answer = self._read_answer(IDN_TIMEOUT_S)
+        self._commands = answer is not None and answer.startswith("OK")
+        if self._commands and answer is not None:
+            fields = [f.strip() for f in answer[2:].strip().split(",")]
+            names = ("vendor", "model", "serial", "firmware")
+            self._identification = dict(zip(names, fields + [""] * (4 - len(fields)), strict=False))
+
+    def _send_conf(self) -> None:
+        assert self._settings is not None
+        period_us = self._settings.sample_period_s * 1e6
+        if abs(period_us - round(period_us)) > 1e-6:
+            raise DeviceError(
+                f"{self.name} takes the sample period in whole microseconds; Step/Points gives "
+                f"{period_us:.4f} µs. Choose Step and Points whose ratio is a whole number of µs."
+            )
+        self._command(f"CONF {round(period_us)} {self._settings.channels} {self.options.oversample}")
+
+    def _command(self, command: str) -> str:
+        assert self._port is not None
+        self._port.write(command.encode("ascii") + b"\n")
+        answer = self._read_answer(ANSWER_TIMEOUT_S)
+        if answer is None:
+            raise DeviceError(
+                f"{self.name} did not answer {command.split()[0]} within {ANSWER_TIMEOUT_S:g} s"
+            )
+        if answer.startswith("ERR"):
+            raise DeviceError(f"{self.name} refused {command!r}: {answer[3:].strip() or 'no reason given'}")
+        if not answer.startswith("OK"):
+            raise DeviceError(f"{self.name} answered {command.split()[0]} with {answer!r}, not OK or ERR")
+        return answer
+
+    def _read_answer(self, timeout_s: float, discard: bool = False) -> str | None:
+        """The next line starting OK or ERR, or None after *timeout_s*.
+
+        Bytes before it are kept for the parser (a listen-only device may already be sending
+        data), or dropped when *discard* is set. Bytes after it are kept for the parser.
+        """
+        assert self._port is not None
+        deadline = self._clock() + timeout_s
+        buffer = b""
+        while True:
+            for marker in (b"OK", b"ERR"):
+                at = buffer.find(marker)
+                while at >= 0:
+                    end = buffer.find(b"\n", at)
+                    if end < 0:
+                        break
+                    if at == 0 or buffer[at - 1 : at] == b"\n":
+                        if not discard:
+                            self._pending += buffer[:at]
+                        self._pending += buffer[end + 1 :]
+                        return buffer[at:end].decode("ascii", "replace").strip()
+                    at = buffer.find(marker, at + 1)
+            remaining = deadline - self._clock()
+            if remaining <= 0:
+                if not discard:
+                    self._pending += buffer
+                return None
+            self._set_timeout(min(remaining, 0.05))
+            buffer += self._port.read(max(1, self._port.in_waiting))
+
+    def _set_timeout(self, seconds: float) -> None:
+        # pyserial reconfigures a real port on every change of timeout: change it only when needed.
+        assert self._port is not None
+        if self._port.timeout != seconds:
+            self._port.timeout = seconds
+
+    # --- decoding --------------------------------------------------------------------------
+    def _reset_stream(self) -> None:
+        self._frames = FrameParser(self.counters)
+        self._tracker = SequenceTracker(self.counters)
+        assert self._format is not None
+        self._ascii = AsciiLineParser(self._format.channels, self.counters)
+        self._ascii_next = 0
+        self._last_data = self._clock()
+
+    def _decode(self, data: bytes) -> None:
+        if self.options.format == "ascii":
+            self._decode_ascii(data)
+            return
+        assert self._format is not None
+        for frame in self._frames.feed(data):
+            channels = frame.codes.shape[1]
+            if channels != self._format.channels or frame.bits != self.options.bits:
+                raise DeviceError(
+                    f"{self.name} sends {channels} channels of {frame.bits}-bit codes; the settings say "
+                    f"{self._format.channels} channels of {self.options.bits} bits"
+                )
+            first, new_segment = self._tracker.place(frame)
+            self._emit(first, frame.codes, new_segment)
+
+    def _decode_ascii(self, data: bytes) -> None:
+        assert self._ascii is not None and self._format is not None
+        values = self._ascii.feed(data)
+        if not values.size:
+            return
+        conv = self._format.conversion
+        if self.options.values == "codes":
+            codes = np.rint(values)
+            good = np.all((codes == values) & (codes >= 0) & (codes <= conv.max_code), axis=1)
+        else:
+            exact = (values * conv.gain - conv.vmin) / ((conv.vmax - conv.vmin) / conv.levels)
+            codes = np.rint(exact)
+            good = np.all((codes >= 0) & (codes <= conv.max_code), axis=1)
+            self.values_off_grid += int(np.count_nonzero(np.abs(exact - codes)[good] > OFF_GRID_LSB))
+        self.counters.lines_skipped += int(np.count_nonzero(~good))
+        codes = codes[good].astype(np.uint16)
+        if codes.shape[0]:
+            self._emit(self._ascii_next, codes, False)
+            self._ascii_next += codes.shape[0]
+
+    def _emit(self, first: int, codes: np.ndarray, new_segment: bool) -> None:
+        """Queue samples, merging those that continue the last queued block."""
+        new_segment = new_segment or self._restarted
+        self._restarted = False
+        last = self._queue[-1] if self._queue else None
+        if last is not None and not new_segment and last.first_index + last.n == first:
+            self._queue[-1] = Block(last.first_index, np.vstack([last.codes, codes]), last.new_segment)
+        else:
+            self._queue.append(Block(first, codes, new_segment))
+
+    # --- losing and regaining the port ----------------------------------------------------
+    def _lost(self, exc: Exception) -> None:
+        self.close()
+        if not self.options.reconnect:
+            raise DeviceError(f"Lost the connection to {self.name}: {exc}") from exc
+        self.note = f"Connection to {self.name} lost; reconnecting…"
+        self._next_reconnect = self._clock()
+
+    def _try_reconnect(self, timeout_s: float) -> None:
+        now = self._clock()
+        if now < self._next_reconnect:
+            time.sleep(min(timeout_s, self._next_reconnect - now))
+            return
+        self._next_reconnect = now + RECONNECT_EVERY_S
+        try:
+            self._port = self._open()
+            self._identify()
+            if self._commands:
+                self._send_conf()
+                self._command("START")
+        except DeviceError:
+            self.close()
+            return
+        self._reset_stream()
+        self._restarted = True  # the first block after this begins a new segment
+        self.note = ""
