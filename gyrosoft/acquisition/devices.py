@@ -3,20 +3,23 @@
 - ``sim`` or ``sim:seed=3,pace=fast``: the simulated bench, with any of its parameters;
 - ``serial:<pyserial URL>[?baud=921600&format=binary…]``: a measuring channel on a serial port.
   The options this program knows (see :class:`SerialOptions`) are taken from the URL's query;
-  any others stay in the URL for pyserial (``socket://host:7000?logging=debug``).
+  any others stay in the URL for pyserial (``socket://host:7000?logging=debug``);
+- ``replay:<file>``: a recorded .txt/.xlsx file played back at its recorded rate.
 """
 
 from __future__ import annotations
 
 from dataclasses import fields
+from pathlib import Path
 from urllib.parse import parse_qsl, urlencode
 
 from gyrosoft.acquisition.device import Device
+from gyrosoft.acquisition.replay import ReplayDevice
 from gyrosoft.acquisition.serial_device import SerialDevice, SerialOptions
 from gyrosoft.acquisition.sim_model import SimParams
 from gyrosoft.acquisition.simulator import SimulatorDevice
 
-KINDS = ("sim", "serial")
+KINDS = ("sim", "serial", "replay")
 _TRUE, _FALSE = ("1", "true", "yes", "on"), ("0", "false", "no", "off")
 
 
@@ -96,4 +99,8 @@ def open_device(spec: str) -> Device:
         return SimulatorDevice(sim_params(spec, parse_options(spec, rest)))
     if kind == "serial":
         return SerialDevice(serial_options(spec, rest))
+    if kind == "replay":
+        if not rest:
+            raise DeviceSpecError(f"device spec {spec!r}: name the file to replay, e.g. replay:run.txt")
+        return ReplayDevice(Path(rest).expanduser())
     raise DeviceSpecError(f"device spec {spec!r}: unknown device kind {kind!r} (known: {', '.join(KINDS)})")
