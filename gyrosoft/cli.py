@@ -63,6 +63,7 @@ def build_parser() -> Parser:
     parser.add_argument("--version", action="version", version=f"gyrosoft {__version__}")
     parser.add_argument(
         "--device",
+        dest="gui_device",
         metavar="SPEC",
         default=None,
         help="device for the window: sim or sim:seed=3,… (default: the last used)",
@@ -132,16 +133,19 @@ def build_parser() -> Parser:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.command is not None and args.gui_device is not None:
+        where = f"gyrosoft {args.command} --device SPEC …"
+        parser.error(f"argument --device: for {args.command}, give it after the command: {where}")
     if args.command == "record":
         return record(args, args.command_parser)
     from gyrosoft.ui.app import run_gui  # Qt only when the window is wanted
 
-    if args.device is not None:
+    if args.gui_device is not None:
         try:
-            open_device(args.device)
+            open_device(args.gui_device)
         except DeviceSpecError as exc:
             parser.error(f"argument --device: {exc}")
-    return run_gui(args.device)
+    return run_gui(args.gui_device)
 
 
 def record(args: argparse.Namespace, parser: Parser) -> int:

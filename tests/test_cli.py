@@ -107,6 +107,11 @@ def test_bad_arguments_exit_2_with_one_line_naming_it(tmp_path, args, named):
     assert not (tmp_path / "x.txt").exists()
 
 
+def test_a_window_device_given_to_record_is_refused_not_ignored(tmp_path):
+    result = gyrosoft("--device", "sim:seed=3", "record", "--seconds", "1", "--out", str(tmp_path / "x.txt"))
+    assert result.returncode == 2 and "after the command" in result.stderr
+
+
 def test_gui_device_spec_is_checked_before_opening_a_window():
     result = gyrosoft("--device", "sim:seed=-3")
     assert result.returncode == 2

@@ -76,11 +76,28 @@ def test_a_device_restart_starts_a_new_segment_after_the_old_one():
     assert rec.events[0].data == {"device_index": 0}
 
 
-def test_an_overlapping_block_without_restart_flag_is_still_a_new_segment():
-    blocks = [Block(0, ramp(0, 100)), Block(60, ramp(60, 40))]
-    _, rec, _ = run(ScriptedDevice(blocks), until_rows=140)
-    index, _ = rec.rows(0, rec.n_samples)
-    assert len(set(index.tolist())) == 140
+def test_samples_sent_again_without_a_restart_are_kept_once():
+    blocks = [Block(0, ramp(0, 100)), Block(50, ramp(50, 100)), Block(150, ramp(150, 10))]
+    _, rec, _ = run(ScriptedDevice(blocks), until_rows=160)
+    index, codes = rec.rows(0, rec.n_samples)
+    assert index.tolist() == list(range(160)) and np.array_equal(codes[:, 0], index % 4096)
+    assert rec.events == [Event(100, "overlap", {"samples_dropped": 50})]
+    assert rec.samples_lost == 0
+
+
+def test_the_recording_starts_at_zero_wherever_the_device_count_stands():
+    blocks = [Block(5000, ramp(5000, 10), new_segment=True), Block(5010, ramp(5010, 10))]
+    _, rec, _ = run(ScriptedDevice(blocks), until_rows=20)
+    index, codes = rec.rows(0, 20)
+    assert index.tolist() == list(range(20)) and rec.samples_lost == 0 and rec.gaps == []
+    assert np.array_equal(codes[:, 0], (5000 + index) % 4096)
+    assert rec.events == [Event(0, "start", {"device_index": 5000})]
+
+
+def test_a_gap_beyond_the_recording_length_is_not_counted_as_lost():
+    blocks = [Block(0, ramp(0, 10)), Block(500, ramp(500, 10))]
+    _, rec, _ = run(ScriptedDevice(blocks), AcquisitionSettings(step_ms=1000, points=100, length_s=1.0))
+    assert rec.n_samples == 10 and rec.samples_lost == 90 and rec.gaps == [Gap(10, 90)]
 
 
 def test_events_are_moved_to_recording_indices():
@@ -145,3 +162,13 @@ def test_an_engine_runs_once():
     engine, _, _ = run(ScriptedDevice([Block(0, ramp(0, 5))]), until_rows=5)
     with pytest.raises(RuntimeError):
         engine.start()
+
+
+def test_a_full_recording_stops_the_run_and_keeps_what_it_holds():
+    rec = MemoryRecording(max_bytes=2 * 2 * 150)  # room for 150 samples of 2 channels
+    blocks = [Block(0, ramp(0, 100)), Block(100, ramp(100, 100))]
+    engine = Engine(ScriptedDevice(blocks), AcquisitionSettings(), rec)
+    engine.start()
+    assert engine.wait(5)
+    assert engine.state is State.FINISHED and rec.n_samples == 100
+    assert "memory set aside" in rec.end.reason and "export it" in engine.status().message

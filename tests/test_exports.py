@@ -48,7 +48,7 @@ def test_text_export_reads_back_exactly(short_recording, tmp_path):
 def test_xlsx_export_reads_back(short_recording, tmp_path):
     path = export_recording(short_recording, tmp_path / "run.xlsx")
     wb = load_workbook(path, read_only=True)
-    assert wb.sheetnames == ["Data", "Metadata"]
+    assert wb.sheetnames == ["Data", "Metadata", "Gaps", "Events"]
     rows = list(wb["Data"].iter_rows(values_only=True))
     assert rows[0] == ("Time, s", "Channel 0, V", "Channel 1, V")
     data = np.array(rows[1:], dtype=float)
@@ -56,14 +56,19 @@ def test_xlsx_export_reads_back(short_recording, tmp_path):
     assert np.allclose(data[:, 0], t) and np.array_equal(data[:, 1:], v)
     meta = dict(wb["Metadata"].iter_rows(min_row=2, values_only=True))
     assert meta["samples_per_channel"] == 2000 and meta["adc_bits"] == 12  # numbers, not text
-    assert meta["sample_rate_hz"] == 100.0 and meta["gaps"] == "[]"
+    assert meta["sample_rate_hz"] == 100.0 and meta["gaps"] == "0 (sheet Gaps)"
+    events = list(wb["Events"].iter_rows(values_only=True))
+    assert events == [
+        ("index", "time_s", "kind", "data"),
+        (0, 0.0, "head", '{"h_deg": 0.0, "delta_deg": 0.0}'),
+    ]
 
 
 def test_xlsx_data_continues_on_further_sheets_past_the_row_limit(short_recording, tmp_path, monkeypatch):
     monkeypatch.setattr(xlsx_export, "EXCEL_MAX_ROWS", 801)  # 800 data rows a sheet
     path = export_recording(short_recording, tmp_path / "split.xlsx")
     wb = load_workbook(path, read_only=True)
-    assert wb.sheetnames == ["Data", "Data 2", "Data 3", "Metadata"]
+    assert wb.sheetnames == ["Data", "Data 2", "Data 3", "Metadata", "Gaps", "Events"]
     sheets = [list(wb[name].iter_rows(values_only=True)) for name in wb.sheetnames[:3]]
     assert [len(s) - 1 for s in sheets] == [800, 800, 400]
     assert all(s[0][0] == "Time, s" for s in sheets)
@@ -132,3 +137,42 @@ def test_legacy_layout_is_for_xlsx_only(short_recording, tmp_path):
 def test_exported_file_has_ordinary_permissions(short_recording, tmp_path):
     path = export_recording(short_recording, tmp_path / "perm.txt")
     assert path.stat().st_mode & 0o044  # readable by others, as any file the user makes
+
+
+def test_an_export_during_recording_describes_exactly_its_rows(short_recording, tmp_path):
+    """The recording grows (a gap, an event, clipped codes) while the export runs."""
+    from gyrosoft.acquisition.device import Event
+    from gyrosoft.acquisition.recording import Gap, MemoryRecording
+
+    rec = MemoryRecording()
+    rec.begin(short_recording.info)
+    rec.append(0, np.full((1000, 2), 2000, np.uint16))
+
+    def progress(done, total):  # the worker keeps recording meanwhile
+        rec.add_gap(Gap(1000, 500))
+        rec.add_event(Event(1500, "head", {"h_deg": 0.0, "delta_deg": 90.0}))
+        rec.append(1500, np.zeros((100, 2), np.uint16))
+
+    path = export_recording(rec, tmp_path / "live.txt", progress=progress)
+    meta, _, data = read_text(path)
+    assert data.shape[0] == 1000 and meta["samples_per_channel"] == "1000"
+    assert meta["samples_lost"] == "0" and meta["gaps"] == "[]" and meta["events"] == "[]"
+    assert meta["clipped_samples"] == "[0, 0]" and meta["stop_reason"] == "still recording"
+
+
+def test_a_line_break_in_a_value_stays_inside_its_header_line(short_recording, tmp_path):
+    from dataclasses import replace
+
+    short_recording.end = replace(short_recording.end, reason="device error: first line\nsecond line")
+    meta, header, data = read_text(export_recording(short_recording, tmp_path / "nl.txt"))
+    assert json.loads(meta["stop_reason"]) == "device error: first line\nsecond line"
+    assert header[0] == "time_s" and data.shape == (2000, 3)
+
+
+def test_thousands_of_events_fit_in_xlsx(short_recording, tmp_path):
+    from gyrosoft.acquisition.device import Event
+
+    short_recording.events.extend(Event(i, "head", {"h_deg": 0.0, "delta_deg": i % 360}) for i in range(2000))
+    wb = load_workbook(export_recording(short_recording, tmp_path / "ev.xlsx"), read_only=True)
+    rows = list(wb["Events"].iter_rows(min_row=2, values_only=True))
+    assert len(rows) == 2001 and json.loads(rows[-1][3]) == {"h_deg": 0.0, "delta_deg": 1999 % 360}

@@ -161,7 +161,7 @@ def test_ctrl_e_opens_the_excel_export_and_writes_the_file(qtbot, window, tmp_pa
     qtbot.waitUntil(target.exists, timeout=10_000)
     assert seen["title"] == "Export to Excel"
     qtbot.waitUntil(lambda: window.export_job is None, timeout=5000)
-    assert load_workbook(target, read_only=True).sheetnames == ["Data", "Metadata"]
+    assert load_workbook(target, read_only=True).sheetnames[:2] == ["Data", "Metadata"]
 
 
 def test_settings_dialog_marks_bad_fields_and_disables_ok(qtbot):

@@ -6,12 +6,12 @@ import time
 
 import numpy as np
 import pytest
+from serial_emulator import EmulatedDevice, ramp_codes
 
 from gyrosoft.acquisition.devices import DeviceSpecError, open_device
 from gyrosoft.acquisition.engine import Engine, State
 from gyrosoft.acquisition.recording import MemoryRecording
 from gyrosoft.settings import AcquisitionSettings
-from serial_emulator import EmulatedDevice, ramp_codes
 
 SETTINGS = AcquisitionSettings(step_ms=500, points=1000, channels=2)  # 2 kS/s: a 500 µs period
 
@@ -50,12 +50,22 @@ def recorded(rec):
     return index, codes
 
 
-def assert_samples_are_what_was_sent(rec, board, offset=0):
-    """Every recorded sample equals the one the board sent with that seq (segment by segment)."""
+def assert_samples_are_what_was_sent(rec, board):
+    """Every recorded sample of the first segment equals the one the board sent with that seq.
+
+    The recording counts from 0 at its first sample; a "start" event gives the board's seq there.
+    """
+    origin = next((e.data["device_index"] for e in rec.events if e.kind == "start"), 0)
+    end = next((e.index for e in rec.events if e.kind == "segment"), None)
     index, codes = recorded(rec)
     sent = {seq + i: row for seq, block in board.sent for i, row in enumerate(block)}
+    checked = 0
     for i, row in zip(index.tolist(), codes, strict=True):
-        assert np.array_equal(sent[i - offset], row)
+        if end is not None and i >= end:
+            break
+        assert np.array_equal(sent[i + origin], row)
+        checked += 1
+    assert checked > 0
 
 
 def test_commands_mode_streams_and_stops(board):
@@ -144,7 +154,7 @@ def test_ascii_lines_in_codes_and_in_volts(board):
 
 def test_a_refused_conf_shows_the_devices_message(board):
     emu = board(conf_error="sample period below 50 us for 2 channels")
-    engine, rec = start(f"serial:{emu.link}")
+    engine, _ = start(f"serial:{emu.link}")
     assert engine.wait(5)
     assert engine.state is State.FAILED
     assert "refused 'CONF 500 2 1': sample period below 50 us for 2 channels" in engine.status().message

@@ -56,6 +56,3 @@ class Conversion:
         q_in = (self.vmax - self.vmin) / self.levels
         codes = np.rint((np.asarray(volts, dtype=np.float64) * self.gain - self.vmin) / q_in)
         return np.clip(codes, 0, self.max_code).astype(np.uint16)
-
-    def to_dict(self) -> dict[str, float | int]:
-        return {"bits": self.bits, "vmin": self.vmin, "vmax": self.vmax, "gain": self.gain}

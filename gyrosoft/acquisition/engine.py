@@ -26,7 +26,7 @@ from gyrosoft.acquisition.device import (
     StreamFormat,
     SupportsLink,
 )
-from gyrosoft.acquisition.recording import Gap, RecordingEnd, RecordingInfo, RecordingSink
+from gyrosoft.acquisition.recording import Gap, RecordingEnd, RecordingFull, RecordingInfo, RecordingSink
 from gyrosoft.acquisition.ring import RingBuffer
 from gyrosoft.settings import AcquisitionSettings
 
@@ -94,6 +94,7 @@ class Engine:
         self._t_start = 0.0
         self._t_end: float | None = None
         self._t_last_block = 0.0
+        self._first_block = True
 
     # --- control (any thread) ------------------------------------------------------------
     def start(self) -> None:
@@ -175,7 +176,11 @@ class Engine:
                     reason = "end of the device's data"
                     break
                 if block is not None:
-                    self._take(block, target)
+                    try:
+                        self._take(block, target)
+                    except RecordingFull as exc:
+                        reason = f"{exc}: export it, then start again"
+                        break
                 if target is not None and self._next >= target:
                     reason = "recording length reached"
                     break
@@ -204,21 +209,35 @@ class Engine:
 
     def _take(self, block: Block, target: int | None) -> None:
         now = time.monotonic()
-        index = block.first_index + self._offset
-        if block.new_segment or index < self._next:
+        codes = block.codes
+        if self._first_block:
+            # The recording starts at index 0 wherever the device's count stands (a listen-only
+            # source may have been sending for hours); nothing before it was lost.
+            self._first_block = False
+            self._offset = -block.first_index
+            if block.first_index:
+                self.recording.add_event(Event(0, "start", {"device_index": block.first_index}))
+        elif block.new_segment:
             # The device restarted: its count began again. Place the new segment after the old
             # one, leaving a gap as long as the clock says the device was silent.
             assert self.stream is not None
             silent = max(0, round((now - self._t_last_block) * self.stream.sample_rate_hz) - block.n)
             self._offset = self._next + silent - block.first_index
-            index = self._next + silent
             if silent:
-                self._record_gap(Gap(self._next, silent, estimated=True))
-            self.recording.add_event(Event(index, "segment", {"device_index": block.first_index}))
+                self._record_gap(Gap(self._next, silent, estimated=True), target)
+            self._next += silent  # the gap is accounted for: the segment starts here
+            self.recording.add_event(Event(self._next, "segment", {"device_index": block.first_index}))
+        index = block.first_index + self._offset
+        if index < self._next:
+            # Samples sent again without a restart (a device fault): keep the first copy only.
+            dropped = min(self._next - index, codes.shape[0])
+            codes, index = codes[dropped:], index + dropped
+            self.recording.add_event(Event(self._next, "overlap", {"samples_dropped": dropped}))
+            if not codes.shape[0]:
+                return
         elif index > self._next:
-            self._record_gap(Gap(self._next, index - self._next))
-        codes = block.codes
-        if target is not None and index + block.n > target:
+            self._record_gap(Gap(self._next, index - self._next), target)
+        if target is not None and index + codes.shape[0] > target:
             codes = codes[: max(0, target - index)]
         for event in block.events:
             self.recording.add_event(replace(event, index=event.index + self._offset))
@@ -234,6 +253,10 @@ class Engine:
         link = self.device.link_counters() if isinstance(self.device, SupportsLink) else {}
         return {"samples_recorded": self._recorded, "samples_lost": self._lost, **link}
 
-    def _record_gap(self, gap: Gap) -> None:
-        self.recording.add_gap(gap)
-        self._lost += gap.count
+    def _record_gap(self, gap: Gap, target: int | None) -> None:
+        """Record a gap, but only the part of it inside the recording's length."""
+        if target is not None:
+            gap = replace(gap, count=min(gap.count, max(0, target - gap.index)))
+        if gap.count:
+            self.recording.add_gap(gap)
+            self._lost += gap.count

@@ -9,6 +9,7 @@ never be closed up by accident.
 from __future__ import annotations
 
 import bisect
+import os
 import threading
 from dataclasses import dataclass
 from datetime import datetime
@@ -47,6 +48,26 @@ class RecordingEnd:
     ended_utc: datetime
     reason: str
     elapsed_s: float
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    """A recording's state at one instant, consistent in itself: what an export describes.
+
+    While recording, gaps and events not yet followed by their samples are left out, so the
+    description matches the rows it goes with exactly.
+    """
+
+    n_samples: int
+    gaps: tuple[Gap, ...]
+    events: tuple[Event, ...]
+    clipped: tuple[int, ...]
+    counters: dict[str, int]
+    end: RecordingEnd | None
+
+    @property
+    def samples_lost(self) -> int:
+        return sum(g.count for g in self.gaps)
 
 
 class RecordingSink(Protocol):
@@ -96,8 +117,22 @@ class RecordingView(Protocol):
 
     def rows(self, r0: int, r1: int) -> tuple[np.ndarray, np.ndarray]: ...
 
+    def snapshot(self) -> Snapshot: ...
+
 
 CHUNK_ROWS = 65536
+
+
+def default_memory_budget() -> int:
+    """Bytes a recording may hold in memory: half of the machine's RAM (4 GiB if unknown)."""
+    try:
+        return os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE") // 2
+    except (AttributeError, ValueError, OSError):
+        return 4 << 30
+
+
+class RecordingFull(Exception):
+    """The recording has filled the memory set aside for it; what it holds is intact."""
 
 
 class MemoryRecording:
@@ -107,7 +142,8 @@ class MemoryRecording:
     growing array would, stalling the worker for longer the longer the recording).
     """
 
-    def __init__(self) -> None:
+    def __init__(self, max_bytes: int | None = None) -> None:
+        self.max_bytes = default_memory_budget() if max_bytes is None else max_bytes
         self.info: RecordingInfo | None = None
         self.end: RecordingEnd | None = None
         self.gaps: list[Gap] = []
@@ -130,6 +166,10 @@ class MemoryRecording:
         if n == 0:
             return
         assert self.info is not None, "begin() first"
+        if (self._rows + n) * codes.shape[1] * 2 > self.max_bytes:
+            raise RecordingFull(
+                f"the recording filled the {self.max_bytes / 2**30:.1f} GiB of memory set aside for it"
+            )
         max_code = self.info.stream.conversion.max_code
         clipped = np.count_nonzero((codes == 0) | (codes == max_code), axis=0)
         with self._lock:
@@ -158,10 +198,12 @@ class MemoryRecording:
             self.events.append(event)
 
     def update_counters(self, counters: dict[str, int]) -> None:
-        self.counters = dict(counters)
+        with self._lock:
+            self.counters = dict(counters)
 
     def finish(self, end: RecordingEnd) -> None:
-        self.end = end
+        with self._lock:
+            self.end = end
 
     # --- reading ---------------------------------------------------------------------
     @property
@@ -200,6 +242,18 @@ class MemoryRecording:
         assert self.info is not None
         return self.info.stream.channels
 
+    def snapshot(self) -> Snapshot:
+        with self._lock:
+            end, following = self.end, self.next_index
+            return Snapshot(
+                n_samples=self._rows,
+                gaps=tuple(g for g in self.gaps if end is not None or g.index < following),
+                events=tuple(e for e in self.events if end is not None or e.index < following),
+                clipped=tuple(int(c) for c in self._clipped),
+                counters=dict(self.counters),
+                end=end,
+            )
+
     def rows(self, r0: int, r1: int) -> tuple[np.ndarray, np.ndarray]:
         """Sample indices (int64) and a copy of the codes for rows r0 … r1 − 1."""
         with self._lock:
@@ -223,7 +277,3 @@ class MemoryRecording:
             index[row - r0 : stop - r0] = run_index[k] + np.arange(row - run_rows[k], stop - run_rows[k])
             row, k = stop, k + 1
         return index, codes
-
-    def times(self, index: np.ndarray) -> np.ndarray:
-        """Seconds since the start for sample indices."""
-        return index / self.sample_rate_hz

@@ -11,10 +11,12 @@ import threading
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from gyrosoft.acquisition.recording import RecordingView
+from gyrosoft.storage.metadata import metadata_rows
 
 Progress = Callable[[int, int], None]  # (rows done, rows in all)
 CHUNK_ROWS = 65536
@@ -43,6 +45,9 @@ class Chunk:
 class ChunkReader:
     """Yields a recording's rows as volts, in chunks, reporting progress and honouring cancel."""
 
+    def metadata(self) -> list[tuple[str, Any]]:
+        return metadata_rows(self.rec.info, self.snapshot)
+
     def __init__(
         self,
         rec: RecordingView,
@@ -51,7 +56,10 @@ class ChunkReader:
         chunk_rows: int | None = None,
     ) -> None:
         self.rec = rec
-        self.total = rec.n_samples  # a snapshot: rows appended during the export are not included
+        # One consistent view: rows appended during the export, and their gaps and events, are
+        # left out of the file and of its description alike.
+        self.snapshot = rec.snapshot()
+        self.total = self.snapshot.n_samples
         self._progress = progress
         self._cancel = cancel
         self._chunk_rows = chunk_rows or CHUNK_ROWS

@@ -11,26 +11,26 @@ from datetime import datetime, timezone
 from typing import Any
 
 from gyrosoft import __version__
-from gyrosoft.acquisition.recording import RecordingView
+from gyrosoft.acquisition.recording import RecordingInfo, Snapshot
 
 FORMAT_NAME = "Gyrosoft recording"
 CONVERSION_RULE = "U = (adc_vmin_v + code*(adc_vmax_v - adc_vmin_v)/2**adc_bits)/gain"
 
 
 def as_text(value: Any) -> str:
-    return value if isinstance(value, str) else json.dumps(value, ensure_ascii=False)
+    """Text for a value: strings as they are (unless they hold a line break), the rest as JSON."""
+    if isinstance(value, str) and "\n" not in value and "\r" not in value:
+        return value
+    return json.dumps(value, ensure_ascii=False)
 
 
-def metadata_rows(
-    rec: RecordingView, first_row: int = 0, stop_row: int | None = None
-) -> list[tuple[str, Any]]:
-    """(key, value) pairs describing *rec*, or the span of rows [first_row, stop_row) of it."""
-    info = rec.info
+def metadata_rows(info: RecordingInfo | None, snap: Snapshot) -> list[tuple[str, Any]]:
+    """(key, value) pairs describing a recording as it stood at *snap*."""
     if info is None:
         raise ValueError("the recording has not begun")
     s, conv = info.settings, info.stream.conversion
-    stop_row = rec.n_samples if stop_row is None else stop_row
-    rows: list[tuple[str, Any]] = [
+    end = snap.end
+    return [
         ("format", FORMAT_NAME),
         ("program", f"Gyrosoft {__version__}"),
         ("exported_utc", datetime.now(timezone.utc).isoformat(timespec="seconds")),
@@ -38,8 +38,8 @@ def metadata_rows(
         ("device_kind", info.device.kind),
         ("device_identification", info.device.identification),
         ("started_utc", info.started_utc.isoformat(timespec="milliseconds")),
-        ("ended_utc", rec.end.ended_utc.isoformat(timespec="milliseconds") if rec.end else ""),
-        ("stop_reason", rec.end.reason if rec.end else "still recording"),
+        ("ended_utc", end.ended_utc.isoformat(timespec="milliseconds") if end else ""),
+        ("stop_reason", end.reason if end else "still recording"),
         ("step_ms", s.step_ms),
         ("points", s.points),
         ("channels", info.stream.channels),
@@ -52,12 +52,18 @@ def metadata_rows(
         ("lsb_v", conv.lsb_volts),
         ("conversion", CONVERSION_RULE),
         ("recording_length_setting_s", s.length_s),
-        ("samples_per_channel", stop_row - first_row),
-        ("first_row", first_row),
-        ("samples_lost", rec.samples_lost),
-        ("counters", rec.counters),
-        ("gaps", [{"index": g.index, "count": g.count, "estimated": g.estimated} for g in rec.gaps]),
-        ("clipped_samples", rec.clipped),
-        ("events", [{"index": e.index, "kind": e.kind, **e.data} for e in rec.events]),
+        ("samples_per_channel", snap.n_samples),
+        ("samples_lost", snap.samples_lost),
+        ("counters", snap.counters),
+        ("gaps", gap_rows(snap)),
+        ("clipped_samples", list(snap.clipped)),
+        ("events", event_rows(snap)),
     ]
-    return rows
+
+
+def gap_rows(snap: Snapshot) -> list[dict[str, Any]]:
+    return [{"index": g.index, "count": g.count, "estimated": g.estimated} for g in snap.gaps]
+
+
+def event_rows(snap: Snapshot) -> list[dict[str, Any]]:
+    return [{"index": e.index, "kind": e.kind, **e.data} for e in snap.events]

@@ -12,7 +12,7 @@ import numpy as np
 
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.export import ChunkReader, ExportOptions
-from gyrosoft.storage.metadata import as_text, metadata_rows
+from gyrosoft.storage.metadata import as_text
 
 TIME_FORMAT = "%.7f"
 VOLT_FORMAT = "%.9g"  # enough digits to recover every code exactly
@@ -27,7 +27,7 @@ def write_text(reader: ChunkReader, path: Path, options: ExportOptions) -> None:
     channels = rec.channels
     row_format = "\t".join([TIME_FORMAT] + [VOLT_FORMAT] * channels) + "\n"
     with atomic_output(path) as tmp, open(tmp, "w", encoding="utf-8", newline="\n") as out:
-        for key, value in metadata_rows(rec, 0, reader.total):
+        for key, value in reader.metadata():
             out.write(f"# {key}: {as_text(value)}\n")
         out.write("\t".join(column_names(channels)) + "\n")
         for chunk in reader:

@@ -15,7 +15,7 @@ from openpyxl import Workbook
 
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.export import ChunkReader, ExportError, ExportOptions
-from gyrosoft.storage.metadata import as_text, metadata_rows
+from gyrosoft.storage.metadata import as_text
 
 EXCEL_MAX_ROWS = 1_048_576
 EXCEL_MAX_COLUMNS = 16_384
@@ -41,17 +41,37 @@ def write_xlsx(reader: ChunkReader, path: Path, options: ExportOptions) -> None:
             _legacy_sheet(wb, reader)
         else:
             _data_sheets(wb, reader)
-        meta = wb.create_sheet("Metadata")
-        meta.append(["key", "value"])
-        for key, value in metadata_rows(reader.rec, 0, reader.total):
-            number = isinstance(value, (int, float)) and not isinstance(value, bool)
-            meta.append([key, value if number else as_text(value)])
+        _metadata_sheets(wb, reader)
         reader.check_cancel()
     except BaseException:
         _discard(wb)
         raise
     with atomic_output(path) as tmp:
         wb.save(tmp)
+
+
+def _metadata_sheets(wb: Workbook, reader: ChunkReader) -> None:
+    """Sheet Metadata (key, value), and the gaps and events a row each on sheets of their own:
+    an Excel cell holds at most 32,767 characters, a long run's event list does not fit."""
+    snap = reader.snapshot
+    meta = wb.create_sheet("Metadata")
+    meta.append(["key", "value"])
+    for key, value in reader.metadata():
+        if key == "gaps":
+            value = f"{len(snap.gaps)} (sheet Gaps)"
+        elif key == "events":
+            value = f"{len(snap.events)} (sheet Events)"
+        number = isinstance(value, (int, float)) and not isinstance(value, bool)
+        meta.append([key, value if number else as_text(value)])
+    gaps = wb.create_sheet("Gaps")
+    gaps.append(["index", "count", "estimated"])
+    for gap in snap.gaps:
+        gaps.append([gap.index, gap.count, gap.estimated])
+    events = wb.create_sheet("Events")
+    events.append(["index", "time_s", "kind", "data"])
+    rate = reader.rec.sample_rate_hz
+    for event in snap.events:
+        events.append([event.index, event.index / rate, event.kind, as_text(event.data)])
 
 
 def _discard(wb: Workbook) -> None:

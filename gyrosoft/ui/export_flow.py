@@ -135,6 +135,7 @@ class ExportJob(QObject):
     def __init__(self, recording: RecordingView, request: ExportRequest, parent: QWidget) -> None:
         super().__init__(parent)
         self.request = request
+        self.recording = recording
         self._thread = QThread(self)
         self.worker = ExportWorker(recording, request)
         self.worker.moveToThread(self._thread)
@@ -142,7 +143,8 @@ class ExportJob(QObject):
             self.tr("Writing {0}…").format(request.path.name), self.tr("Cancel"), 0, 1000, parent
         )
         self.dialog.setObjectName("export_progress")
-        self.dialog.setWindowModality(Qt.WindowModality.WindowModal)
+        # Not modal: Stop and the dividing head must stay usable while a long export runs.
+        self.dialog.setWindowModality(Qt.WindowModality.NonModal)
         self.dialog.setMinimumDuration(300)
         self.dialog.canceled.connect(self.worker.cancel.set)
         self._thread.started.connect(self.worker.run)

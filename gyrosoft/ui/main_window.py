@@ -164,6 +164,11 @@ class MainWindow(QMainWindow):
         self.table_model = SamplesTableModel(self)
         self.table = QTableView(objectName="table")
         self.table.setModel(self.table_model)
+        # The table follows new rows until the user scrolls away from the end, and again once
+        # they scroll back to it (judged from the user's own scrolling, not from the scroll bar's
+        # range, which Qt updates later than the rows arrive).
+        self._table_follows = True
+        self.table.verticalScrollBar().actionTriggered.connect(self._on_table_scrolled)
         header = self.table.verticalHeader()
         header.setSectionResizeMode(QHeaderView.ResizeMode.Fixed)
         header.setDefaultSectionSize(self.table.fontMetrics().height() + 6)
@@ -281,12 +286,14 @@ class MainWindow(QMainWindow):
         """One display update: plot, table and status bar, from what has arrived."""
         if self.plots.redraw():
             self.frames += 1
-        scrollbar = self.table.verticalScrollBar()
-        at_end = scrollbar.value() >= scrollbar.maximum()
-        if self.table_model.refresh() and at_end:
+        if self.table_model.refresh() and self._table_follows:
             self.table.scrollToBottom()
         self._update_status()
         self._update_actions()
+
+    def _on_table_scrolled(self, _action: int) -> None:
+        bar = self.table.verticalScrollBar()
+        QTimer.singleShot(0, lambda: setattr(self, "_table_follows", bar.value() >= bar.maximum()))
 
     # --- status ------------------------------------------------------------------------------
     def _show_idle_status(self) -> None:
@@ -340,7 +347,7 @@ class MainWindow(QMainWindow):
         exporting = self.export_job is not None
         self.action_export_excel.setEnabled(has_data and not exporting)
         self.action_export_text.setEnabled(has_data and not exporting)
-        self.action_save_picture.setEnabled(True)
+        self.action_save_picture.setEnabled(self.plots.points_drawn() > 0)
 
     def _update_title(self) -> None:
         self.setWindowTitle(self.tr("Gyrosoft — {0}").format(self._device_name()))
@@ -438,9 +445,7 @@ class MainWindow(QMainWindow):
         return folder if folder.is_dir() else Path.home()
 
     def export_dialog(self, suffix: str) -> None:
-        if self.recording is None or self.recording.n_samples == 0:
-            self.statusBar().showMessage(self.tr("Nothing to export yet: press Start first."), 10000)
-            return
+        assert self.recording is not None  # the export actions are enabled only with data
         started = self.recording.info.started_utc.astimezone() if self.recording.info else datetime.now()
         suggested = self._export_folder() / f"gyrosoft-{started:%Y%m%d-%H%M%S}{suffix}"
         dialog = ExportDialog(
@@ -479,7 +484,8 @@ class MainWindow(QMainWindow):
     def _on_export_done(self, job: ExportJob, rows: int, path: str, error: str, cancelled: bool) -> None:
         self.export_job = None
         if path:
-            self.exported_rows = max(self.exported_rows, rows)
+            if job.recording is self.recording:  # not a new recording started meanwhile
+                self.exported_rows = max(self.exported_rows, rows)
             self.statusBar().showMessage(
                 self.tr("Exported {0} samples to {1}").format(f"{rows:,}", path), 15000
             )
