@@ -8,7 +8,7 @@ from conftest import record
 from fakes import FailingOpenDevice, ScriptedDevice, ramp
 
 from gyrosoft.acquisition.device import Block, DeviceError, EndOfStream, Event
-from gyrosoft.acquisition.engine import Engine, State
+from gyrosoft.acquisition.engine import MEMORY_FULL, Engine, State
 from gyrosoft.acquisition.recording import Gap, MemoryRecording
 from gyrosoft.acquisition.sim_model import BenchModel, SimParams
 from gyrosoft.acquisition.simulator import SimulatorDevice
@@ -172,3 +172,4 @@ def test_a_full_recording_stops_the_run_and_keeps_what_it_holds():
     assert engine.wait(5)
     assert engine.state is State.FINISHED and rec.n_samples == 100
     assert "memory set aside" in rec.end.reason and "export it" in engine.status().message
+    assert engine.status().message == MEMORY_FULL

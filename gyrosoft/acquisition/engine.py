@@ -28,9 +28,18 @@ from gyrosoft.acquisition.device import (
 )
 from gyrosoft.acquisition.recording import Gap, RecordingEnd, RecordingFull, RecordingInfo, RecordingSink
 from gyrosoft.acquisition.ring import RingBuffer
+from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.settings import AcquisitionSettings
 
 log = logging.getLogger(__name__)
+
+# Why a run ended, in the words recordings keep; the window shows them translated.
+STOPPED_BY_USER = QT_TRANSLATE_NOOP("Engine", "stopped by the user")
+LENGTH_REACHED = QT_TRANSLATE_NOOP("Engine", "recording length reached")
+END_OF_DATA = QT_TRANSLATE_NOOP("Engine", "end of the device's data")
+MEMORY_FULL = QT_TRANSLATE_NOOP(
+    "Engine", "the recording filled the memory set aside for it: export it, then start again"
+)
 
 READ_TIMEOUT_S = 0.1
 DISPLAY_RING_SAMPLES = 1 << 21  # per channel: 2 M samples (5.8 h at 100 S/s, 84 s at 25 kS/s)
@@ -154,7 +163,7 @@ class Engine:
             self._on_state(state, message)
 
     def _run(self) -> None:
-        reason = "stopped by the user"
+        reason = STOPPED_BY_USER
         started = False
         try:
             self.info = self.device.open()
@@ -173,16 +182,16 @@ class Engine:
                 try:
                     block = self.device.read_block(READ_TIMEOUT_S)
                 except EndOfStream:
-                    reason = "end of the device's data"
+                    reason = END_OF_DATA
                     break
                 if block is not None:
                     try:
                         self._take(block, target)
-                    except RecordingFull as exc:
-                        reason = f"{exc}: export it, then start again"
+                    except RecordingFull:
+                        reason = MEMORY_FULL
                         break
                 if target is not None and self._next >= target:
-                    reason = "recording length reached"
+                    reason = LENGTH_REACHED
                     break
             self._set_state(State.STOPPING)
             self.device.stop()

@@ -167,9 +167,7 @@ class MemoryRecording:
             return
         assert self.info is not None, "begin() first"
         if (self._rows + n) * codes.shape[1] * 2 > self.max_bytes:
-            raise RecordingFull(
-                f"the recording filled the {self.max_bytes / 2**30:.1f} GiB of memory set aside for it"
-            )
+            raise RecordingFull(f"{self.max_bytes / 2**30:.1f} GiB")
         max_code = self.info.stream.conversion.max_code
         clipped = np.count_nonzero((codes == 0) | (codes == max_code), axis=0)
         with self._lock:

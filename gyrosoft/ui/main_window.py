@@ -13,7 +13,7 @@ from datetime import datetime
 from pathlib import Path
 
 import pyqtgraph.exporters as pg_exporters
-from PySide6.QtCore import QObject, Qt, QTimer, QUrl, Signal
+from PySide6.QtCore import QCoreApplication, QObject, Qt, QTimer, QUrl, Signal
 from PySide6.QtGui import QAction, QCloseEvent, QDesktopServices, QKeySequence
 from PySide6.QtWidgets import (
     QDialog,
@@ -30,7 +30,7 @@ from PySide6.QtWidgets import (
 from gyrosoft import __version__
 from gyrosoft.acquisition.device import SupportsHead
 from gyrosoft.acquisition.devices import DeviceSpecError, open_device
-from gyrosoft.acquisition.engine import Engine, State
+from gyrosoft.acquisition.engine import MEMORY_FULL, Engine, State
 from gyrosoft.acquisition.recording import MemoryRecording
 from gyrosoft.settings import AcquisitionSettings, SettingsFile
 from gyrosoft.storage.atomic import atomic_output
@@ -271,11 +271,12 @@ class MainWindow(QMainWindow):
         elif state in (State.FINISHED, State.FAILED):
             self.timer.stop()
             self.tick()
-            if state is State.FAILED:
-                self.statusBar().showMessage(self.tr("Stopped: {0}").format(message))
-                self._warn(self.tr("Acquisition stopped"), self._failure_text(message))
+            shown = QCoreApplication.translate("Engine", message)  # the engine's reasons are marked
+            if state is State.FAILED or message == MEMORY_FULL:
+                self.statusBar().showMessage(self.tr("Stopped: {0}").format(shown))
+                self._warn(self.tr("Acquisition stopped"), self._failure_text(shown))
             else:
-                self.statusBar().showMessage(self.tr("Stopped: {0}").format(message), 10000)
+                self.statusBar().showMessage(self.tr("Stopped: {0}").format(shown), 10000)
         self._update_actions()
 
     def _failure_text(self, message: str) -> str:
