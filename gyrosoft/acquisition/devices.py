@@ -104,3 +104,26 @@ def open_device(spec: str) -> Device:
             raise DeviceSpecError(f"device spec {spec!r}: name the file to replay, e.g. replay:run.txt")
         return ReplayDevice(Path(rest).expanduser())
     raise DeviceSpecError(f"device spec {spec!r}: unknown device kind {kind!r} (known: {', '.join(KINDS)})")
+
+
+def serial_spec(options: SerialOptions) -> str:
+    """The spec string for *options* (the inverse of :func:`serial_options`), defaults left out."""
+    defaults = SerialOptions(url=options.url)
+    query = []
+    for f in fields(SerialOptions):
+        value = getattr(options, f.name)
+        if f.name == "url" or value == getattr(defaults, f.name):
+            continue
+        query.append(
+            (
+                f.name,
+                ("1" if value else "0")
+                if isinstance(value, bool)
+                else f"{value:g}"
+                if isinstance(value, float)
+                else str(value),
+            )
+        )
+    url, _, theirs = options.url.partition("?")
+    params = "&".join(p for p in (theirs, urlencode(query)) if p)
+    return f"serial:{url}" + (f"?{params}" if params else "")

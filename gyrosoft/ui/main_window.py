@@ -30,7 +30,7 @@ from PySide6.QtWidgets import (
 from gyrosoft import __version__
 from gyrosoft.acquisition.device import SupportsHead
 from gyrosoft.acquisition.devices import DeviceSpecError, open_device
-from gyrosoft.acquisition.engine import MEMORY_FULL, Engine, State
+from gyrosoft.acquisition.engine import MEMORY_FULL, Engine, State, Status
 from gyrosoft.acquisition.recording import MemoryRecording
 from gyrosoft.settings import AcquisitionSettings, SettingsFile
 from gyrosoft.storage.atomic import atomic_output
@@ -43,6 +43,8 @@ from gyrosoft.ui.plots import AxesConfig, LivePlots
 from gyrosoft.ui.settings_dialog import SettingsDialog, format_rate
 from gyrosoft.ui.table_model import SamplesTableModel
 
+ALERT_STYLE = "color: #b00020; font-weight: bold;"
+WARNING_STYLE = "color: #b35c00; font-weight: bold;"
 DISPLAY_INTERVAL_MS = 30  # ≈ 33 redraws a second: a margin over the 30 a smooth display needs
 
 
@@ -215,7 +217,7 @@ class MainWindow(QMainWindow):
     def _build_status_bar(self) -> None:
         bar = self.statusBar()
         self.status_labels: dict[str, QLabel] = {}
-        for name in ("device", "rate", "recorded", "lost", "clipped", "elapsed"):
+        for name in ("device", "rate", "recorded", "lost", "clipped", "link", "elapsed"):
             label = QLabel(objectName=f"status_{name}")
             bar.addPermanentWidget(label)
             self.status_labels[name] = label
@@ -299,23 +301,23 @@ class MainWindow(QMainWindow):
     # --- status ------------------------------------------------------------------------------
     def _show_idle_status(self) -> None:
         s = self.settings
-        labels = self.status_labels
-        labels["device"].setText(self._device_name())
-        labels["rate"].setText(self.tr("{0} S/s × {1} ch").format(format_rate(s.sample_rate_hz), s.channels))
-        labels["recorded"].setText(self.tr("Recorded: {0}").format(0))
-        labels["lost"].setText(self.tr("Lost: {0}").format(0))
-        labels["clipped"].setText("")
-        labels["elapsed"].setText("00:00:00.0")
+        self._show_status(Status(State.IDLE, "", s.sample_rate_hz, s.channels, 0, 0, 0.0), [])
 
     def _device_name(self) -> str:
         if self.engine is not None and self.engine.info is not None:
             return self.engine.info.description
-        return self.tr("Simulator") if self.device_spec.startswith("sim") else self.device_spec
+        kind = self.device_spec.partition(":")[0]
+        if kind == "sim":
+            return self.tr("Simulator")
+        return self.device_spec.partition(":")[2] or self.device_spec
 
     def _update_status(self) -> None:
         if self.engine is None:
             return
-        st = self.engine.status()
+        clipped = self.recording.clipped if self.recording is not None and self.recording.info else []
+        self._show_status(self.engine.status(), clipped)
+
+    def _show_status(self, st: Status, clipped: list[int]) -> None:
         labels = self.status_labels
         labels["device"].setText(self._device_name())
         labels["rate"].setText(
@@ -323,17 +325,33 @@ class MainWindow(QMainWindow):
         )
         labels["recorded"].setText(self.tr("Recorded: {0}").format(f"{st.samples_recorded:,}"))
         labels["lost"].setText(self.tr("Lost: {0}").format(f"{st.samples_lost:,}"))
-        labels["lost"].setStyleSheet("color: #b00020; font-weight: bold;" if st.samples_lost else "")
-        clipped = self.recording.clipped if self.recording is not None and self.recording.info else []
+        labels["lost"].setStyleSheet(ALERT_STYLE if st.samples_lost else "")
         if any(clipped):
             text = ", ".join(self.tr("ch {0}: {1}").format(c, f"{n:,}") for c, n in enumerate(clipped) if n)
             labels["clipped"].setText(self.tr("Clipped: {0}").format(text))
-            labels["clipped"].setStyleSheet("color: #b35c00; font-weight: bold;")
+            labels["clipped"].setStyleSheet(WARNING_STYLE)
             labels["clipped"].setToolTip(
                 self.tr("Codes at the ends of the ADC range: lower the gain or widen the range.")
             )
         else:
             labels["clipped"].setText("")
+        link = st.link
+        if st.note:
+            labels["link"].setText(st.note)
+            labels["link"].setStyleSheet(ALERT_STYLE)
+        elif link:
+            troubles = link["crc_failures"] + link["bytes_discarded"] + link["lines_skipped"]
+            labels["link"].setText(
+                self.tr("Frames {0} · CRC errors {1} · bytes dropped {2} · lines skipped {3}").format(
+                    f"{link['frames_accepted']:,}",
+                    f"{link['crc_failures']:,}",
+                    f"{link['bytes_discarded']:,}",
+                    f"{link['lines_skipped']:,}",
+                )
+            )
+            labels["link"].setStyleSheet(WARNING_STYLE if troubles else "")
+        else:
+            labels["link"].setText("")
         seconds = st.elapsed_s
         labels["elapsed"].setText(
             f"{int(seconds // 3600):02d}:{int(seconds % 3600 // 60):02d}:{seconds % 60:04.1f}"
@@ -355,9 +373,20 @@ class MainWindow(QMainWindow):
 
     # --- settings, axes, head --------------------------------------------------------------------
     def edit_settings(self) -> None:
-        dialog = SettingsDialog(self.settings, self)
+        dialog = SettingsDialog(self.settings, self.device_spec, self)
         if dialog.exec() == QDialog.DialogCode.Accepted:
+            self.apply_device(dialog.device_spec())
             self.apply_settings(dialog.settings())
+
+    def apply_device(self, spec: str) -> None:
+        """Use the device *spec* from the next Start on (it must be a valid spec)."""
+        open_device(spec)  # raises DeviceSpecError naming what is wrong
+        self.device_spec = spec
+        self._save_pref("device", spec)
+        self._update_head_controls()
+        self._update_title()
+        if not self.running:
+            self._show_idle_status()
 
     def apply_settings(self, settings: AcquisitionSettings) -> None:
         errors = settings.validate()

@@ -7,12 +7,13 @@ until there are none. Both ``.`` and ``,`` are accepted as the decimal mark.
 
 from __future__ import annotations
 
-from PySide6.QtCore import QCoreApplication
+from PySide6.QtCore import QCoreApplication, QTimer
 from PySide6.QtWidgets import (
     QComboBox,
     QDialog,
     QDialogButtonBox,
     QFormLayout,
+    QGroupBox,
     QHBoxLayout,
     QLabel,
     QLineEdit,
@@ -22,6 +23,7 @@ from PySide6.QtWidgets import (
 )
 
 from gyrosoft.settings import CONTEXT, MAX_CHANNELS, RANGE_PRESETS, AcquisitionSettings, SettingError
+from gyrosoft.ui.device_panel import DevicePanel
 
 ERROR_STYLE = "color: #b00020;"
 FIELD_ERROR_STYLE = "border: 1px solid #b00020;"
@@ -44,11 +46,14 @@ def format_period(period_s: float) -> str:
 
 
 class SettingsDialog(QDialog):
-    def __init__(self, settings: AcquisitionSettings, parent: QWidget | None = None) -> None:
+    def __init__(
+        self, settings: AcquisitionSettings, device_spec: str = "sim", parent: QWidget | None = None
+    ) -> None:
         super().__init__(parent)
         self.setObjectName("settings_dialog")
         self.setWindowTitle(self.tr("Acquisition settings"))
         self._result = settings
+        self.device = DevicePanel(device_spec)
 
         self.step = self._line("step_ms", f"{settings.step_ms:g}")
         self.points = self._line("points", str(settings.points))
@@ -89,7 +94,12 @@ class SettingsDialog(QDialog):
         form.addRow(self.tr("ADC input range:"), self.range)
         form.addRow("", self._with_error("vmin", self.custom_range, also=("vmax",)))
         form.addRow(self.tr("Recording length, s:"), self._with_error("length_s", self.length))
-        hint = QLabel(self.tr("0 records until Stop. The gain is divided out: values are sensor volts."))
+        hint = QLabel(
+            self.tr(
+                "0 records until Stop. The gain is divided out: values are sensor volts. "
+                "A replayed file brings its own channels and rate."
+            )
+        )
         hint.setWordWrap(True)
         hint.setStyleSheet("color: palette(mid);")
 
@@ -98,17 +108,32 @@ class SettingsDialog(QDialog):
         )
         self.buttons.accepted.connect(self.accept)
         self.buttons.rejected.connect(self.reject)
+        device_box = QGroupBox(self.tr("Device"))
+        QVBoxLayout(device_box).addWidget(self.device)
+        sampling_box = QGroupBox(self.tr("Sampling"))
+        sampling = QVBoxLayout(sampling_box)
+        sampling.addLayout(form)
+        sampling.addWidget(hint)
         layout = QVBoxLayout(self)
-        layout.addLayout(form)
-        layout.addWidget(hint)
+        layout.addWidget(device_box)
+        layout.addWidget(sampling_box)
         layout.addWidget(self.buttons)
+        self._fields = (
+            ("step_ms", self.step, float),
+            ("points", self.points, int),
+            ("gain", self.gain, float),
+            ("vmin", self.vmin, float),
+            ("vmax", self.vmax, float),
+            ("length_s", self.length, float),
+        )
+        for _, edit, _ in self._fields:
+            edit.textChanged.connect(self._revalidate)
+        self.device.changed.connect(self._revalidate)
         self._on_range()
 
     # --- building ------------------------------------------------------------------------------
     def _line(self, name: str, text: str) -> QLineEdit:
-        edit = QLineEdit(text, objectName=name)
-        edit.textChanged.connect(self._revalidate)
-        return edit
+        return QLineEdit(text, objectName=name)
 
     def _with_error(self, name: str, field: QWidget, also: tuple[str, ...] = ()) -> QWidget:
         box = QWidget()
@@ -141,14 +166,7 @@ class SettingsDialog(QDialog):
     def _revalidate(self) -> None:
         messages: dict[str, list[str]] = {}
         values: dict[str, object] = {"channels": self.channels.value()}
-        for name, edit, kind in (
-            ("step_ms", self.step, float),
-            ("points", self.points, int),
-            ("gain", self.gain, float),
-            ("vmin", self.vmin, float),
-            ("vmax", self.vmax, float),
-            ("length_s", self.length, float),
-        ):
+        for name, edit, kind in self._fields:
             text = edit.text().strip().replace(",", ".")
             try:
                 values[name] = kind(text)
@@ -170,14 +188,11 @@ class SettingsDialog(QDialog):
         for label, lines in shown.items():
             label.setText("\n".join(dict.fromkeys(lines)))
             label.setVisible(bool(lines))
-        for name, edit in (
-            ("step_ms", self.step),
-            ("points", self.points),
-            ("gain", self.gain),
-            ("vmin", self.vmin),
-            ("vmax", self.vmax),
-            ("length_s", self.length),
-        ):
+        visible = tuple(sorted(n for n, label in self.errors.items() if not label.isHidden()))
+        if visible != getattr(self, "_visible_errors", ()):
+            self._visible_errors = visible
+            QTimer.singleShot(0, self.adjustSize)  # room for the messages (word-wrapped labels)
+        for name, edit, _ in self._fields:
             edit.setStyleSheet(FIELD_ERROR_STYLE if name in messages else "")
         if settings is not None and not messages:
             self._result = settings
@@ -188,19 +203,14 @@ class SettingsDialog(QDialog):
                     format_rate(settings.sample_rate_hz * settings.channels),
                 )
             )
-        elif (
-            "step_ms" not in messages
-            and "points" not in messages
-            and "step_ms" in values
-            and "points" in values
-        ):
-            step, points = float(values["step_ms"]), int(values["points"])  # type: ignore[arg-type]
-            rate = points / (step / 1000.0) if step > 0 else float("nan")
-            self.derived.setText(self.tr("{0} samples/s per channel").format(format_rate(rate)))
         else:
             self.derived.setText("—")
-        self.ok_button.setEnabled(not messages)
+        device_problem = self.device.problem()
+        self.ok_button.setEnabled(not messages and not device_problem)
 
     def settings(self) -> AcquisitionSettings:
         """The settings as entered (valid whenever OK is enabled)."""
         return self._result
+
+    def device_spec(self) -> str:
+        return self.device.spec()
