@@ -154,9 +154,9 @@ class SerialDevice:
         if data:
             self._last_data = now
             self._decode(data)
-        elif now - self._last_data > self.options.silence_s:
+        elif now - self._last_data > self._silence_s():
             raise DeviceError(
-                f"No data from {self.name} for {self.options.silence_s:g} s: is the device connected and "
+                f"No data from {self.name} for {self._silence_s():g} s: is the device connected and "
                 f"sending? (baud {self.options.baud}, {self.options.format} format)"
             )
         return self._queue.popleft() if self._queue else None
@@ -240,6 +240,9 @@ class SerialDevice:
         deadline = self._clock() + timeout_s
         buffer = b""
         while True:
+            if discard and buffer.endswith((b"OK\n", b"OK\r\n")):
+                # After STOP the answer may follow the last frame's CRC directly, mid-"line".
+                return "OK"
             for marker in (b"OK", b"ERR"):
                 at = buffer.find(marker)
                 while at >= 0:
@@ -259,6 +262,11 @@ class SerialDevice:
                 return None
             self._set_timeout(min(remaining, 0.05))
             buffer += self._port.read(max(1, self._port.in_waiting))
+
+    def _silence_s(self) -> float:
+        """How long without data means the device is silent: never less than 3 sample periods."""
+        period = self._settings.sample_period_s if self._settings is not None else 0.0
+        return max(self.options.silence_s, 3 * period)
 
     def _set_timeout(self, seconds: float) -> None:
         # pyserial reconfigures a real port on every change of timeout: change it only when needed.
