@@ -67,6 +67,7 @@ class EmulatedDevice:
         self.sent: list[tuple[int, np.ndarray]] = []  # (seq, codes) of every intact frame or line
         self.lost_by_fault = 0  # samples that never reached the host intact
         self.garbage_bytes = 0
+        self.bad_lines = 0
         self.streaming = streaming_from_open
         self._seq = 0
         self._lock = threading.Lock()
@@ -168,6 +169,10 @@ class EmulatedDevice:
             self.lost_by_fault += skipped
         codes = ramp_codes(self._seq, self.n, self.channels)
         if self.fmt == "ascii":
+            if f.corrupt:  # a garbled line among the good ones: it must be skipped, not half-used
+                f.corrupt -= 1
+                os.write(master, b"17,4x2\r\n")
+                self.bad_lines += 1
             os.write(master, self._ascii(codes))
             self.sent.append((self._seq, codes))
             self._seq += self.n

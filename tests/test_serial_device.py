@@ -152,6 +152,20 @@ def test_ascii_lines_in_codes_and_in_volts(board):
         emu.close()
 
 
+def test_garbled_ascii_lines_are_skipped_and_counted_exactly(board):
+    emu = board(fmt="ascii")
+    engine, rec = start(f"serial:{emu.link}?format=ascii")
+    wait_for(lambda: rec.n_samples >= 100)
+    emu.faults.corrupt = 3
+    wait_for(lambda: emu.bad_lines == 3)
+    sent_then = emu.samples_sent()
+    wait_for(lambda: rec.n_samples >= sent_then)
+    engine.stop(2.0)
+    assert rec.counters["lines_skipped"] == 3
+    _, codes = recorded(rec)
+    assert np.array_equal(codes, ramp_codes(emu.sent[0][0], rec.n_samples, 2))  # no garbled sample
+
+
 def test_a_refused_conf_shows_the_devices_message(board):
     emu = board(conf_error="sample period below 50 us for 2 channels")
     engine, _ = start(f"serial:{emu.link}")

@@ -32,13 +32,18 @@ class Pacer:
         deadline = self._clock() + timeout_s
         while True:
             now = self._clock()
-            due = math.floor((now - self._t0) * self.rate) - released
+            due = self._due_at(now) - released
             if due >= self._min_n:
                 return min(due, self._max_n)
             ready_at = self._t0 + (released + self._min_n) / self.rate
             if ready_at > deadline:
                 if now < deadline:
                     self._sleep(deadline - now)
-                due = math.floor((self._clock() - self._t0) * self.rate) - released
+                due = self._due_at(self._clock()) - released
                 return max(0, min(due, self._max_n))
             self._sleep(max(0.0, ready_at - now))
+
+    def _due_at(self, now: float) -> int:
+        # A hair of tolerance: waking exactly at a sample's time must count that sample, or a
+        # rounding error (0.29999… · 100 = 29.999…) would have the loop sleep zero seconds forever.
+        return math.floor((now - self._t0) * self.rate + 1e-6)

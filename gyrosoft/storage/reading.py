@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import math
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -66,7 +67,9 @@ def _read_text(path: Path) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
             else:
                 raise FileFormatError(f"{path.name}: no column header after the metadata")
             try:
-                rows = np.loadtxt(fh, delimiter="\t", ndmin=2, dtype=np.float64)
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore", UserWarning)  # "no data": reported below
+                    rows = np.loadtxt(fh, delimiter="\t", ndmin=2, dtype=np.float64)
             except ValueError as exc:
                 raise FileFormatError(f"{path.name}: {_loadtxt_place(exc, number)}") from None
     except UnicodeDecodeError:
@@ -103,6 +106,12 @@ def _read_xlsx(path: Path) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
         }
         more = (f"Data {i}" for i in range(2, len(wb.sheetnames) + 1))
         names = ["Data", *(name for name in more if name in wb.sheetnames)]
+        first = next(wb["Data"].iter_rows(max_row=1, values_only=True), ())
+        if first[:1] == ("Таблица",):
+            raise FileFormatError(
+                f"{path.name}: the old program's layout (channels in rows) holds no sample rate or ADC "
+                "description: not a Gyrosoft export that can be read back"
+            )
         header: list[str] = []
         parts = []
         for name in names:
