@@ -56,3 +56,22 @@ class Conversion:
         q_in = (self.vmax - self.vmin) / self.levels
         codes = np.rint((np.asarray(volts, dtype=np.float64) * self.gain - self.vmin) / q_in)
         return np.clip(codes, 0, self.max_code).astype(np.uint16)
+
+
+@dataclass(frozen=True)
+class VoltsAsRecorded:
+    """Samples kept as volts, for tables imported from other programs that give no ADC codes.
+
+    The values are stored exactly as read (float64): there is no code grid to snap them to and
+    no clipping to detect.
+    """
+
+    bits = None
+    max_code = None
+    lsb_volts = None
+
+    def to_volts(self, values: np.ndarray) -> np.ndarray:
+        return np.asarray(values, dtype=np.float64)
+
+
+Scale = Conversion | VoltsAsRecorded
