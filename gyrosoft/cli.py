@@ -1,44 +1,28 @@
 """The ``gyrosoft`` command: the GUI by default, headless tools as sub-commands.
 
-Exit status: 0 success, 1 the run failed (device error; what was recorded is still written),
-2 bad arguments (one line on stderr naming the argument). ``record`` prints a JSON summary on
-stdout; its keys are a public interface, documented in docs/cli.md.
+Exit status: 0 success, 1 the work failed (a device error — what was recorded is still written —
+or a file that could not be read or written), 2 bad arguments (one line on stderr naming the
+argument). The sub-commands print JSON on stdout; its keys are a public interface, documented in
+docs/cli.md. Each sub-command lives in :mod:`gyrosoft.commands`.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
-import signal
-import sys
-import threading
 from pathlib import Path
 from typing import NoReturn
 
 from gyrosoft import __version__
 from gyrosoft.acquisition.devices import DeviceSpecError, open_device
-from gyrosoft.acquisition.engine import Engine, State
-from gyrosoft.acquisition.recording import MemoryRecording
+from gyrosoft.commands.files import export_command, info_command
+from gyrosoft.commands.record import record_command
 from gyrosoft.settings import AcquisitionSettings
-from gyrosoft.storage.export import ExportError, ExportOptions, export_recording, writers
-from gyrosoft.storage.xlsx_export import LEGACY_MAX_SAMPLES
 
 DESCRIPTION = """\
 Gyrosoft: the lab program for an AT-1104 accelerometer on an optical dividing head.
 
 With no sub-command, opens the window (on the built-in simulator unless --device says
 otherwise). The sub-commands work without a display."""
-
-# Settings fields and the record arguments that set them, so that errors name the argument.
-ARGUMENT_OF = {
-    "step_ms": "--step-ms",
-    "points": "--points",
-    "channels": "--channels",
-    "gain": "--gain",
-    "vmin": "--vmin",
-    "vmax": "--vmax",
-    "length_s": "--seconds",
-}
 
 
 def number(text: str) -> float:
@@ -72,8 +56,9 @@ def build_parser() -> Parser:
     defaults = AcquisitionSettings()
     rec = sub.add_parser(
         "record",
-        help="record headlessly and write an .xlsx or .txt file",
-        description="Record from a device without the window and write the same files the window exports.",
+        help="record headlessly into a session (.gyro) or an .xlsx/.txt/… file",
+        description="Record from a device without the window: into a session file (a new recording "
+        "in it, the file created if absent), or into the same files the window exports.",
     )
     rec.add_argument(
         "--device",
@@ -124,9 +109,45 @@ def build_parser() -> Parser:
         "--legacy-layout", action="store_true", help="xlsx: the old program's layout (channels in rows)"
     )
     rec.add_argument(
-        "--out", type=Path, required=True, metavar="FILE", help="output file: .xlsx, .txt or .tsv"
+        "--out",
+        type=Path,
+        required=True,
+        metavar="FILE",
+        help="output: .gyro, .xlsx, .txt, .tsv, .csv or .mat",
     )
-    rec.set_defaults(command_parser=rec)
+    rec.add_argument("--name", help=".gyro: the recording's name (default: Recording N)")
+    rec.add_argument("--operator", default="", help=".gyro: who recorded it")
+    rec.add_argument(
+        "--sensor-serial", default="", metavar="SERIAL", help=".gyro: the sensor's serial number"
+    )
+    rec.add_argument("--notes", default="", help=".gyro: free notes")
+    rec.set_defaults(run=record_command, command_parser=rec)
+
+    exp = sub.add_parser(
+        "export",
+        help="convert between sessions, Gyrosoft's files, old Gyrosoft tables and text tables",
+        description="Read IN (a .gyro session, a Gyrosoft export, an old Gyrosoft table, a text table) "
+        "and write OUT, the formats chosen by extension. Writing a .gyro adds a recording to it.",
+    )
+    exp.add_argument("input", type=Path, metavar="IN")
+    exp.add_argument("output", type=Path, metavar="OUT")
+    exp.add_argument("--recording", metavar="NAME|NUMBER", help="which recording of a session IN (1 = first)")
+    exp.add_argument(
+        "--from", dest="start_s", type=number, metavar="S", help="export from this time, seconds"
+    )
+    exp.add_argument("--to", dest="stop_s", type=number, metavar="S", help="export up to this time, seconds")
+    exp.add_argument(
+        "--sample-rate", type=number, metavar="HZ", help="samples/s per channel, for tables that do not say"
+    )
+    exp.add_argument("--legacy-layout", action="store_true", help="xlsx: the old program's layout")
+    exp.set_defaults(run=export_command, command_parser=exp)
+
+    inf = sub.add_parser(
+        "info", help="print a JSON summary of a file", description="Print a JSON summary of FILE."
+    )
+    inf.add_argument("file", type=Path, metavar="FILE")
+    inf.add_argument("--sample-rate", type=number, metavar="HZ", help="samples/s, for tables that do not say")
+    inf.set_defaults(run=info_command, command_parser=inf)
     return parser
 
 
@@ -136,8 +157,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.command is not None and args.gui_device is not None:
         where = f"gyrosoft {args.command} --device SPEC …"
         parser.error(f"argument --device: for {args.command}, give it after the command: {where}")
-    if args.command == "record":
-        return record(args, args.command_parser)
+    if args.command is not None:
+        return args.run(args, args.command_parser)
     from gyrosoft.ui.app import run_gui  # Qt only when the window is wanted
 
     if args.gui_device is not None:
@@ -146,89 +167,3 @@ def main(argv: list[str] | None = None) -> int:
         except DeviceSpecError as exc:
             parser.error(f"argument --device: {exc}")
     return run_gui(args.gui_device)
-
-
-def record(args: argparse.Namespace, parser: Parser) -> int:
-    settings = AcquisitionSettings(
-        step_ms=args.step_ms,
-        points=args.points,
-        channels=args.channels,
-        gain=args.gain,
-        vmin=args.vmin,
-        vmax=args.vmax,
-        length_s=args.seconds,
-    )
-    if not args.seconds > 0:
-        parser.error(f"argument --seconds: must be above 0 (got {args.seconds:g})")
-    for error in settings.validate():
-        parser.error(f"argument {ARGUMENT_OF[error.field]}: {error.message}")
-    suffix = args.out.suffix.lower()
-    if suffix not in writers():
-        known = ", ".join(sorted(writers()))
-        what = f"unknown format {args.out.suffix!r}" if args.out.suffix else "the file name has no extension"
-        parser.error(f"argument --out: {what}; use {known}")
-    if not args.out.parent.resolve().is_dir():
-        parser.error(f"argument --out: the folder {args.out.parent} does not exist")
-    if args.legacy_layout and suffix != ".xlsx":
-        parser.error("argument --legacy-layout: offered for .xlsx output only")
-    if args.legacy_layout and (settings.target_samples or 0) > LEGACY_MAX_SAMPLES:
-        longest = LEGACY_MAX_SAMPLES / settings.sample_rate_hz
-        parser.error(
-            f"argument --legacy-layout: the old layout holds at most {LEGACY_MAX_SAMPLES:,} samples per "
-            f"channel, {longest:g} s at {settings.sample_rate_hz:g} S/s; --seconds {args.seconds:g} would "
-            f"give {settings.target_samples:,}"
-        )
-    try:
-        device = open_device(args.device)
-    except DeviceSpecError as exc:
-        parser.error(f"argument --device: {exc}")
-
-    recording = MemoryRecording()
-    engine = Engine(device, settings, recording)
-    interrupted = threading.Event()
-
-    def on_sigint(signum: int, frame: object) -> None:  # Ctrl+C ends the run; the data is still written
-        interrupted.set()
-        engine.stop(timeout_s=0)
-
-    previous = signal.signal(signal.SIGINT, on_sigint)
-    try:
-        engine.start()
-        while not engine.wait(0.2):
-            pass
-    finally:
-        signal.signal(signal.SIGINT, previous)
-    status = engine.status()
-    if recording.n_samples == 0:
-        print(f"gyrosoft record: {status.message or 'no samples were recorded'}", file=sys.stderr)
-        return 1
-    try:
-        export_recording(recording, args.out, ExportOptions(legacy_layout=args.legacy_layout))
-    except ExportError as exc:
-        print(f"gyrosoft record: {exc}", file=sys.stderr)
-        return 1
-    summary = {
-        "file": str(args.out),
-        "format": suffix.lstrip("."),
-        "device": status.device,
-        "channels": status.channels,
-        "sample_rate_hz": status.sample_rate_hz,
-        "samples_per_channel": recording.n_samples,
-        "samples_lost": recording.samples_lost,
-        "clipped_samples": recording.clipped,
-        "duration_s": recording.n_samples / status.sample_rate_hz,
-        "stop_reason": recording.end.reason if recording.end else "",
-    }
-    print(json.dumps(summary))
-    if any(recording.clipped):
-        print(
-            f"gyrosoft record: warning: codes at the ends of the ADC range (clipped) per channel: "
-            f"{recording.clipped}; lower --gain or widen --vmin/--vmax",
-            file=sys.stderr,
-        )
-    if status.state is State.FAILED:
-        print(
-            f"gyrosoft record: {status.message}; the samples recorded before it were written", file=sys.stderr
-        )
-        return 1
-    return 0

@@ -9,19 +9,10 @@ they are tracked by index and never drawn as data.
 from __future__ import annotations
 
 import threading
-from dataclasses import dataclass
 
 import numpy as np
 
-from gyrosoft.analysis.envelope import bin_size_for, minmax_envelope
-
-
-@dataclass(frozen=True)
-class Run:
-    """Envelope of one gap-free stretch: positions in sample-index units, codes per channel."""
-
-    index: np.ndarray
-    codes: np.ndarray
+from gyrosoft.analysis.envelope import Run, bin_size_for, minmax_envelope
 
 
 class RingBuffer:

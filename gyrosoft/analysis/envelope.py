@@ -8,7 +8,17 @@ as new data scrolls in.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
+
+
+@dataclass(frozen=True)
+class Run:
+    """Envelope of one gap-free stretch: positions in sample-index units, values per channel."""
+
+    index: np.ndarray
+    codes: np.ndarray
 
 
 def bin_size_for(n_samples: int, max_bins: int) -> int:
@@ -65,3 +75,23 @@ def minmax_envelope(values: np.ndarray, first_index: int, bin_size: int) -> tupl
             part.max(0, keepdims=True),
         )
     return np.concatenate(pieces_x), np.concatenate(pieces_y)
+
+
+def coarsen_envelope(index: np.ndarray, values: np.ndarray, bin_size: int) -> tuple[np.ndarray, np.ndarray]:
+    """An envelope (from :func:`minmax_envelope` with a smaller, dividing bin size) in coarser bins.
+
+    Every point lies inside its fine bin, and fine bins nest in coarse ones, so grouping the
+    points by coarse bin and keeping each group's smallest and largest value is exact.
+    """
+    if index.size == 0:
+        return index, values
+    group = np.floor(index / bin_size).astype(np.int64)
+    starts = np.flatnonzero(np.r_[True, group[1:] != group[:-1]])
+    lo = np.minimum.reduceat(values, starts, axis=0)
+    hi = np.maximum.reduceat(values, starts, axis=0)
+    first = index[starts]
+    last = index[np.r_[starts[1:] - 1, index.size - 1]]
+    centre = (first + last) / 2.0
+    y = np.empty((2 * lo.shape[0], values.shape[1]), dtype=values.dtype)
+    y[0::2], y[1::2] = lo, hi
+    return np.repeat(centre, 2), y

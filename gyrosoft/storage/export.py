@@ -9,13 +9,13 @@ from __future__ import annotations
 
 import threading
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from gyrosoft.acquisition.recording import RecordingView
+from gyrosoft.acquisition.recording import RecordingView, Snapshot
 from gyrosoft.storage.metadata import metadata_rows
 
 Progress = Callable[[int, int], None]  # (rows done, rows in all)
@@ -43,10 +43,8 @@ class Chunk:
 
 
 class ChunkReader:
-    """Yields a recording's rows as volts, in chunks, reporting progress and honouring cancel."""
-
-    def metadata(self) -> list[tuple[str, Any]]:
-        return metadata_rows(self.rec.info, self.snapshot)
+    """Yields a recording's rows (all, or a span of them) as volts, in chunks, reporting progress
+    and honouring cancel."""
 
     def __init__(
         self,
@@ -54,24 +52,53 @@ class ChunkReader:
         progress: Progress | None = None,
         cancel: threading.Event | None = None,
         chunk_rows: int | None = None,
+        rows: tuple[int, int] | None = None,
     ) -> None:
         self.rec = rec
         # One consistent view: rows appended during the export, and their gaps and events, are
         # left out of the file and of its description alike.
-        self.snapshot = rec.snapshot()
-        self.total = self.snapshot.n_samples
+        whole = rec.snapshot()
+        self.first, stop = rows if rows is not None else (0, whole.n_samples)
+        stop = min(stop, whole.n_samples)
+        self.total = max(0, stop - self.first)
+        self.recording_rows = whole.n_samples
         self._progress = progress
         self._cancel = cancel
         self._chunk_rows = chunk_rows or CHUNK_ROWS
+        self.snapshot = whole if (self.first, self.total) == (0, whole.n_samples) else self._span(whole)
+
+    def _span(self, whole: Snapshot) -> Snapshot:
+        """The description of a span: its own gaps, events and clipped codes (one reading pass)."""
+        if self.total == 0:
+            return replace(whole, n_samples=0, gaps=(), events=(), clipped=(0,) * self.rec.channels)
+        lo = int(self.rec.rows(self.first, self.first + 1)[0][0])
+        hi = int(self.rec.rows(self.first + self.total - 1, self.first + self.total)[0][0])
+        clipped = np.zeros(self.rec.channels, np.int64)
+        max_code = self.rec.conversion.max_code
+        if max_code is not None:
+            for r0 in range(self.first, self.first + self.total, self._chunk_rows):
+                _, codes = self.rec.rows(r0, min(r0 + self._chunk_rows, self.first + self.total))
+                clipped += np.count_nonzero((codes == 0) | (codes == max_code), axis=0)
+        return replace(
+            whole,
+            n_samples=self.total,
+            gaps=tuple(g for g in whole.gaps if lo < g.index <= hi),
+            events=tuple(e for e in whole.events if lo <= e.index <= hi),
+            clipped=tuple(int(c) for c in clipped),
+        )
+
+    def metadata(self) -> list[tuple[str, Any]]:
+        return metadata_rows(self.rec.info, self.snapshot, self.first, self.recording_rows)
 
     def __iter__(self) -> Iterator[Chunk]:
         conv = self.rec.conversion
-        for r0 in range(0, self.total, self._chunk_rows):
+        stop = self.first + self.total
+        for r0 in range(self.first, stop, self._chunk_rows):
             self.check_cancel()
-            index, codes = self.rec.rows(r0, min(r0 + self._chunk_rows, self.total))
+            index, codes = self.rec.rows(r0, min(r0 + self._chunk_rows, stop))
             yield Chunk(index / self.rec.sample_rate_hz, index, conv.to_volts(codes))
             if self._progress is not None:
-                self._progress(min(r0 + self._chunk_rows, self.total), self.total)
+                self._progress(min(r0 + self._chunk_rows, stop) - self.first, self.total)
         self.check_cancel()  # a cancel during the last chunk still counts
 
     def check_cancel(self) -> None:
@@ -92,8 +119,9 @@ def export_recording(
     options: ExportOptions = ExportOptions(),
     progress: Progress | None = None,
     cancel: threading.Event | None = None,
+    rows: tuple[int, int] | None = None,
 ) -> Path:
-    """Write *rec* to *path*, the format chosen by its extension. Returns the path written."""
+    """Write *rec* (or its rows r0 … r1 − 1) to *path*, the format chosen by its extension."""
     path = Path(path)
     writer = writers().get(path.suffix.lower())
     if writer is None:
@@ -107,7 +135,9 @@ def export_recording(
         raise ExportError(f"{path}: the folder {path.parent} does not exist")
     if options.legacy_layout and path.suffix.lower() != ".xlsx":
         raise ExportError(f"{path.name}: the old program's layout is offered for .xlsx only")
-    reader = ChunkReader(rec, progress, cancel)
+    reader = ChunkReader(rec, progress, cancel, rows=rows)
+    if reader.total == 0:
+        raise ExportError(f"{path.name}: the span chosen holds no samples")
     try:
         writer(reader, path, options)
     except OSError as exc:

@@ -24,8 +24,11 @@ def as_text(value: Any) -> str:
     return json.dumps(value, ensure_ascii=False)
 
 
-def metadata_rows(info: RecordingInfo | None, snap: Snapshot) -> list[tuple[str, Any]]:
-    """(key, value) pairs describing a recording as it stood at *snap*."""
+def metadata_rows(
+    info: RecordingInfo | None, snap: Snapshot, first_row: int = 0, recording_rows: int | None = None
+) -> list[tuple[str, Any]]:
+    """(key, value) pairs describing a recording as it stood at *snap* (or a span of its rows,
+    from *first_row*, of a recording of *recording_rows* rows)."""
     if info is None:
         raise ValueError("the recording has not begun")
     s, conv = info.settings, info.stream.conversion
@@ -53,6 +56,8 @@ def metadata_rows(info: RecordingInfo | None, snap: Snapshot) -> list[tuple[str,
         ("conversion", CONVERSION_RULE),
         ("recording_length_setting_s", s.length_s),
         ("samples_per_channel", snap.n_samples),
+        ("first_row", first_row),
+        ("recording_samples_per_channel", snap.n_samples if recording_rows is None else recording_rows),
         ("samples_lost", snap.samples_lost),
         ("counters", snap.counters),
         ("gaps", gap_rows(snap)),

@@ -1,0 +1,1 @@
+"""The headless sub-commands of ``gyrosoft``: each takes parsed arguments and its parser."""

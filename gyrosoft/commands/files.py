@@ -1,0 +1,162 @@
+"""``gyrosoft export`` and ``gyrosoft info``: files in, files out, and what a file holds."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+from gyrosoft.storage.export import ExportError, ExportOptions, export_recording, writers
+from gyrosoft.storage.reading import FileFormatError
+from gyrosoft.storage.session import Session, SessionError
+from gyrosoft.storage.table_recording import TableRecording, table_info
+
+SESSION_SUFFIX = ".gyro"
+
+
+def load_input(path: Path, recording: str | None, sample_rate: float | None, parser: argparse.ArgumentParser):
+    """The recording to convert: from a session (chosen by --recording) or a table file."""
+    if not path.is_file():
+        parser.error(f"argument IN: {path}: no such file")
+    if path.suffix.lower() == SESSION_SUFFIX:
+        try:
+            session = Session.open(path)
+            summaries = session.recordings()
+            if recording is None:
+                if len(summaries) != 1:
+                    names = ", ".join(f"{i}: {s.name}" for i, s in enumerate(summaries, start=1)) or "none"
+                    parser.error(
+                        f"argument --recording: {path.name} holds {len(summaries)} recordings ({names}); "
+                        "say which"
+                    )
+                return session.recording(summaries[0].id)
+            return session.recording(session.find(recording))
+        except SessionError as exc:
+            parser.error(f"argument --recording: {exc}" if recording else f"argument IN: {exc}")
+    if recording is not None:
+        parser.error("argument --recording: only a session (.gyro) holds several recordings")
+    from gyrosoft.storage.importing import import_table
+
+    try:
+        table = import_table(path, sample_rate)
+    except FileFormatError as exc:
+        print(f"gyrosoft: {exc}", file=sys.stderr)
+        raise SystemExit(1) from None
+    info = table_info(
+        path, table.format, table.sample_rate_hz, table.values.shape[1], table.conversion, table.metadata
+    )
+    return TableRecording(info, table.index, table.values)
+
+
+def export_command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
+    out: Path = args.output
+    suffix = out.suffix.lower()
+    if suffix != SESSION_SUFFIX and suffix not in writers():
+        known = ", ".join([SESSION_SUFFIX, *sorted(writers())])
+        parser.error(f"argument OUT: unknown format {out.suffix or '(no extension)'!r}; use {known}")
+    if not out.parent.resolve().is_dir():
+        parser.error(f"argument OUT: the folder {out.parent} does not exist")
+    if out.resolve() == args.input.resolve():
+        parser.error("argument OUT: the same file as IN")
+    rec = load_input(args.input, args.recording, args.sample_rate, parser)
+    r0, r1 = span_rows(rec, args.start_s, args.stop_s, parser)
+    if suffix == SESSION_SUFFIX:
+        try:
+            session = Session.create(out)
+            index, values = rec.rows(r0, r1)
+            name = getattr(rec, "name", None) or args.input.stem
+            session.add_table(name, rec.info, index, values, source=str(args.input))
+            session.close()
+        except SessionError as exc:
+            parser.error(f"argument OUT: {exc}")
+    else:
+        try:
+            export_recording(rec, out, ExportOptions(legacy_layout=args.legacy_layout), rows=(r0, r1))
+        except ExportError as exc:
+            print(f"gyrosoft export: {exc}", file=sys.stderr)
+            return 1
+    print(json.dumps({"file": str(out), "format": suffix.lstrip("."), **recording_summary(rec, r0, r1)}))
+    return 0
+
+
+def span_rows(
+    rec, start_s: float | None, stop_s: float | None, parser: argparse.ArgumentParser
+) -> tuple[int, int]:
+    """Rows whose times lie in [start_s, stop_s)."""
+    n = rec.n_samples
+    if start_s is None and stop_s is None:
+        return 0, n
+    if start_s is not None and stop_s is not None and stop_s <= start_s:
+        parser.error(f"argument --to: {stop_s:g} s is not after --from {start_s:g} s")
+    rate = rec.sample_rate_hz
+    r0 = first_row_at(rec, start_s * rate) if start_s is not None else 0
+    r1 = first_row_at(rec, stop_s * rate) if stop_s is not None else n
+    if r1 <= r0:
+        parser.error(f"argument --from/--to: no samples between them (the recording spans 0…{n / rate:g} s)")
+    return r0, r1
+
+
+def first_row_at(rec, index: float) -> int:
+    """The first row whose sample index is at or after *index* (binary search, a row at a time)."""
+    lo, hi = 0, rec.n_samples
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if rec.rows(mid, mid + 1)[0][0] < index:
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo
+
+
+def recording_summary(rec, r0: int = 0, r1: int | None = None) -> dict[str, Any]:
+    r1 = rec.n_samples if r1 is None else r1
+    snap = rec.snapshot()
+    return {
+        "name": getattr(rec, "name", ""),
+        "state": getattr(rec, "state", "complete"),
+        "device": rec.info.device.description,
+        "channels": rec.channels,
+        "sample_rate_hz": rec.sample_rate_hz,
+        "samples_per_channel": r1 - r0,
+        "duration_s": (r1 - r0) / rec.sample_rate_hz,
+        "samples_lost": snap.samples_lost,
+        "started_utc": rec.info.started_utc.isoformat(),
+        "values": "volts" if rec.conversion.max_code is None else "codes",
+    }
+
+
+def info_command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
+    path: Path = args.file
+    if path.suffix.lower() == SESSION_SUFFIX and path.is_file():
+        try:
+            session = Session.open(path)
+        except SessionError as exc:
+            print(f"gyrosoft info: {exc}", file=sys.stderr)
+            return 1
+        recordings = []
+        for number, summary in enumerate(session.recordings(), start=1):
+            rec = session.recording(summary.id)
+            entry = {"number": number, **recording_summary(rec)}
+            entry |= {
+                "operator": summary.operator,
+                "sensor_serial": summary.sensor_serial,
+                "notes": summary.notes,
+            }
+            entry["metadata"] = {"identification": rec.info.device.identification, "counters": rec.counters}
+            recordings.append(entry)
+        print(json.dumps({"file": str(path), "format": "gyrosoft-session", "recordings": recordings}))
+        if session.recovered:
+            print(
+                f"gyrosoft info: recovered {len(session.recovered)} recording(s) left by a crash",
+                file=sys.stderr,
+            )
+        return 0
+    rec = load_input(path, None, args.sample_rate, parser)
+    summary = recording_summary(rec)
+    summary["metadata"] = rec.info.device.identification
+    print(
+        json.dumps({"file": str(path), "format": rec.info.device.identification.get("format", ""), **summary})
+    )
+    return 0

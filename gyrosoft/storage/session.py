@@ -1,0 +1,474 @@
+"""A session file: recordings kept safe on disk from the moment their samples arrive.
+
+:class:`Session` opens or creates a ``*.gyro`` file, lists its recordings, renames, deletes and
+annotates them, imports tables into it, and hands out a :class:`SessionWriter` for a new
+recording and a :class:`StoredRecording` (a read-only :class:`RecordingView`) for any recording,
+including one another process is still writing. Opening a file also recovers recordings left
+by a crash: a recording still marked ``recording`` whose writer's lock is free is marked
+``recovered``; everything committed before the crash is in it.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import sqlite3
+from dataclasses import dataclass
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from gyrosoft import __version__
+from gyrosoft.acquisition.adc import Conversion, VoltsAsRecorded
+from gyrosoft.acquisition.device import DeviceInfo, Event, StreamFormat
+from gyrosoft.acquisition.recording import Gap, RecordingEnd, RecordingInfo, Snapshot
+from gyrosoft.analysis.envelope import Run, bin_size_for, coarsen_envelope, minmax_envelope
+from gyrosoft.settings import AcquisitionSettings
+from gyrosoft.storage.filelock import FileLock
+from gyrosoft.storage.session_schema import (
+    CHUNK_ROWS,
+    FORMAT,
+    INSERT_CHUNK,
+    OVERVIEW_BIN,
+    SCHEMA,
+    SCHEMA_VERSION,
+    connect,
+)
+from gyrosoft.storage.session_writer import SessionWriter, lock_path
+
+EDITABLE = ("name", "operator", "sensor_serial", "notes")
+
+
+class SessionError(Exception):
+    """A session file that cannot be used; the message names the file and the reason."""
+
+
+@dataclass(frozen=True)
+class RecordingSummary:
+    """One line of the recording browser."""
+
+    id: int
+    name: str
+    state: str  # "recording", "complete" or "recovered"
+    started_utc: str
+    channels: int
+    sample_rate_hz: float
+    n_samples: int
+    samples_lost: int
+    operator: str
+    sensor_serial: str
+    notes: str
+    device: str
+    source: str
+
+    @property
+    def duration_s(self) -> float:
+        return self.n_samples / self.sample_rate_hz
+
+
+class Session:
+    def __init__(self, path: Path, create: bool = False) -> None:
+        self.path = Path(path)
+        self.recovered: list[int] = []
+        try:
+            if create:
+                self.path.parent.mkdir(parents=True, exist_ok=True)
+            elif not self.path.is_file():
+                raise SessionError(f"{self.path}: no such session file")
+            self.con = connect(self.path, create=create)
+            self._check_or_initialise(create)
+            self.recovered = self._recover()
+        except sqlite3.DatabaseError as exc:
+            raise SessionError(f"{self.path}: not a Gyrosoft session file ({exc})") from None
+
+    @classmethod
+    def open(cls, path: Path | str) -> Session:
+        return cls(Path(path))
+
+    @classmethod
+    def create(cls, path: Path | str) -> Session:
+        """Open *path*, creating an empty session there if there is none."""
+        return cls(Path(path), create=True)
+
+    def close(self) -> None:
+        self.con.close()
+
+    def _check_or_initialise(self, create: bool) -> None:
+        tables = {r[0] for r in self.con.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+        if "session" not in tables:
+            if not create and tables:
+                raise SessionError(f"{self.path}: an SQLite file, but not a Gyrosoft session")
+            self.con.executescript(SCHEMA)
+            self.con.executemany(
+                "INSERT OR REPLACE INTO session (key, value) VALUES (?, ?)",
+                [
+                    ("format", FORMAT),
+                    ("schema_version", str(SCHEMA_VERSION)),
+                    ("created_utc", datetime.now(timezone.utc).isoformat(timespec="seconds")),
+                    ("program", f"Gyrosoft {__version__}"),
+                ],
+            )
+            return
+        facts = dict(self.con.execute("SELECT key, value FROM session"))
+        if facts.get("format") != FORMAT:
+            raise SessionError(f"{self.path}: not a Gyrosoft session file")
+        if int(facts.get("schema_version", "0")) > SCHEMA_VERSION:
+            raise SessionError(
+                f"{self.path}: written by a newer Gyrosoft (schema {facts['schema_version']}); "
+                f"this one reads up to {SCHEMA_VERSION}"
+            )
+
+    def _recover(self) -> list[int]:
+        """Mark recordings whose writer died as recovered; their committed samples stand."""
+        recovered = []
+        for (rid,) in self.con.execute("SELECT id FROM recordings WHERE state = 'recording'").fetchall():
+            lock = FileLock(lock_path(self.path, rid))
+            if not lock.acquire():
+                continue  # its writer is alive: a recording in progress, readable as it grows
+            try:
+                self._repair_totals(rid)
+                self.con.execute(
+                    "UPDATE recordings SET state = 'recovered', writer_pid = NULL WHERE id = ?", (rid,)
+                )
+                recovered.append(rid)
+            finally:
+                lock.release()
+        return recovered
+
+    def _repair_totals(self, rid: int) -> None:
+        """After a crash the totals may trail the chunks: recount them from the chunks."""
+        row = self.con.execute(
+            "SELECT COALESCE(SUM(n), 0), COALESCE(MAX(first_index + n), 0)"
+            " FROM chunks WHERE recording_id = ?",
+            (rid,),
+        ).fetchone()
+        self.con.execute(
+            "UPDATE recordings SET n_rows = ?, next_index = ? WHERE id = ?", (row[0], row[1], rid)
+        )
+
+    # --- listing and editing -------------------------------------------------------------------
+    def recordings(self) -> list[RecordingSummary]:
+        rows = self.con.execute(
+            "SELECT r.id, r.name, r.state, r.started_utc, r.channels, r.sample_rate_hz, r.n_rows,"
+            " (SELECT COALESCE(SUM(count), 0) FROM gaps g WHERE g.recording_id = r.id),"
+            " r.operator, r.sensor_serial, r.notes, r.device, r.source FROM recordings r ORDER BY r.id"
+        ).fetchall()
+        return [
+            RecordingSummary(*row[:11], device=json.loads(row[11]).get("description", ""), source=row[12])
+            for row in rows
+        ]
+
+    def find(self, name_or_index: str) -> int:
+        """A recording's id from its name, or from its position (1, 2 …) in the list."""
+        summaries = self.recordings()
+        by_name = [s.id for s in summaries if s.name == name_or_index]
+        if len(by_name) == 1:
+            return by_name[0]
+        if len(by_name) > 1:
+            raise SessionError(
+                f"{self.path.name}: {len(by_name)} recordings are named {name_or_index!r}; give its number"
+            )
+        if name_or_index.isdigit() and 1 <= int(name_or_index) <= len(summaries):
+            return summaries[int(name_or_index) - 1].id
+        names = ", ".join(f"{i}: {s.name}" for i, s in enumerate(summaries, start=1)) or "none"
+        raise SessionError(f"{self.path.name}: no recording {name_or_index!r} (there are: {names})")
+
+    def update(self, rid: int, **fields: str) -> None:
+        """Set a recording's name, operator, sensor serial number or notes."""
+        unknown = set(fields) - set(EDITABLE)
+        if unknown:
+            raise ValueError(f"not editable: {', '.join(sorted(unknown))}")
+        if "name" in fields and not fields["name"].strip():
+            raise ValueError("a recording needs a name")
+        for key, value in fields.items():
+            self.con.execute(f"UPDATE recordings SET {key} = ? WHERE id = ?", (value, rid))
+
+    def delete(self, rid: int) -> None:
+        if self.recording(rid).state == "recording":
+            raise SessionError(f"{self.path.name}: recording {rid} is still being recorded")
+        self.con.execute("BEGIN IMMEDIATE")
+        for table in ("chunks", "gaps", "events"):
+            self.con.execute(f"DELETE FROM {table} WHERE recording_id = ?", (rid,))
+        self.con.execute("DELETE FROM recordings WHERE id = ?", (rid,))
+        self.con.execute("COMMIT")
+
+    def next_name(self) -> str:
+        return f"Recording {len(self.recordings()) + 1}"
+
+    # --- recordings in and out -------------------------------------------------------------------
+    def new_recording(
+        self, name: str | None = None, operator: str = "", sensor_serial: str = ""
+    ) -> SessionWriter:
+        """A sink for the engine: the recording is created when the engine begins it."""
+        return SessionWriter(self.path, name or self.next_name(), operator, sensor_serial)
+
+    def recording(self, rid: int) -> StoredRecording:
+        return StoredRecording(self, rid)
+
+    def add_table(
+        self,
+        name: str,
+        info: RecordingInfo,
+        index: np.ndarray,
+        values: np.ndarray,
+        metadata: dict[str, Any] | None = None,
+        source: str = "",
+    ) -> int:
+        """Store a whole recording at once (an import), in one transaction: all of it or nothing."""
+        stream, scale = info.stream, info.stream.conversion
+        volts = isinstance(scale, VoltsAsRecorded)
+        dtype = "<f8" if volts else "<u2"
+        values = np.asarray(values, dtype=np.float64 if volts else np.uint16)
+        con = self.con
+        con.execute("BEGIN IMMEDIATE")
+        try:
+            cur = con.execute(
+                "INSERT INTO recordings (name, state, kind, channels, sample_rate_hz,"
+                " bits, vmin, vmax, gain, settings, device, started_utc, ended_utc,"
+                " stop_reason, n_rows, next_index, counters, source)"
+                " VALUES (?, 'complete', ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                (
+                    name,
+                    "volts" if volts else "codes",
+                    stream.channels,
+                    stream.sample_rate_hz,
+                    None if volts else scale.bits,
+                    None if volts else scale.vmin,
+                    None if volts else scale.vmax,
+                    None if volts else scale.gain,
+                    json.dumps(info.settings.to_dict()),
+                    json.dumps(
+                        {
+                            "kind": info.device.kind,
+                            "description": info.device.description,
+                            "identification": {**info.device.identification, **(metadata or {})},
+                        }
+                    ),
+                    info.started_utc.isoformat(),
+                    info.started_utc.isoformat(),
+                    "imported",
+                    int(values.shape[0]),
+                    int(index[-1]) + 1 if index.size else 0,
+                    json.dumps({"samples_recorded": int(values.shape[0])}),
+                    source,
+                ),
+            )
+            rid = int(cur.lastrowid)
+            runs = np.flatnonzero(np.diff(index) != 1) + 1
+            bounds = [0, *runs.tolist(), index.size]
+            for a, b in itertools.pairwise(bounds):
+                if a:  # a run after the first begins after a gap
+                    con.execute(
+                        "INSERT INTO gaps (recording_id, first_index, count, estimated) VALUES (?, ?, ?, 0)",
+                        (rid, int(index[a - 1]) + 1, int(index[a] - index[a - 1] - 1)),
+                    )
+                for start in range(a, b, CHUNK_ROWS):
+                    stop = min(b, start + CHUNK_ROWS)
+                    data = values[start:stop]
+                    ov_index, ov_values = minmax_envelope(data, int(index[start]), OVERVIEW_BIN)
+                    con.execute(
+                        INSERT_CHUNK,
+                        (
+                            rid,
+                            start,
+                            int(index[start]),
+                            stop - start,
+                            data.astype(dtype).tobytes(),
+                            ov_index.astype("<f8").tobytes(),
+                            ov_values.astype(dtype).tobytes(),
+                        ),
+                    )
+            con.execute("COMMIT")
+        except BaseException:
+            con.execute("ROLLBACK")
+            raise
+        return rid
+
+    def save_as(self, target: Path) -> None:
+        """Copy the whole session to *target* (SQLite's online backup: consistent while in use)."""
+        target = Path(target)
+        if target.resolve() == self.path.resolve():
+            raise SessionError(f"{target}: that is this session's own file")
+        tmp = target.with_name(f".{target.name}.partial")
+        tmp.unlink(missing_ok=True)
+        dest = sqlite3.connect(str(tmp))
+        try:
+            self.con.backup(dest)
+        finally:
+            dest.close()
+        tmp.replace(target)
+
+
+def read_rows(con: sqlite3.Connection, rid: int, r0: int, r1: int, dtype) -> tuple[np.ndarray, np.ndarray]:
+    """Sample indices and values of rows r0 … r1 − 1 of recording *rid*."""
+    chunks = con.execute(
+        "SELECT first_row, first_index, n, data FROM chunks WHERE recording_id = ? AND first_row < ?"
+        " AND first_row + n > ? ORDER BY first_row",
+        (rid, r1, r0),
+    ).fetchall()
+    stored = np.dtype("<u2") if np.dtype(dtype) == np.uint16 else np.dtype("<f8")
+    parts_index, parts_values = [], []
+    for first_row, first_index, n, data in chunks:
+        values = np.frombuffer(data, dtype=stored).reshape(n, -1)
+        a, b = max(r0, first_row) - first_row, min(r1, first_row + n) - first_row
+        parts_index.append(first_index + np.arange(a, b, dtype=np.int64))
+        parts_values.append(values[a:b].astype(dtype))
+    if not parts_index:
+        return np.zeros(0, np.int64), np.zeros((0, 1), dtype)
+    return np.concatenate(parts_index), np.concatenate(parts_values)
+
+
+class StoredRecording:
+    """A recording in a session file, read as it stands (and as it grows, if still recording)."""
+
+    def __init__(self, session: Session, rid: int) -> None:
+        self.session = session
+        self.id = rid
+        row = session.con.execute(
+            "SELECT name, state, kind, channels, sample_rate_hz, bits, vmin, vmax, gain, settings, device,"
+            " started_utc, source FROM recordings WHERE id = ?",
+            (rid,),
+        ).fetchone()
+        if row is None:
+            raise SessionError(f"{session.path.name}: no recording {rid}")
+        name, _state, kind, channels, rate, bits, vmin, vmax, gain, settings, device, started, source = row
+        self.name, self.source = name, source
+        scale = VoltsAsRecorded() if kind == "volts" else Conversion(bits, vmin, vmax, gain)
+        self._dtype = np.float64 if kind == "volts" else np.uint16
+        d = json.loads(device)
+        self.info = RecordingInfo(
+            AcquisitionSettings.from_dict(json.loads(settings)),
+            StreamFormat(channels, rate, scale),
+            DeviceInfo(d.get("kind", ""), d.get("description", ""), d.get("identification", {})),
+            datetime.fromisoformat(started),
+        )
+
+    @property
+    def state(self) -> str:
+        return self._row("state")[0]
+
+    # --- RecordingView ------------------------------------------------------------------------------
+    def _row(self, columns: str) -> tuple:
+        return self.session.con.execute(
+            f"SELECT {columns} FROM recordings WHERE id = ?", (self.id,)
+        ).fetchone()
+
+    @property
+    def end(self) -> RecordingEnd | None:
+        state, ended, reason, elapsed = self._row("state, ended_utc, stop_reason, elapsed_s")
+        if state == "recording":
+            return None
+        if state == "recovered":
+            return RecordingEnd(
+                datetime.now(timezone.utc), "recovered after the program ended unexpectedly", 0.0
+            )
+        return RecordingEnd(datetime.fromisoformat(ended), reason or "", elapsed or 0.0)
+
+    @property
+    def gaps(self) -> list[Gap]:
+        rows = self.session.con.execute(
+            "SELECT first_index, count, estimated FROM gaps WHERE recording_id = ? ORDER BY first_index",
+            (self.id,),
+        )
+        return [Gap(i, c, bool(e)) for i, c, e in rows]
+
+    @property
+    def events(self) -> list[Event]:
+        rows = self.session.con.execute(
+            "SELECT sample_index, kind, data FROM events WHERE recording_id = ? ORDER BY rowid", (self.id,)
+        )
+        return [Event(i, k, json.loads(d)) for i, k, d in rows]
+
+    @property
+    def counters(self) -> dict[str, int]:
+        return json.loads(self._row("counters")[0])
+
+    @property
+    def n_samples(self) -> int:
+        return int(self._row("n_rows")[0])
+
+    @property
+    def samples_lost(self) -> int:
+        return sum(g.count for g in self.gaps)
+
+    @property
+    def clipped(self) -> list[int]:
+        return json.loads(self._row("clipped")[0]) or [0] * self.channels
+
+    @property
+    def conversion(self):
+        return self.info.stream.conversion
+
+    @property
+    def sample_rate_hz(self) -> float:
+        return self.info.stream.sample_rate_hz
+
+    @property
+    def channels(self) -> int:
+        return self.info.stream.channels
+
+    def snapshot(self) -> Snapshot:
+        con = self.session.con
+        con.execute("BEGIN")  # one read transaction: all of it as of one commit
+        try:
+            n, counters, clipped, following = self._row("n_rows, counters, clipped, next_index")
+            end = self.end
+            gaps = tuple(g for g in self.gaps if end is not None or g.index < following)
+            events = tuple(e for e in self.events if end is not None or e.index < following)
+        finally:
+            con.execute("COMMIT")
+        clipped_list = json.loads(clipped) or [0] * self.channels
+        return Snapshot(n, gaps, events, tuple(clipped_list), json.loads(counters), end)
+
+    def rows(self, r0: int, r1: int) -> tuple[np.ndarray, np.ndarray]:
+        index, values = read_rows(self.session.con, self.id, max(0, r0), r1, self._dtype)
+        return index, values.reshape(index.size, self.channels)
+
+    # --- for drawing -------------------------------------------------------------------------
+    def span(self) -> tuple[int, int]:
+        first = self.session.con.execute(
+            "SELECT MIN(first_index), MAX(first_index + n) FROM chunks WHERE recording_id = ?", (self.id,)
+        ).fetchone()
+        return (first[0] or 0, first[1] or 0)
+
+    def envelope(self, i0: int, i1: int, max_bins: int) -> list[Run]:
+        """Min/max envelopes of [i0, i1), one per gap-free run: from the stored overview when the
+        span is long, from the samples when it is short. Memory stays within a few screenfuls."""
+        b = bin_size_for(max(0, i1 - i0), max_bins)
+        use_overview = b >= OVERVIEW_BIN
+        column = "ov_index, ov_values" if use_overview else "data"
+        chunks = self.session.con.execute(
+            f"SELECT first_index, n, {column} FROM chunks WHERE recording_id = ? AND first_index < ?"
+            " AND first_index + n > ? ORDER BY first_index",
+            (self.id, i1, i0),
+        ).fetchall()
+        stored = np.dtype("<f8") if self._dtype == np.float64 else np.dtype("<u2")
+        runs: list[Run] = []
+        pieces: list[tuple[np.ndarray, np.ndarray]] = []
+        last_end: int | None = None
+
+        def close_run() -> None:
+            if pieces:
+                runs.append(
+                    Run(np.concatenate([p[0] for p in pieces]), np.concatenate([p[1] for p in pieces]))
+                )
+                pieces.clear()
+
+        for row in chunks:
+            first_index, n = row[0], row[1]
+            if last_end is not None and first_index != last_end:
+                close_run()
+            last_end = first_index + n
+            if use_overview:
+                x = np.frombuffer(row[2], dtype="<f8")
+                y = np.frombuffer(row[3], dtype=stored).reshape(x.size, self.channels)
+                keep = (x >= i0) & (x < i1)
+                pieces.append(coarsen_envelope(x[keep], y[keep], b))
+            else:
+                values = np.frombuffer(row[2], dtype=stored).reshape(n, self.channels)
+                a, z = max(i0, first_index) - first_index, min(i1, first_index + n) - first_index
+                pieces.append(minmax_envelope(values[a:z], first_index + a, b))
+        close_run()
+        return runs

@@ -1,0 +1,92 @@
+"""The layout of a session file (``*.gyro``: SQLite, WAL mode), shared by its reader and writer.
+
+- ``session``: key/value facts about the file (format, schema version, program).
+- ``recordings``: one row per recording: its stream (channels, rate, how values become volts),
+  settings, device, times, state (``recording`` → ``complete``, or ``recovered`` after a crash),
+  counters, and what the operator adds (name, operator, sensor serial number, notes).
+- ``chunks``: the samples, as raw little-endian codes (``<u2``) or, for tables imported as volts,
+  ``<f8``; each chunk a gap-free run of at most ``CHUNK_ROWS`` rows, with its min/max overview
+  (one min and one max per ``OVERVIEW_BIN`` samples) for drawing long recordings quickly.
+- ``gaps`` and ``events``: as the engine reports them.
+"""
+
+from __future__ import annotations
+
+import sqlite3
+from pathlib import Path
+
+FORMAT = "Gyrosoft session"
+SCHEMA_VERSION = 1
+CHUNK_ROWS = 65536
+OVERVIEW_BIN = 1024
+BUSY_TIMEOUT_S = 10.0
+
+SCHEMA = """
+CREATE TABLE IF NOT EXISTS session (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS recordings (
+    id INTEGER PRIMARY KEY,
+    name TEXT NOT NULL,
+    state TEXT NOT NULL,
+    kind TEXT NOT NULL,
+    channels INTEGER NOT NULL,
+    sample_rate_hz REAL NOT NULL,
+    bits INTEGER, vmin REAL, vmax REAL, gain REAL,
+    settings TEXT NOT NULL,
+    device TEXT NOT NULL,
+    started_utc TEXT NOT NULL,
+    ended_utc TEXT,
+    stop_reason TEXT,
+    elapsed_s REAL,
+    n_rows INTEGER NOT NULL DEFAULT 0,
+    next_index INTEGER NOT NULL DEFAULT 0,
+    counters TEXT NOT NULL DEFAULT '{}',
+    clipped TEXT NOT NULL DEFAULT '[]',
+    operator TEXT NOT NULL DEFAULT '',
+    sensor_serial TEXT NOT NULL DEFAULT '',
+    notes TEXT NOT NULL DEFAULT '',
+    source TEXT NOT NULL DEFAULT '',
+    writer_pid INTEGER
+);
+CREATE TABLE IF NOT EXISTS chunks (
+    recording_id INTEGER NOT NULL REFERENCES recordings(id) ON DELETE CASCADE,
+    first_row INTEGER NOT NULL,
+    first_index INTEGER NOT NULL,
+    n INTEGER NOT NULL,
+    data BLOB NOT NULL,
+    ov_index BLOB NOT NULL,
+    ov_values BLOB NOT NULL,
+    PRIMARY KEY (recording_id, first_row)
+);
+CREATE INDEX IF NOT EXISTS chunks_by_index ON chunks (recording_id, first_index);
+CREATE TABLE IF NOT EXISTS gaps (
+    recording_id INTEGER NOT NULL REFERENCES recordings(id) ON DELETE CASCADE,
+    first_index INTEGER NOT NULL,
+    count INTEGER NOT NULL,
+    estimated INTEGER NOT NULL
+);
+CREATE TABLE IF NOT EXISTS events (
+    recording_id INTEGER NOT NULL REFERENCES recordings(id) ON DELETE CASCADE,
+    sample_index INTEGER NOT NULL,
+    kind TEXT NOT NULL,
+    data TEXT NOT NULL
+);
+CREATE INDEX IF NOT EXISTS gaps_by_recording ON gaps (recording_id);
+CREATE INDEX IF NOT EXISTS events_by_recording ON events (recording_id);
+"""
+
+
+INSERT_CHUNK = (
+    "INSERT OR REPLACE INTO chunks (recording_id, first_row, first_index, n, data, ov_index, ov_values)"
+    " VALUES (?, ?, ?, ?, ?, ?, ?)"
+)
+
+
+def connect(path: Path, create: bool = False) -> sqlite3.Connection:
+    """A connection with the settings every user of the file needs (WAL, durable commits)."""
+    if not create and not Path(path).is_file():
+        raise FileNotFoundError(path)
+    con = sqlite3.connect(str(path), timeout=BUSY_TIMEOUT_S, isolation_level=None, check_same_thread=True)
+    con.execute("PRAGMA journal_mode=WAL")
+    con.execute("PRAGMA synchronous=FULL")  # a commit survives a power cut, not just a crash
+    con.execute("PRAGMA foreign_keys=ON")
+    return con
