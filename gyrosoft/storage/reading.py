@@ -1,8 +1,13 @@
-"""Reading back the files Gyrosoft writes (text and xlsx), exactly.
+"""Reading back the files Gyrosoft writes (text, CSV and xlsx), exactly.
 
 Values in volts are turned back into the ADC codes they came from, with the conversion the file
 itself records; a value that is not within a hundredth of a code of the grid, or a time that is
 not on the sample clock, means the file is not what it claims and is refused with the row named.
+A recording that was itself imported as volts (no ADC codes) reads back as volts, unchanged.
+
+Before openpyxl sees an xlsx, :func:`check_xlsx_archive` checks the zip's declared sizes (a zip
+bomb is refused) and the XML's prologue (entity definitions are refused; openpyxl also parses
+through defusedxml, which must be installed).
 """
 
 from __future__ import annotations
@@ -10,15 +15,27 @@ from __future__ import annotations
 import json
 import math
 import warnings
-from dataclasses import dataclass
+import zipfile
+import zlib
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from gyrosoft.acquisition.adc import Conversion
+from gyrosoft.acquisition.adc import Conversion, VoltsAsRecorded
 
 GRID_TOLERANCE = 0.01  # in codes, and in sample periods for times
+VOLTS_RULE = "none: the values are volts as recorded (an imported table, no ADC codes)"
+
+# An xlsx is a zip of XML files. Limits checked on its directory before anything is unpacked
+# (zipfile never yields more than a member's declared size, so the declared sizes bind):
+MAX_XLSX_UNPACKED_BYTES = 1 << 30  # all members together, unpacked: 1 GiB (≈ 7 million rows)
+MAX_ZIP_RATIO = 100  # unpacked/packed, for members above ZIP_RATIO_FROM_BYTES; real sheets: 8…15
+ZIP_RATIO_FROM_BYTES = 1 << 20
+MAX_ZIP_MEMBERS = 10_000
+XML_PROLOGUE_BYTES = 64 << 10  # where a DOCTYPE (and so an entity definition) would have to be
+_DTD_MARKERS = tuple(m.encode(enc) for m in ("<!DOCTYPE", "<!ENTITY") for enc in ("ascii", "utf-16-le"))
 
 
 class FileFormatError(ValueError):
@@ -38,17 +55,53 @@ class LoadedRecording:
         return int(self.codes.shape[1])
 
 
+@dataclass(frozen=True)
+class LoadedVolts:
+    """A Gyrosoft export of a recording that holds volts as recorded (one imported as a table)."""
+
+    metadata: dict[str, Any]
+    sample_rate_hz: float
+    index: np.ndarray  # int64 sample index of each row
+    volts: np.ndarray  # (rows, channels) float64, exactly as written
+    conversion: VoltsAsRecorded = field(default_factory=VoltsAsRecorded)
+
+    @property
+    def channels(self) -> int:
+        return int(self.volts.shape[1])
+
+
 def read_recording(path: Path | str) -> LoadedRecording:
+    """A Gyrosoft export (.txt, .tsv, .csv or .xlsx) back as its exact ADC codes."""
+    path = Path(path)
+    loaded = read_export(path)
+    if isinstance(loaded, LoadedVolts):
+        raise FileFormatError(
+            f"{path.name}: holds volts as recorded (an imported table), not ADC codes: "
+            "it cannot be read back as a device's codes"
+        )
+    return loaded
+
+
+def read_export(path: Path | str, kind: str | None = None) -> LoadedRecording | LoadedVolts:
+    """A Gyrosoft export as codes, or as volts when it was written from volts.
+
+    *kind* (``"text"`` or ``"xlsx"``) overrides the choice by extension; text files may be
+    tab- or comma-separated (the .txt/.tsv and .csv exports).
+    """
     path = Path(path)
     if not path.is_file():
         raise FileFormatError(f"{path}: no such file")
     suffix = path.suffix.lower()
-    if suffix in (".txt", ".tsv"):
+    if kind is None:
+        kind = {".txt": "text", ".tsv": "text", ".csv": "text", ".xlsx": "xlsx"}.get(suffix)
+    if kind == "text":
         metadata, header, rows, first_line = _read_text(path)
-    elif suffix == ".xlsx":
+    elif kind == "xlsx":
         metadata, header, rows, first_line = _read_xlsx(path)
     else:
-        raise FileFormatError(f"{path.name}: not a Gyrosoft recording (.txt, .tsv or .xlsx)")
+        raise FileFormatError(f"{path.name}: not a Gyrosoft recording (.txt, .tsv, .csv or .xlsx)")
+    if "adc_bits" not in metadata and metadata.get("conversion") == VOLTS_RULE:
+        return _to_volts(path, metadata, header, rows, first_line)
     return _to_codes(path, metadata, header, rows, first_line)
 
 
@@ -59,7 +112,9 @@ def _read_text(path: Path) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
             number = 0
             for number, line in enumerate(fh, start=1):  # noqa: B007 - number is used after the loop
                 if not line.startswith("#"):
-                    header = line.rstrip("\n").split("\t")
+                    text = line.rstrip("\r\n")
+                    delimiter = "\t" if "\t" in text or "," not in text else ","
+                    header = text.split(delimiter)
                     break
                 key, sep, value = line[1:].strip().partition(": ")
                 if sep:
@@ -69,7 +124,7 @@ def _read_text(path: Path) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
             try:
                 with warnings.catch_warnings():
                     warnings.simplefilter("ignore", UserWarning)  # "no data": reported below
-                    rows = np.loadtxt(fh, delimiter="\t", ndmin=2, dtype=np.float64)
+                    rows = np.loadtxt(fh, delimiter=delimiter, ndmin=2, dtype=np.float64)
             except ValueError as exc:
                 raise FileFormatError(f"{path.name}: {_loadtxt_place(exc, number)}") from None
     except UnicodeDecodeError:
@@ -89,43 +144,119 @@ def _loadtxt_place(exc: ValueError, header_line: int) -> str:
     return text
 
 
-def _read_xlsx(path: Path) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
+def check_xlsx_archive(path: Path) -> None:
+    """Refuse, before openpyxl unpacks anything, an xlsx that is no zip, a truncated one, a zip
+    bomb, or one whose XML declares a document type (the way to an XML entity attack)."""
+    import openpyxl
+
+    if not openpyxl.DEFUSEDXML:
+        raise FileFormatError(
+            f"{path.name}: reading xlsx needs the defusedxml package (protection against XML entity "
+            "attacks); install it"
+        )
+    with open(path, "rb") as fh:
+        magic = fh.read(4)
+    if magic not in (b"PK\x03\x04", b"PK\x05\x06"):
+        raise FileFormatError(f"{path.name}: not a readable xlsx workbook: not a zip archive, as an xlsx is")
+    try:
+        with zipfile.ZipFile(path) as zf:
+            infos = zf.infolist()
+            if len(infos) > MAX_ZIP_MEMBERS:
+                raise FileFormatError(
+                    f"{path.name}: refused: the zip holds {len(infos):,} files, more than the "
+                    f"{MAX_ZIP_MEMBERS:,} an xlsx may have"
+                )
+            total = sum(i.file_size for i in infos)
+            if total > MAX_XLSX_UNPACKED_BYTES:
+                raise FileFormatError(
+                    f"{path.name}: refused: it would unpack to {total:,} bytes, more than the limit of "
+                    f"{MAX_XLSX_UNPACKED_BYTES:,} bytes ({MAX_XLSX_UNPACKED_BYTES >> 20} MiB) for an xlsx "
+                    "(a zip bomb?)"
+                )
+            for info in infos:
+                ratio = info.file_size / max(info.compress_size, 1)
+                if info.file_size > ZIP_RATIO_FROM_BYTES and ratio > MAX_ZIP_RATIO:
+                    raise FileFormatError(
+                        f"{path.name}: refused: {info.filename} would unpack {ratio:,.0f} times its packed "
+                        f"size, more than the limit of {MAX_ZIP_RATIO} (a zip bomb?)"
+                    )
+            for info in infos:
+                if info.filename.lower().endswith((".xml", ".rels", ".vml")):
+                    with zf.open(info) as member:
+                        head = member.read(XML_PROLOGUE_BYTES)
+                    if any(marker in head for marker in _DTD_MARKERS):
+                        raise FileFormatError(
+                            f"{path.name}: refused: {info.filename} declares a document type or entities, "
+                            "which no xlsx needs (an XML entity attack?)"
+                        )
+    except (zipfile.BadZipFile, zlib.error, EOFError, NotImplementedError, ValueError) as exc:
+        if isinstance(exc, FileFormatError):
+            raise
+        raise FileFormatError(
+            f"{path.name}: not a readable xlsx workbook: truncated or damaged ({exc})"
+        ) from None
+
+
+def open_xlsx(path: Path) -> Any:
+    """An openpyxl read-only workbook, once the archive has passed :func:`check_xlsx_archive`."""
     from openpyxl import load_workbook
 
+    check_xlsx_archive(path)
     try:
-        wb = load_workbook(path, read_only=True, data_only=True)
+        return load_workbook(path, read_only=True, data_only=True)
     except Exception as exc:  # openpyxl raises many kinds for a damaged file
         raise FileFormatError(f"{path.name}: not a readable xlsx workbook ({exc})") from None
+
+
+def xlsx_metadata(wb: Any) -> dict[str, Any]:
+    """Sheet Metadata's key/value rows (empty when there is no such sheet)."""
+    if "Metadata" not in wb.sheetnames:
+        return {}
+    return {
+        str(k): (_value(v) if isinstance(v, str) else v)
+        for k, v, *_ in wb["Metadata"].iter_rows(min_row=2, max_col=2, values_only=True)
+        if k is not None
+    }
+
+
+def _read_xlsx(path: Path) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
+    wb = open_xlsx(path)
     try:
-        if "Metadata" not in wb.sheetnames or "Data" not in wb.sheetnames:
-            raise FileFormatError(f"{path.name}: no Data and Metadata sheets: not a Gyrosoft export")
-        metadata = {
-            str(k): (_value(v) if isinstance(v, str) else v)
-            for k, v in wb["Metadata"].iter_rows(min_row=2, values_only=True)
-            if k is not None
-        }
-        more = (f"Data {i}" for i in range(2, len(wb.sheetnames) + 1))
-        names = ["Data", *(name for name in more if name in wb.sheetnames)]
-        first = next(wb["Data"].iter_rows(max_row=1, values_only=True), ())
-        if first[:1] == ("Таблица",):
-            raise FileFormatError(
-                f"{path.name}: the old program's layout (channels in rows) holds no sample rate or ADC "
-                "description: not a Gyrosoft export that can be read back"
-            )
-        header: list[str] = []
-        parts = []
-        for name in names:
-            sheet_rows = wb[name].iter_rows(values_only=True)
-            header = [str(h) for h in next(sheet_rows, ())]
-            values = list(sheet_rows)
-            try:
-                parts.append(np.array(values, dtype=np.float64).reshape(len(values), len(header)))
-            except (TypeError, ValueError):
-                bad = next(i for i, r in enumerate(values) if not _numbers(r, len(header)))
-                where = f"sheet {name}, row {bad + 2}"
-                raise FileFormatError(f"{path.name}: {where}: not a row of numbers") from None
+        return _xlsx_rows(path, wb)
+    except FileFormatError:
+        raise
+    except Exception as exc:  # a damaged member (bad CRC, bad XML, forbidden entity) is met lazily
+        raise FileFormatError(
+            f"{path.name}: not a readable xlsx workbook ({type(exc).__name__}: {exc})"
+        ) from None
     finally:
         wb.close()
+
+
+def _xlsx_rows(path: Path, wb: Any) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
+    if "Metadata" not in wb.sheetnames or "Data" not in wb.sheetnames:
+        raise FileFormatError(f"{path.name}: no Data and Metadata sheets: not a Gyrosoft export")
+    metadata = xlsx_metadata(wb)
+    more = (f"Data {i}" for i in range(2, len(wb.sheetnames) + 1))
+    names = ["Data", *(name for name in more if name in wb.sheetnames)]
+    first = next(wb["Data"].iter_rows(max_row=1, values_only=True), ())
+    if first[:1] == ("Таблица",):
+        raise FileFormatError(
+            f"{path.name}: the old program's layout (channels in rows) holds no sample rate or ADC "
+            "description: not a Gyrosoft export that can be read back"
+        )
+    header: list[str] = []
+    parts = []
+    for name in names:
+        sheet_rows = wb[name].iter_rows(values_only=True)
+        header = [str(h) for h in next(sheet_rows, ())]
+        values = list(sheet_rows)
+        try:
+            parts.append(np.array(values, dtype=np.float64).reshape(len(values), len(header)))
+        except (TypeError, ValueError):
+            bad = next(i for i, r in enumerate(values) if not _numbers(r, len(header)))
+            where = f"sheet {name}, row {bad + 2}"
+            raise FileFormatError(f"{path.name}: {where}: not a row of numbers") from None
     return metadata, header, np.concatenate(parts) if parts else np.zeros((0, len(header))), 2
 
 
@@ -156,15 +287,7 @@ def _to_codes(
         raise FileFormatError(f"{path.name}: the metadata lacks {missing!r}: not a Gyrosoft export") from None
     except (TypeError, ValueError) as exc:
         raise FileFormatError(f"{path.name}: unusable conversion in the metadata ({exc})") from None
-    if not (math.isfinite(rate) and rate > 0):
-        raise FileFormatError(f"{path.name}: sample_rate_hz must be a positive number")
-    if rows.shape[0] == 0:
-        raise FileFormatError(f"{path.name}: no samples")
-    if rows.shape[1] < 2 or rows.shape[1] != len(header):
-        raise FileFormatError(f"{path.name}: expected a time column and one column per channel")
-    if not np.all(np.isfinite(rows)):
-        bad = int(np.flatnonzero(~np.all(np.isfinite(rows), axis=1))[0])
-        raise FileFormatError(f"{path.name}: row {first_line + bad}: a value that is not a number")
+    _check_rows(path, rate, header, rows, first_line)
     exact_index = rows[:, 0] * rate
     index = np.rint(exact_index).astype(np.int64)
     exact_codes = (rows[:, 1:] * conv.gain - conv.vmin) / ((conv.vmax - conv.vmin) / conv.levels)
@@ -181,3 +304,41 @@ def _to_codes(
             "the metadata describes (edited by hand?)"
         )
     return LoadedRecording(metadata, conv, rate, index, codes.astype(np.uint16))
+
+
+def _check_rows(path: Path, rate: float, header: list[str], rows: np.ndarray, first_line: int) -> None:
+    if not (math.isfinite(rate) and rate > 0):
+        raise FileFormatError(f"{path.name}: sample_rate_hz must be a positive number")
+    if rows.shape[0] == 0:
+        raise FileFormatError(f"{path.name}: no samples")
+    if rows.shape[1] < 2 or rows.shape[1] != len(header):
+        raise FileFormatError(f"{path.name}: expected a time column and one column per channel")
+    if not np.all(np.isfinite(rows)):
+        bad = int(np.flatnonzero(~np.all(np.isfinite(rows), axis=1))[0])
+        raise FileFormatError(f"{path.name}: row {first_line + bad}: a value that is not a number")
+
+
+def _to_volts(
+    path: Path, metadata: dict[str, Any], header: list[str], rows: np.ndarray, first_line: int
+) -> LoadedVolts:
+    try:
+        rate = float(metadata["sample_rate_hz"])
+    except KeyError:
+        raise FileFormatError(
+            f"{path.name}: the metadata lacks 'sample_rate_hz': not a Gyrosoft export"
+        ) from None
+    except (TypeError, ValueError) as exc:
+        raise FileFormatError(f"{path.name}: unusable sample_rate_hz in the metadata ({exc})") from None
+    _check_rows(path, rate, header, rows, first_line)
+    exact_index = rows[:, 0] * rate
+    index = np.rint(exact_index).astype(np.int64)
+    off = np.abs(exact_index - index) > GRID_TOLERANCE
+    if index.size > 1:
+        off[1:] |= np.diff(index) <= 0
+    if off.any():
+        bad = int(np.flatnonzero(off)[0])
+        raise FileFormatError(
+            f"{path.name}: row {first_line + bad}: the time is not on the sample clock the metadata "
+            "describes (edited by hand?)"
+        )
+    return LoadedVolts(metadata, rate, index, np.ascontiguousarray(rows[:, 1:]))

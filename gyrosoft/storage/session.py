@@ -98,7 +98,9 @@ class Session:
     def _check_or_initialise(self, create: bool) -> None:
         tables = {r[0] for r in self.con.execute("SELECT name FROM sqlite_master WHERE type='table'")}
         if "session" not in tables:
-            if not create and tables:
+            if not create:
+                raise SessionError(f"{self.path}: not a Gyrosoft session file")
+            if tables:
                 raise SessionError(f"{self.path}: an SQLite file, but not a Gyrosoft session")
             self.con.executescript(SCHEMA)
             self.con.executemany(

@@ -1,0 +1,214 @@
+"""The session file: every sample safe on disk, readable while written, recovered after a kill."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from datetime import datetime
+
+import numpy as np
+import pytest
+from fakes import ScriptedDevice, ramp
+
+from gyrosoft.acquisition.device import Block, EndOfStream, Event
+from gyrosoft.acquisition.engine import Engine, State
+from gyrosoft.acquisition.recording import Gap
+from gyrosoft.acquisition.sim_model import BenchModel, SimParams
+from gyrosoft.acquisition.simulator import SimulatorDevice
+from gyrosoft.bench import specific_force
+from gyrosoft.settings import AcquisitionSettings
+from gyrosoft.storage import session_schema
+from gyrosoft.storage.session import Session, SessionError
+
+
+def record_into(session, device, settings, name=None):
+    writer = session.new_recording(name)
+    engine = Engine(device, settings, writer)
+    engine.start()
+    assert engine.wait(60)
+    return writer, engine
+
+
+def test_a_recording_in_the_session_equals_what_the_device_sent(tmp_path):
+    session = Session.create(tmp_path / "s.gyro")
+    settings = AcquisitionSettings(step_ms=500, points=5000, channels=3, length_s=30)  # 300 k rows
+    _, engine = record_into(session, SimulatorDevice(SimParams(seed=8, pace="fast")), settings)
+    assert engine.state is State.FINISHED
+    [summary] = session.recordings()
+    assert (summary.name, summary.state, summary.n_samples) == ("Recording 1", "complete", 300_000)
+    rec = session.recording(summary.id)
+    index, codes = rec.rows(0, rec.n_samples)
+    model = BenchModel(SimParams(seed=8), 3, settings.sample_rate_hz, 8)
+    expected = rec.conversion.to_codes(model.volts(0, 300_000, specific_force(0, 0)))
+    assert np.array_equal(index, np.arange(300_000)) and np.array_equal(codes, expected)
+    assert rec.info.device.identification["seed"] == 8 and rec.info.settings == settings
+    assert rec.events == [Event(0, "head", {"h_deg": 0.0, "delta_deg": 0.0})]
+    assert rec.end.reason == "recording length reached" and rec.counters["samples_recorded"] == 300_000
+    chunks = session.con.execute("SELECT COUNT(*) FROM chunks").fetchone()[0]
+    assert chunks == -(-300_000 // session_schema.CHUNK_ROWS)  # full chunks, not slivers
+
+
+def test_gaps_events_and_segments_are_kept(tmp_path):
+    session = Session.create(tmp_path / "s.gyro")
+    blocks = [
+        Block(0, ramp(0, 100), events=(Event(0, "head", {"h_deg": 0.0, "delta_deg": 90.0}),)),
+        Block(130, ramp(130, 70)),
+        EndOfStream(),
+    ]
+    record_into(session, ScriptedDevice(blocks), AcquisitionSettings())
+    rec = session.recording(session.recordings()[0].id)
+    index, codes = rec.rows(0, rec.n_samples)
+    assert index.tolist() == list(range(100)) + list(range(130, 200))
+    assert np.array_equal(codes[:, 0], index % 4096)
+    assert rec.gaps == [Gap(100, 30)] and rec.samples_lost == 30
+    assert rec.events == [Event(0, "head", {"h_deg": 0.0, "delta_deg": 90.0})]
+    runs = rec.envelope(0, 200, 1000)
+    assert [r.index[[0, -1]].tolist() for r in runs] == [[0, 99], [130, 199]]
+
+
+def test_the_overview_holds_every_extreme(tmp_path):
+    session = Session.create(tmp_path / "s.gyro")
+    rng = np.random.default_rng(4)
+    codes = rng.integers(100, 4000, (400_000, 2)).astype(np.uint16)
+    codes[123_457] = (0, 4095)
+    blocks = [Block(i, codes[i : i + 50_000]) for i in range(0, 400_000, 50_000)] + [EndOfStream()]
+    record_into(session, ScriptedDevice(blocks), AcquisitionSettings())
+    rec = session.recording(session.recordings()[0].id)
+    runs = rec.envelope(0, 400_000, 800)
+    assert len(runs) == 1 and runs[0].index.size <= 4 * 800 + 20
+    assert runs[0].codes.min(0).tolist() == [0, codes[:, 1].min()]
+    assert runs[0].codes.max(0).tolist() == [codes[:, 0].max(), 4095]
+    zoom = rec.envelope(123_000, 124_000, 1000)  # short: from the samples themselves
+    assert zoom[0].index.size == 1000 and zoom[0].codes[457].tolist() == [0, 4095]
+
+
+def test_rename_notes_and_delete(tmp_path):
+    session = Session.create(tmp_path / "s.gyro")
+    for _ in range(2):
+        record_into(session, ScriptedDevice([Block(0, ramp(0, 10)), EndOfStream()]), AcquisitionSettings())
+    first, second = (s.id for s in session.recordings())
+    session.update(
+        first, name="Position 1", operator="Ivanenko", sensor_serial="AT-1104 №117", notes="δ = 0°"
+    )
+    with pytest.raises(ValueError, match="name"):
+        session.update(first, name="  ")
+    session.delete(second)
+    again = Session.open(tmp_path / "s.gyro")
+    [summary] = again.recordings()
+    assert (summary.name, summary.operator, summary.sensor_serial, summary.notes) == (
+        "Position 1",
+        "Ivanenko",
+        "AT-1104 №117",
+        "δ = 0°",
+    )
+    assert again.find("Position 1") == first and again.find("1") == first
+    with pytest.raises(SessionError, match="no recording 'x'"):
+        again.find("x")
+    assert (
+        again.con.execute("SELECT COUNT(*) FROM chunks WHERE recording_id = ?", (second,)).fetchone()[0] == 0
+    )
+
+
+@pytest.mark.parametrize(
+    ("content", "message"), [(b"", "not a Gyrosoft session"), (b"hello", "not a Gyrosoft session")]
+)
+def test_a_file_that_is_not_a_session_is_refused(tmp_path, content, message):
+    path = tmp_path / "bad.gyro"
+    path.write_bytes(content * 1000)
+    with pytest.raises(SessionError, match=message):
+        Session.open(path)
+
+
+def test_a_missing_session_is_named(tmp_path):
+    with pytest.raises(SessionError, match="no such session file"):
+        Session.open(tmp_path / "none.gyro")
+
+
+def test_save_as_copies_everything(tmp_path):
+    session = Session.create(tmp_path / "a.gyro")
+    record_into(session, ScriptedDevice([Block(0, ramp(0, 1000)), EndOfStream()]), AcquisitionSettings())
+    session.save_as(tmp_path / "b.gyro")
+    copy = Session.open(tmp_path / "b.gyro")
+    rec = copy.recording(copy.recordings()[0].id)
+    assert np.array_equal(rec.rows(0, 1000)[1], ramp(0, 1000))
+    with pytest.raises(SessionError, match="own file"):
+        session.save_as(tmp_path / "a.gyro")
+
+
+RECORD_1KHZ = ("record", "--step-ms", "100", "--points", "100")
+
+
+def gyrosoft(*args):
+    return subprocess.Popen(
+        [sys.executable, "-m", "gyrosoft", *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE
+    )
+
+
+def wait_for_rows(path, rows, seconds=20):
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        if path.exists():
+            try:
+                session = Session.open(path)
+                summaries = session.recordings()
+                if summaries and summaries[0].n_samples >= rows:
+                    return session, summaries[0]
+                session.close()
+            except SessionError:
+                pass
+        time.sleep(0.05)
+    raise AssertionError("the recording did not grow")
+
+
+def test_a_session_can_be_read_while_it_is_being_written(tmp_path):
+    path = tmp_path / "live.gyro"
+    proc = gyrosoft(*RECORD_1KHZ, "--device", "sim:seed=2", "--seconds", "20", "--out", str(path))
+    try:
+        session, summary = wait_for_rows(path, 1000)
+        assert summary.state == "recording"  # its writer is alive: not taken for a crash
+        rec = session.recording(summary.id)
+        first = rec.n_samples
+        index, _ = rec.rows(0, first)
+        assert np.array_equal(index, np.arange(first)) and rec.end is None
+        later, _ = wait_for_rows(path, first + 1000)
+        assert later.recordings()[0].n_samples > first
+    finally:
+        proc.send_signal(signal.SIGINT)
+        proc.communicate(timeout=20)
+    assert proc.returncode == 0
+    assert Session.open(path).recordings()[0].state == "complete"
+
+
+def test_a_killed_recording_is_recovered_bit_identical_to_what_the_device_sent(tmp_path):
+    path = tmp_path / "killed.gyro"
+    rate = 1000.0
+    proc = gyrosoft(
+        *RECORD_1KHZ, "--device", "sim:seed=77", "--seconds", "60", "--channels", "2", "--out", str(path)
+    )
+    session, summary = wait_for_rows(path, 2500)
+    started = datetime.fromisoformat(session.recording(summary.id).info.started_utc.isoformat())
+    session.close()
+    os.kill(proc.pid, signal.SIGKILL)
+    killed_at = datetime.now(started.tzinfo)
+    proc.communicate(timeout=10)
+    reopened = Session.open(path)
+    assert reopened.recovered == [summary.id]
+    [after] = reopened.recordings()
+    assert after.state == "recovered"
+    rec = reopened.recording(after.id)
+    n = rec.n_samples
+    due = (killed_at - started).total_seconds() * rate
+    assert n >= due - 1.0 * rate - 250  # at most the last second lost (plus the device's 10 ms blocks)
+    index, codes = rec.rows(0, n)
+    model = BenchModel(SimParams(seed=77), 2, rate, 77)
+    expected = rec.conversion.to_codes(model.volts(0, n, specific_force(0, 0)))
+    assert np.array_equal(index, np.arange(n)) and np.array_equal(codes, expected)
+    assert "recovered" in rec.end.reason
+    info = subprocess.run(
+        [sys.executable, "-m", "gyrosoft", "info", str(path)], capture_output=True, text=True
+    )
+    assert json.loads(info.stdout)["recordings"][0]["samples_per_channel"] == n
