@@ -153,7 +153,6 @@ def main() -> None:
         f"  CPU: {r['cpu_percent_of_one_core']}% of one core; peak RSS {r['max_rss_mb']} MB"
     )
     print(json.dumps(r))
-    window.exported_rows = n  # close without asking whether to discard the recording
     window.close()
     shutil.rmtree(CONFIG_DIR, ignore_errors=True)
 

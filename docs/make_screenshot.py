@@ -43,7 +43,6 @@ def main() -> int:
     window.grab().save(str(OUT))
     window.action_stop.trigger()
     run_for(app, 0.5)
-    window.exported_rows = window.recording.n_samples  # a demo: nothing to keep
     window.close()
     print(OUT)
     return 0

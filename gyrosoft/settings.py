@@ -219,6 +219,18 @@ def config_dir() -> Path:
     return Path(os.environ.get("XDG_CONFIG_HOME", Path.home() / ".config")) / "gyrosoft"
 
 
+def data_dir() -> Path:
+    """Where Gyrosoft keeps its sessions by default: ``$GYROSOFT_DATA_DIR`` or the platform's place."""
+    override = os.environ.get("GYROSOFT_DATA_DIR")
+    if override:
+        return Path(override)
+    if sys.platform == "win32":
+        return Path(os.environ.get("LOCALAPPDATA", Path.home() / "AppData" / "Local")) / "Gyrosoft"
+    if sys.platform == "darwin":
+        return Path.home() / "Library" / "Application Support" / "Gyrosoft"
+    return Path(os.environ.get("XDG_DATA_HOME", Path.home() / ".local" / "share")) / "gyrosoft"
+
+
 class SettingsFile:
     """A JSON file of named sections (``acquisition``, ``ui`` …), written atomically.
 

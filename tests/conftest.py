@@ -20,6 +20,7 @@ def config_dir(tmp_path, monkeypatch):
     """Every test gets its own settings folder; none touches the user's."""
     folder = tmp_path / "config"
     monkeypatch.setenv("GYROSOFT_CONFIG_DIR", str(folder))
+    monkeypatch.setenv("GYROSOFT_DATA_DIR", str(tmp_path / "data"))
     return folder
 
 

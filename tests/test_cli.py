@@ -87,7 +87,7 @@ def test_realtime_record_takes_its_time(tmp_path):
         (["--seconds", "1", "--device", "sim:seed=abc"], "--device"),
         (["--seconds", "1", "--device", "serial9"], "--device"),
         (["--seconds", "1", "--device", "sim:colour=red"], "--device"),
-        (["--seconds", "1", "--out", "OUT.csv"], "--out"),
+        (["--seconds", "1", "--out", "OUT.doc"], "--out"),
         (["--seconds", "1", "--out", "OUT"], "--out"),
         (["--seconds", "1", "--out", "no/such/folder/x.txt"], "--out"),
         (["--seconds", "1", "--legacy-layout", "--out", "OUT.txt"], "--legacy-layout"),

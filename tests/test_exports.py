@@ -119,7 +119,7 @@ def test_progress_reaches_the_total(short_recording, tmp_path, monkeypatch):
 @pytest.mark.parametrize(
     ("name", "message"),
     [
-        ("run.csv", "unknown export format"),
+        ("run.doc", "unknown export format"),
         ("noext", "unknown export format"),
         ("missing/run.txt", "does not exist"),
     ],

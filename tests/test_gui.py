@@ -49,7 +49,6 @@ def window(qtbot, config_dir):
     w.show()
     qtbot.waitExposed(w)
     yield w
-    w.exported_rows = 1 << 62  # nothing to ask about when the test closes it
     w.close()
     w.deleteLater()
 
@@ -141,7 +140,6 @@ def test_export_xlsx_and_txt_and_read_them_back(qtbot, window, tmp_path):
     ]
     data = np.array([[float(v) for v in ln.split("\t")] for ln in lines[1:]])
     assert np.allclose(data[:, 1:], expected, rtol=1e-8)
-    assert window.exported_rows == rec.n_samples
     assert "Exported" in window.statusBar().currentMessage()
 
 
@@ -294,22 +292,20 @@ def test_a_device_failure_is_shown_and_the_data_kept(qtbot, window, monkeypatch)
     box.accept()
 
 
-def test_starting_again_asks_before_discarding_an_unexported_recording(qtbot, window, monkeypatch):
+def test_every_run_is_a_recording_kept_in_the_session(qtbot, window):
     acquire(qtbot, window, 20)
-    first = window.recording
-    asked = []
-    monkeypatch.setattr(window, "_confirm", lambda title, text: asked.append(text) or False)
-    window.action_start.trigger()
-    assert window.recording is first and not window.running
-    assert "not been exported" in asked[0]
+    acquire(qtbot, window, 20)
+    summaries = window.sessions.session.recordings()
+    assert [s.name for s in summaries] == ["Recording 1", "Recording 2"]
+    assert all(s.state == "complete" and s.n_samples >= 20 for s in summaries)
+    assert window.browser.table.rowCount() == 2 and window.browser.current_id() == summaries[1].id
 
 
 def test_closing_while_acquiring_stops_the_engine(qtbot, window, monkeypatch):
     click(qtbot, window, "action_start")
     qtbot.waitUntil(lambda: window.running and window.recording.n_samples > 10, timeout=5000)
     engine = window.engine
-    monkeypatch.setattr(window, "_confirm", lambda title, text: True)
-    assert window.close()
+    assert window.close()  # nothing to ask: the samples are in the session file
     assert not engine.running and engine.state is State.FINISHED
 
 

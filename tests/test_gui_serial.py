@@ -39,7 +39,6 @@ def window(qtbot, config_dir):
     yield w
     if w.engine is not None:
         w.engine.stop(2.0)
-    w.exported_rows = 1 << 62
     w.close()
 
 

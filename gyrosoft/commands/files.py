@@ -11,6 +11,7 @@ from typing import Any
 from gyrosoft.storage.export import ExportError, ExportOptions, export_recording, writers
 from gyrosoft.storage.reading import FileFormatError
 from gyrosoft.storage.session import Session, SessionError
+from gyrosoft.storage.spans import rows_between
 from gyrosoft.storage.table_recording import TableRecording, table_info
 
 SESSION_SUFFIX = ".gyro"
@@ -85,29 +86,15 @@ def span_rows(
     rec, start_s: float | None, stop_s: float | None, parser: argparse.ArgumentParser
 ) -> tuple[int, int]:
     """Rows whose times lie in [start_s, stop_s)."""
-    n = rec.n_samples
     if start_s is None and stop_s is None:
-        return 0, n
+        return 0, rec.n_samples
     if start_s is not None and stop_s is not None and stop_s <= start_s:
         parser.error(f"argument --to: {stop_s:g} s is not after --from {start_s:g} s")
-    rate = rec.sample_rate_hz
-    r0 = first_row_at(rec, start_s * rate) if start_s is not None else 0
-    r1 = first_row_at(rec, stop_s * rate) if stop_s is not None else n
+    r0, r1 = rows_between(rec, start_s, stop_s)
     if r1 <= r0:
-        parser.error(f"argument --from/--to: no samples between them (the recording spans 0…{n / rate:g} s)")
+        span = f"0…{rec.n_samples / rec.sample_rate_hz:g} s"
+        parser.error(f"argument --from/--to: no samples between them (the recording spans {span})")
     return r0, r1
-
-
-def first_row_at(rec, index: float) -> int:
-    """The first row whose sample index is at or after *index* (binary search, a row at a time)."""
-    lo, hi = 0, rec.n_samples
-    while lo < hi:
-        mid = (lo + hi) // 2
-        if rec.rows(mid, mid + 1)[0][0] < index:
-            lo = mid + 1
-        else:
-            hi = mid
-    return lo
 
 
 def recording_summary(rec, r0: int = 0, r1: int | None = None) -> dict[str, Any]:

@@ -13,6 +13,7 @@ from __future__ import annotations
 import itertools
 import json
 import sqlite3
+import threading
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
@@ -72,6 +73,8 @@ class Session:
     def __init__(self, path: Path, create: bool = False) -> None:
         self.path = Path(path)
         self.recovered: list[int] = []
+        self._owner = threading.get_ident()
+        self._local = threading.local()
         try:
             if create:
                 self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -94,6 +97,16 @@ class Session:
 
     def close(self) -> None:
         self.con.close()
+
+    def reader(self) -> sqlite3.Connection:
+        """A connection for the calling thread (SQLite connections belong to their thread): an
+        export running in a worker thread reads through its own."""
+        if threading.get_ident() == self._owner:
+            return self.con
+        con = getattr(self._local, "con", None)
+        if con is None:
+            con = self._local.con = connect(self.path)
+        return con
 
     def _check_or_initialise(self, create: bool) -> None:
         tables = {r[0] for r in self.con.execute("SELECT name FROM sqlite_master WHERE type='table'")}
@@ -328,11 +341,15 @@ class StoredRecording:
     def __init__(self, session: Session, rid: int) -> None:
         self.session = session
         self.id = rid
-        row = session.con.execute(
-            "SELECT name, state, kind, channels, sample_rate_hz, bits, vmin, vmax, gain, settings, device,"
-            " started_utc, source FROM recordings WHERE id = ?",
-            (rid,),
-        ).fetchone()
+        row = (
+            session.reader()
+            .execute(
+                "SELECT name, state, kind, channels, sample_rate_hz, bits, vmin, vmax, gain,"
+                " settings, device, started_utc, source FROM recordings WHERE id = ?",
+                (rid,),
+            )
+            .fetchone()
+        )
         if row is None:
             raise SessionError(f"{session.path.name}: no recording {rid}")
         name, _state, kind, channels, rate, bits, vmin, vmax, gain, settings, device, started, source = row
@@ -353,9 +370,11 @@ class StoredRecording:
 
     # --- RecordingView ------------------------------------------------------------------------------
     def _row(self, columns: str) -> tuple:
-        return self.session.con.execute(
-            f"SELECT {columns} FROM recordings WHERE id = ?", (self.id,)
-        ).fetchone()
+        return (
+            self.session.reader()
+            .execute(f"SELECT {columns} FROM recordings WHERE id = ?", (self.id,))
+            .fetchone()
+        )
 
     @property
     def end(self) -> RecordingEnd | None:
@@ -370,7 +389,7 @@ class StoredRecording:
 
     @property
     def gaps(self) -> list[Gap]:
-        rows = self.session.con.execute(
+        rows = self.session.reader().execute(
             "SELECT first_index, count, estimated FROM gaps WHERE recording_id = ? ORDER BY first_index",
             (self.id,),
         )
@@ -378,7 +397,7 @@ class StoredRecording:
 
     @property
     def events(self) -> list[Event]:
-        rows = self.session.con.execute(
+        rows = self.session.reader().execute(
             "SELECT sample_index, kind, data FROM events WHERE recording_id = ? ORDER BY rowid", (self.id,)
         )
         return [Event(i, k, json.loads(d)) for i, k, d in rows]
@@ -412,7 +431,7 @@ class StoredRecording:
         return self.info.stream.channels
 
     def snapshot(self) -> Snapshot:
-        con = self.session.con
+        con = self.session.reader()
         con.execute("BEGIN")  # one read transaction: all of it as of one commit
         try:
             n, counters, clipped, following = self._row("n_rows, counters, clipped, next_index")
@@ -425,14 +444,18 @@ class StoredRecording:
         return Snapshot(n, gaps, events, tuple(clipped_list), json.loads(counters), end)
 
     def rows(self, r0: int, r1: int) -> tuple[np.ndarray, np.ndarray]:
-        index, values = read_rows(self.session.con, self.id, max(0, r0), r1, self._dtype)
+        index, values = read_rows(self.session.reader(), self.id, max(0, r0), r1, self._dtype)
         return index, values.reshape(index.size, self.channels)
 
     # --- for drawing -------------------------------------------------------------------------
     def span(self) -> tuple[int, int]:
-        first = self.session.con.execute(
-            "SELECT MIN(first_index), MAX(first_index + n) FROM chunks WHERE recording_id = ?", (self.id,)
-        ).fetchone()
+        first = (
+            self.session.reader()
+            .execute(
+                "SELECT MIN(first_index), MAX(first_index + n) FROM chunks WHERE recording_id = ?", (self.id,)
+            )
+            .fetchone()
+        )
         return (first[0] or 0, first[1] or 0)
 
     def envelope(self, i0: int, i1: int, max_bins: int) -> list[Run]:
@@ -441,11 +464,15 @@ class StoredRecording:
         b = bin_size_for(max(0, i1 - i0), max_bins)
         use_overview = b >= OVERVIEW_BIN
         column = "ov_index, ov_values" if use_overview else "data"
-        chunks = self.session.con.execute(
-            f"SELECT first_index, n, {column} FROM chunks WHERE recording_id = ? AND first_index < ?"
-            " AND first_index + n > ? ORDER BY first_index",
-            (self.id, i1, i0),
-        ).fetchall()
+        chunks = (
+            self.session.reader()
+            .execute(
+                f"SELECT first_index, n, {column} FROM chunks WHERE recording_id = ? AND first_index < ?"
+                " AND first_index + n > ? ORDER BY first_index",
+                (self.id, i1, i0),
+            )
+            .fetchall()
+        )
         stored = np.dtype("<f8") if self._dtype == np.float64 else np.dtype("<u2")
         runs: list[Run] = []
         pieces: list[tuple[np.ndarray, np.ndarray]] = []

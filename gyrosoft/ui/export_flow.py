@@ -36,6 +36,7 @@ class ExportRequest:
     path: Path
     options: ExportOptions
     open_after: bool
+    rows: tuple[int, int] | None = None  # a span of rows, or None for the whole recording
 
 
 class ExportDialog(QDialog):
@@ -115,7 +116,12 @@ class ExportWorker(QObject):
     def run(self) -> None:
         try:
             path = export_recording(
-                self.recording, self.request.path, self.request.options, self.progress.emit, self.cancel
+                self.recording,
+                self.request.path,
+                self.request.options,
+                self.progress.emit,
+                self.cancel,
+                rows=self.request.rows,
             )
         except ExportCancelled:
             self.finished.emit("", "", True)

@@ -31,7 +31,7 @@ from gyrosoft import __version__
 from gyrosoft.acquisition.device import SupportsHead
 from gyrosoft.acquisition.devices import DeviceSpecError, open_device
 from gyrosoft.acquisition.engine import MEMORY_FULL, Engine, State, Status
-from gyrosoft.acquisition.recording import MemoryRecording
+from gyrosoft.acquisition.recording import RecordingView
 from gyrosoft.settings import AcquisitionSettings, SettingsFile
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.svg_figure import figure_svg
@@ -40,6 +40,8 @@ from gyrosoft.ui.export_flow import ExportDialog, ExportJob, ExportRequest
 from gyrosoft.ui.head_panel import HeadPanel
 from gyrosoft.ui.icons import standard
 from gyrosoft.ui.plots import AxesConfig, LivePlots
+from gyrosoft.ui.recording_browser import RecordingBrowser
+from gyrosoft.ui.session_manager import IMPORT_SUFFIXES, SessionManager
 from gyrosoft.ui.settings_dialog import SettingsDialog, format_rate
 from gyrosoft.ui.table_model import SamplesTableModel
 
@@ -64,17 +66,20 @@ class MainWindow(QMainWindow):
         self.prefs: dict = sections.get("ui", {}) if isinstance(sections.get("ui"), dict) else {}
         self.device_spec, spec_warning = self._initial_device(device_spec)
         self.engine: Engine | None = None
-        self.recording: MemoryRecording | None = None
-        self.exported_rows = 0
+        self.recording: RecordingView | None = None  # what the plot and the table show
         self.export_job: ExportJob | None = None
         self.frames = 0  # display updates drawn, for the benchmark and tests
         self._bridge = EngineBridge(self)
         self._bridge.state_changed.connect(self._on_engine_state)
 
+        self.sessions = SessionManager(self, self.prefs, lambda: self.settings_file.update("ui", self.prefs))
+        self.sessions.session_changed.connect(self._on_session)
+        self.sessions.imported.connect(self._on_imported)
         self._build_actions()
         self._build_central()
         self._build_menus_and_toolbar()
         self._build_status_bar()
+        self.setAcceptDrops(True)
         self.timer = QTimer(self)
         self.timer.setInterval(DISPLAY_INTERVAL_MS)
         self.timer.setTimerType(Qt.TimerType.PreciseTimer)
@@ -84,7 +89,8 @@ class MainWindow(QMainWindow):
         self._update_actions()
         self._show_idle_status()
         self._show_empty()
-        for note in (warning, settings_warning, spec_warning):
+        session_warning = self.sessions.open_initial()
+        for note in (warning, settings_warning, spec_warning, session_warning):
             if note:
                 self.statusBar().showMessage(note, 15000)
 
@@ -151,6 +157,34 @@ class MainWindow(QMainWindow):
             lambda: self.export_dialog(".txt"),
             "SP_FileIcon",
         )
+        self.action_new_session = self._action(
+            "action_new_session",
+            self.tr("New session"),
+            self.sessions.new,
+            "SP_FileDialogNewFolder",
+            QKeySequence.StandardKey.New,
+        )
+        self.action_open_session = self._action(
+            "action_open_session",
+            self.tr("Open session…"),
+            self.sessions.open_dialog,
+            "SP_DialogOpenButton",
+            QKeySequence.StandardKey.Open,
+        )
+        self.action_save_session_as = self._action(
+            "action_save_session_as",
+            self.tr("Save session as…"),
+            self.sessions.save_as_dialog,
+            None,
+            QKeySequence.StandardKey.SaveAs,
+        )
+        self.action_import = self._action(
+            "action_import",
+            self.tr("Import a table…"),
+            lambda: self.sessions.import_dialog(self.settings.sample_rate_hz),
+            None,
+            QKeySequence(Qt.Modifier.CTRL | Qt.Key.Key_I),
+        )
         self.action_quit = self._action(
             "action_quit", self.tr("Quit"), self.close, None, QKeySequence.StandardKey.Quit
         )
@@ -190,10 +224,24 @@ class MainWindow(QMainWindow):
         self.head_dock.setWidget(self.head_panel)
         self.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self.head_dock)
         self._update_head_controls()
+        self.browser = RecordingBrowser()
+        self.browser.selected.connect(self.show_recording)
+        self.browser.changed.connect(self._update_title)
+        self.browser_dock = QDockWidget(self.tr("Recordings"), self, objectName="dock_recordings")
+        self.browser_dock.setWidget(self.browser)
+        self.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self.browser_dock)
 
     def _build_menus_and_toolbar(self) -> None:
         menu = self.menuBar()
         file_menu = menu.addMenu(self.tr("&File"))
+        file_menu.addActions([self.action_new_session, self.action_open_session])
+        self.recent_menu = file_menu.addMenu(self.tr("Open recent"))
+        self.recent_menu.setObjectName("menu_recent")
+        self.recent_menu.aboutToShow.connect(self._fill_recent)
+        file_menu.addAction(self.action_save_session_as)
+        file_menu.addSeparator()
+        file_menu.addAction(self.action_import)
+        file_menu.addSeparator()
         file_menu.addActions([self.action_save_picture, self.action_export_excel, self.action_export_text])
         file_menu.addSeparator()
         file_menu.addAction(self.action_quit)
@@ -202,7 +250,14 @@ class MainWindow(QMainWindow):
         run_menu.addSeparator()
         run_menu.addAction(self.action_settings)
         view_menu = menu.addMenu(self.tr("&View"))
-        view_menu.addActions([self.action_axes, self.action_follow, self.head_dock.toggleViewAction()])
+        view_menu.addActions(
+            [
+                self.action_axes,
+                self.action_follow,
+                self.head_dock.toggleViewAction(),
+                self.browser_dock.toggleViewAction(),
+            ]
+        )
         help_menu = menu.addMenu(self.tr("&Help"))
         help_menu.addAction(self.action_about)
         toolbar = self.addToolBar(self.tr("Main"))
@@ -228,9 +283,7 @@ class MainWindow(QMainWindow):
         return self.engine is not None and self.engine.running
 
     def start(self) -> None:
-        if self.running:
-            return
-        if not self._may_discard(self.tr("Start a new recording?")):
+        if self.running or self.sessions.session is None:
             return
         try:
             device = open_device(self.device_spec)
@@ -239,9 +292,9 @@ class MainWindow(QMainWindow):
             return
         if isinstance(device, SupportsHead):
             device.set_head(*self.head_panel.angles())
-        self.recording = MemoryRecording()
-        self.exported_rows = 0
-        self.engine = Engine(device, self.settings, self.recording, on_state=self._bridge.state_changed.emit)
+        writer = self.sessions.session.new_recording()
+        self.recording = writer
+        self.engine = Engine(device, self.settings, writer, on_state=self._bridge.state_changed.emit)
         self._show_empty()
         self._save_pref("device", self.device_spec)  # the next session opens on it
         self.engine.start()
@@ -270,9 +323,17 @@ class MainWindow(QMainWindow):
             )
             self.table_model.set_recording(self.recording)
             self.statusBar().showMessage(self.tr("Recording"))
+            rid = getattr(self.recording, "recording_id", None)
+            self.browser.set_busy({rid} if rid is not None else set())
+            self.browser.refresh(select=rid)
         elif state in (State.FINISHED, State.FAILED):
             self.timer.stop()
             self.tick()
+            self.browser.set_busy(set())
+            rid = getattr(self.recording, "recording_id", None)
+            if rid is not None and self.sessions.session is not None:
+                self.browser.refresh(select=rid)
+                self.show_recording(rid)
             shown = QCoreApplication.translate("Engine", message)  # the engine's reasons are marked
             if state is State.FAILED or message == MEMORY_FULL:
                 self.statusBar().showMessage(self.tr("Stopped: {0}").format(shown))
@@ -317,9 +378,9 @@ class MainWindow(QMainWindow):
         clipped = self.recording.clipped if self.recording is not None and self.recording.info else []
         self._show_status(self.engine.status(), clipped)
 
-    def _show_status(self, st: Status, clipped: list[int]) -> None:
+    def _show_status(self, st: Status, clipped: list[int], device: str | None = None) -> None:
         labels = self.status_labels
-        labels["device"].setText(self._device_name())
+        labels["device"].setText(device or self._device_name())
         labels["rate"].setText(
             self.tr("{0} S/s × {1} ch").format(format_rate(st.sample_rate_hz), st.channels)
         )
@@ -369,7 +430,14 @@ class MainWindow(QMainWindow):
         self.action_save_picture.setEnabled(self.plots.points_drawn() > 0)
 
     def _update_title(self) -> None:
-        self.setWindowTitle(self.tr("Gyrosoft — {0}").format(self._device_name()))
+        session = self.sessions.session
+        if session is None:
+            self.setWindowTitle(self.tr("Gyrosoft"))
+        elif self.sessions.is_scratch:
+            self.setWindowTitle(self.tr("Scratch session — Gyrosoft"))
+        else:
+            self.setWindowTitle(self.tr("{0} — Gyrosoft").format(session.path.stem))
+        self.setWindowFilePath(str(session.path) if session is not None else "")
 
     # --- settings, axes, head --------------------------------------------------------------------
     def edit_settings(self) -> None:
@@ -502,7 +570,11 @@ class MainWindow(QMainWindow):
     def run_export(self, request: ExportRequest) -> ExportJob:
         assert self.recording is not None
         job = ExportJob(self.recording, request, self)
-        rows = self.recording.n_samples
+        rows = (
+            min(request.rows[1], self.recording.n_samples) - request.rows[0]
+            if request.rows
+            else self.recording.n_samples
+        )
         job.done.connect(
             lambda path, error, cancelled: self._on_export_done(job, rows, path, error, cancelled)
         )
@@ -514,8 +586,6 @@ class MainWindow(QMainWindow):
     def _on_export_done(self, job: ExportJob, rows: int, path: str, error: str, cancelled: bool) -> None:
         self.export_job = None
         if path:
-            if job.recording is self.recording:  # not a new recording started meanwhile
-                self.exported_rows = max(self.exported_rows, rows)
             self.statusBar().showMessage(
                 self.tr("Exported {0} samples to {1}").format(f"{rows:,}", path), 15000
             )
@@ -528,17 +598,6 @@ class MainWindow(QMainWindow):
         self._update_actions()
 
     # --- closing and questions -------------------------------------------------------------------
-    def _may_discard(self, question: str) -> bool:
-        rec = self.recording
-        if rec is None or rec.n_samples <= self.exported_rows:
-            return True
-        return self._confirm(
-            question,
-            self.tr(
-                "The current recording has {0} samples that have not been exported. Discard them?"
-            ).format(f"{rec.n_samples - self.exported_rows:,}"),
-        )
-
     def _confirm(self, title: str, text: str) -> bool:
         answer = QMessageBox.question(
             self, title, text, QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No
@@ -561,15 +620,86 @@ class MainWindow(QMainWindow):
         )
 
     def closeEvent(self, event: QCloseEvent) -> None:
-        if not self._may_discard(self.tr("Quit Gyrosoft?")):
-            event.ignore()
+        # Nothing to ask: every sample is already in the session file.
+        if self.sessions.session is None:  # closed already
+            event.accept()
             return
         if self.export_job is not None:
             self.export_job.cancel_and_wait()
         if self.engine is not None:
             self.engine.stop(timeout_s=1.0)
         self.timer.stop()
+        self._bridge.state_changed.disconnect(self._on_engine_state)  # its last news can wait no more
+        self.browser.set_session(None)
+        self.sessions.close()
         event.accept()
+
+    # --- sessions and recordings -------------------------------------------------------------------
+    def _on_session(self, session) -> None:
+        self.browser.set_session(session)
+        self.recording = None
+        self._show_empty()
+        self._update_title()
+        self._update_actions()
+        summaries = session.recordings()
+        if summaries:
+            self.browser.select(summaries[-1].id)
+
+    def _on_imported(self, rid: int) -> None:
+        self.browser.refresh(select=rid)
+        self.statusBar().showMessage(self.tr("Imported as a new recording of the session"), 10000)
+
+    def show_recording(self, rid: int) -> None:
+        """Show a stored recording in the plot and the table (not while acquiring)."""
+        if self.running or self.sessions.session is None:
+            return
+        rec = self.sessions.session.recording(rid)
+        self.recording = rec
+        self.plots.set_source(rec, rec.sample_rate_hz, rec.conversion, rec.channels)
+        self.table_model.set_recording(rec)
+        self._table_follows = False
+        snap = rec.snapshot()
+        self._show_status(
+            Status(
+                State.IDLE,
+                rec.info.device.description,
+                rec.sample_rate_hz,
+                rec.channels,
+                snap.n_samples,
+                snap.samples_lost,
+                snap.n_samples / rec.sample_rate_hz,
+                link=snap.counters if "frames_accepted" in snap.counters else {},
+            ),
+            list(snap.clipped),
+            device=rec.info.device.description,
+        )
+        self._update_actions()
+
+    def _fill_recent(self) -> None:
+        self.recent_menu.clear()
+        for path in self.sessions.recent():
+            action = self.recent_menu.addAction(path)
+            action.triggered.connect(lambda _=False, p=path: self.sessions.open(Path(p)))
+        if not self.recent_menu.actions():
+            self.recent_menu.addAction(self.tr("(none yet)")).setEnabled(False)
+
+    def dragEnterEvent(self, event) -> None:
+        if self._dropped_files(event):
+            event.acceptProposedAction()
+
+    def dropEvent(self, event) -> None:
+        for path in self._dropped_files(event):
+            if path.suffix.lower() == ".gyro":
+                self.sessions.open(path)
+            else:
+                self.sessions.import_file(path, self.settings.sample_rate_hz)
+        event.acceptProposedAction()
+
+    def _dropped_files(self, event) -> list[Path]:
+        if self.running or not event.mimeData().hasUrls():
+            return []
+        paths = [Path(u.toLocalFile()) for u in event.mimeData().urls() if u.isLocalFile()]
+        return [p for p in paths if p.suffix.lower() in (*IMPORT_SUFFIXES, ".gyro")]
 
 
 def _angles(value) -> tuple[float, float]:

@@ -1,0 +1,26 @@
+"""Rows of a recording between two times: for exporting (or analysing) a chosen span."""
+
+from __future__ import annotations
+
+from gyrosoft.acquisition.recording import RecordingView
+
+
+def first_row_at(rec: RecordingView, index: float) -> int:
+    """The first row whose sample index is at or after *index* (a binary search, a row at a time,
+    so it costs a few dozen reads whatever the recording's length)."""
+    lo, hi = 0, rec.n_samples
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if rec.rows(mid, mid + 1)[0][0] < index:
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo
+
+
+def rows_between(rec: RecordingView, start_s: float | None, stop_s: float | None) -> tuple[int, int]:
+    """Rows r0 … r1 − 1 whose times lie in [start_s, stop_s); None means the recording's end."""
+    rate = rec.sample_rate_hz
+    r0 = first_row_at(rec, start_s * rate) if start_s is not None else 0
+    r1 = first_row_at(rec, stop_s * rate) if stop_s is not None else rec.n_samples
+    return r0, max(r0, r1)

@@ -1,0 +1,196 @@
+"""The recording browser: the session's recordings, and what the operator writes about each.
+
+Selecting a recording shows it in the plot and the table. Names are edited in place (F2 or a
+double click); Delete asks first; operator, sensor serial number and notes are saved as soon as
+the field is left.
+"""
+
+from __future__ import annotations
+
+from datetime import datetime
+
+from PySide6.QtCore import Qt, Signal
+from PySide6.QtGui import QKeySequence, QShortcut
+from PySide6.QtWidgets import (
+    QAbstractItemView,
+    QFormLayout,
+    QHeaderView,
+    QLineEdit,
+    QMessageBox,
+    QPlainTextEdit,
+    QPushButton,
+    QTableWidget,
+    QTableWidgetItem,
+    QVBoxLayout,
+    QWidget,
+)
+
+from gyrosoft.storage.session import RecordingSummary, Session
+
+
+class NotesEdit(QPlainTextEdit):
+    """Notes, saved when the field loses focus (as a line edit's editingFinished)."""
+
+    finished = Signal()
+
+    def focusOutEvent(self, event) -> None:
+        super().focusOutEvent(event)
+        self.finished.emit()
+
+
+class RecordingBrowser(QWidget):
+    selected = Signal(int)  # a recording id
+    changed = Signal()  # something was renamed, deleted or annotated
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setObjectName("recording_browser")
+        self.session: Session | None = None
+        self._ids: list[int] = []
+        self._busy: set[int] = set()  # recordings being recorded: not to be deleted
+        self.table = QTableWidget(0, 5, objectName="recordings")
+        self.table.setHorizontalHeaderLabels(
+            [self.tr("Name"), self.tr("Started"), self.tr("Length"), self.tr("Channels"), self.tr("State")]
+        )
+        self.table.verticalHeader().hide()
+        self.table.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
+        self.table.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)
+        self.table.setEditTriggers(
+            QAbstractItemView.EditTrigger.DoubleClicked
+            | QAbstractItemView.EditTrigger.EditKeyPressed
+            | QAbstractItemView.EditTrigger.SelectedClicked
+        )
+        self.table.horizontalHeader().setSectionResizeMode(0, QHeaderView.ResizeMode.Stretch)
+        self.table.itemSelectionChanged.connect(self._on_selection)
+        self.table.itemChanged.connect(self._on_item_changed)
+        self.delete_button = QPushButton(self.tr("Delete…"), objectName="recording_delete")
+        self.delete_button.clicked.connect(self.delete_selected)
+        QShortcut(QKeySequence.StandardKey.Delete, self.table, self.delete_selected)
+        self.operator = QLineEdit(objectName="recording_operator")
+        self.sensor = QLineEdit(objectName="recording_sensor")
+        self.notes = NotesEdit(objectName="recording_notes")
+        self.notes.setPlaceholderText(self.tr("Notes: position, conditions, anything worth keeping"))
+        self.notes.setMaximumHeight(90)
+        self.operator.editingFinished.connect(lambda: self._save("operator", self.operator.text()))
+        self.sensor.editingFinished.connect(lambda: self._save("sensor_serial", self.sensor.text()))
+        self.notes.finished.connect(lambda: self._save("notes", self.notes.toPlainText()))
+        form = QFormLayout()
+        form.addRow(self.tr("Operator:"), self.operator)
+        form.addRow(self.tr("Sensor serial:"), self.sensor)
+        layout = QVBoxLayout(self)
+        layout.addWidget(self.table, 1)
+        layout.addLayout(form)
+        layout.addWidget(self.notes)
+        layout.addWidget(self.delete_button)
+        self._show_details(None)
+
+    # --- contents -----------------------------------------------------------------------------
+    def set_session(self, session: Session | None) -> None:
+        self.session = session
+        self.refresh()
+
+    def set_busy(self, ids: set[int]) -> None:
+        self._busy = ids
+        self._show_details(self.current_id())
+
+    def refresh(self, select: int | None = None) -> None:
+        keep = select if select is not None else self.current_id()
+        summaries = self.session.recordings() if self.session is not None else []
+        self.table.blockSignals(True)
+        self.table.setRowCount(len(summaries))
+        self._ids = [s.id for s in summaries]
+        for row, s in enumerate(summaries):
+            self._fill(row, s)
+        self.table.blockSignals(False)
+        if keep in self._ids:
+            self.table.selectRow(self._ids.index(keep))
+        else:
+            self._show_details(None)
+
+    def _fill(self, row: int, s: RecordingSummary) -> None:
+        started = datetime.fromisoformat(s.started_utc).astimezone().strftime("%Y-%m-%d %H:%M:%S")
+        state = {
+            "recording": self.tr("recording"),
+            "complete": self.tr("complete"),
+            "recovered": self.tr("recovered after a crash"),
+        }.get(s.state, s.state)
+        if s.samples_lost:
+            state += self.tr(", {0} lost").format(f"{s.samples_lost:,}")
+        cells = [s.name, started, _duration(s.duration_s), str(s.channels), state]
+        for col, text in enumerate(cells):
+            item = QTableWidgetItem(text)
+            if col != 0:
+                item.setFlags(item.flags() & ~Qt.ItemFlag.ItemIsEditable)
+            item.setToolTip(s.device + (f"\n{s.source}" if s.source else ""))
+            self.table.setItem(row, col, item)
+
+    def current_id(self) -> int | None:
+        rows = self.table.selectionModel().selectedRows() if self.table.selectionModel() else []
+        return self._ids[rows[0].row()] if rows else None
+
+    def select(self, rid: int) -> None:
+        if rid in self._ids:
+            self.table.selectRow(self._ids.index(rid))
+
+    # --- editing ---------------------------------------------------------------------------
+    def _on_selection(self) -> None:
+        rid = self.current_id()
+        self._show_details(rid)
+        if rid is not None:
+            self.selected.emit(rid)
+
+    def _show_details(self, rid: int | None) -> None:
+        summary = None
+        if rid is not None and self.session is not None:
+            summary = next((s for s in self.session.recordings() if s.id == rid), None)
+        for widget in (self.operator, self.sensor, self.notes):
+            widget.setEnabled(summary is not None)
+        self.delete_button.setEnabled(summary is not None and rid not in self._busy)
+        self.operator.setText(summary.operator if summary else "")
+        self.sensor.setText(summary.sensor_serial if summary else "")
+        self.notes.setPlainText(summary.notes if summary else "")
+
+    def _on_item_changed(self, item: QTableWidgetItem) -> None:
+        if item.column() != 0 or self.session is None:
+            return
+        rid = self._ids[item.row()]
+        name = item.text().strip()
+        if name:
+            self.session.update(rid, name=name)
+            self.changed.emit()
+        self.refresh(select=rid)
+
+    def _save(self, field: str, value: str) -> None:
+        rid = self.current_id()
+        if rid is None or self.session is None:
+            return
+        self.session.update(rid, **{field: value})
+        self.changed.emit()
+
+    def delete_selected(self) -> None:
+        rid = self.current_id()
+        if rid is None or self.session is None or rid in self._busy:
+            return
+        name = self.table.item(self._ids.index(rid), 0).text()
+        if not self.confirm(
+            self.tr("Delete recording?"),
+            self.tr("Delete “{0}” and all its samples from the session? This cannot be undone.").format(name),
+        ):
+            return
+        self.session.delete(rid)
+        self.refresh()
+        self.changed.emit()
+
+    def confirm(self, title: str, text: str) -> bool:
+        answer = QMessageBox.question(
+            self, title, text, QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.No
+        )
+        return answer == QMessageBox.StandardButton.Yes
+
+
+def _duration(seconds: float) -> str:
+    if seconds < 60:
+        return f"{seconds:.1f} s"
+    minutes, s = divmod(round(seconds), 60)
+    hours, m = divmod(minutes, 60)
+    return f"{hours}:{m:02d}:{s:02d}" if hours else f"{m}:{s:02d}"
