@@ -11,7 +11,7 @@ import threading
 from dataclasses import dataclass
 from pathlib import Path
 
-from PySide6.QtCore import QObject, Qt, QThread, Signal, Slot
+from PySide6.QtCore import QCoreApplication, QObject, Qt, QThread, Signal, Slot
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -28,6 +28,7 @@ from PySide6.QtWidgets import (
 )
 
 from gyrosoft.acquisition.recording import RecordingView
+from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.storage.export import ExportCancelled, ExportError, ExportOptions, export_recording
 
 
@@ -37,19 +38,33 @@ class ExportRequest:
     options: ExportOptions
     open_after: bool
     rows: tuple[int, int] | None = None  # a span of rows, or None for the whole recording
+    span_s: tuple[float, float] | None = None  # the span asked for, in seconds (turned into rows)
+
+
+TEXT_FORMATS = (
+    (".txt", QT_TRANSLATE_NOOP("ExportDialog", "Text, tab-separated (*.txt)")),
+    (".csv", QT_TRANSLATE_NOOP("ExportDialog", "CSV, comma-separated (*.csv)")),
+    (".mat", QT_TRANSLATE_NOOP("ExportDialog", "MATLAB / Octave (*.mat)")),
+)
 
 
 class ExportDialog(QDialog):
-    """Where to export, in which layout, and whether to open the file afterwards."""
+    """Where to export, in which format and layout, all or the span in view, and whether to open
+    the file afterwards."""
 
     def __init__(
-        self, suffix: str, suggested: Path, legacy: bool, open_after: bool, parent: QWidget | None = None
+        self,
+        suffix: str,
+        suggested: Path,
+        legacy: bool,
+        open_after: bool,
+        view_span: tuple[float, float] | None = None,
+        parent: QWidget | None = None,
     ) -> None:
         super().__init__(parent)
         self.setObjectName("export_dialog")
-        self.suffix = suffix
-        excel = suffix == ".xlsx"
-        self.setWindowTitle(self.tr("Export to Excel") if excel else self.tr("Export to text"))
+        self.excel = suffix == ".xlsx"
+        self.setWindowTitle(self.tr("Export to Excel") if self.excel else self.tr("Export"))
         self.path = QLineEdit(str(suggested), objectName="export_path")
         self.path.textChanged.connect(self._revalidate)
         browse = QPushButton(self.tr("Browse…"), objectName="export_browse")
@@ -57,16 +72,31 @@ class ExportDialog(QDialog):
         row = QHBoxLayout()
         row.addWidget(self.path, 1)
         row.addWidget(browse)
+        self.format = QComboBox(objectName="export_format")
+        for ext, label in TEXT_FORMATS:
+            self.format.addItem(QCoreApplication.translate("ExportDialog", label), ext)
+        self.format.setCurrentIndex(max(0, self.format.findData(suffix)))
+        self.format.currentIndexChanged.connect(self._on_format)
         self.layout_choice = QComboBox(objectName="export_layout")
         self.layout_choice.addItem(self.tr("Time and one column per channel"), False)
         self.layout_choice.addItem(self.tr("Old Gyrosoft: channels in rows (up to 16,383 samples)"), True)
         self.layout_choice.setCurrentIndex(1 if legacy else 0)
+        self.view_span = view_span
+        self.only_span = QCheckBox(objectName="export_span")
+        if view_span is not None:
+            self.only_span.setText(
+                self.tr("Only the span shown in the plot: {0:.6g} … {1:.6g} s").format(*view_span)
+            )
+        self.only_span.setVisible(view_span is not None)
         self.open_after = QCheckBox(self.tr("Open the file when done"), objectName="export_open_after")
         self.open_after.setChecked(open_after)
         form = QFormLayout()
         form.addRow(self.tr("File:"), row)
-        if excel:
+        if self.excel:
             form.addRow(self.tr("Layout:"), self.layout_choice)
+        else:
+            form.addRow(self.tr("Format:"), self.format)
+        form.addRow("", self.only_span)
         form.addRow("", self.open_after)
         self.buttons = QDialogButtonBox(
             QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel
@@ -80,10 +110,17 @@ class ExportDialog(QDialog):
         self.resize(560, self.sizeHint().height())
         self._revalidate()
 
+    @property
+    def suffix(self) -> str:
+        return ".xlsx" if self.excel else self.format.currentData()
+
+    def _on_format(self) -> None:
+        path = Path(self.path.text().strip())
+        if path.name:
+            self.path.setText(str(path.with_suffix(self.suffix)))
+
     def _browse(self) -> None:
-        pattern = (
-            self.tr("Excel workbook (*.xlsx)") if self.suffix == ".xlsx" else self.tr("Text (*.txt *.tsv)")
-        )
+        pattern = self.tr("Excel workbook (*.xlsx)") if self.excel else self.format.currentText()
         name, _ = QFileDialog.getSaveFileName(self, self.windowTitle(), self.path.text(), pattern)
         if name:
             self.path.setText(name)
@@ -95,11 +132,16 @@ class ExportDialog(QDialog):
         self.path.setToolTip("" if ok else self.tr("Choose a file in an existing folder."))
 
     def request(self) -> ExportRequest:
+        """What to export; ``span_s`` is set when only the span in view is wanted."""
         path = Path(self.path.text().strip()).expanduser()
-        if path.suffix.lower() not in ((".xlsx",) if self.suffix == ".xlsx" else (".txt", ".tsv")):
+        allowed = (".xlsx",) if self.excel else (".txt", ".tsv", ".csv", ".mat")
+        if path.suffix.lower() not in allowed:
             path = path.with_name(path.name + self.suffix)
-        legacy = self.suffix == ".xlsx" and bool(self.layout_choice.currentData())
-        return ExportRequest(path, ExportOptions(legacy_layout=legacy), self.open_after.isChecked())
+        legacy = self.excel and bool(self.layout_choice.currentData())
+        span = self.view_span if self.only_span.isChecked() else None
+        return ExportRequest(
+            path, ExportOptions(legacy_layout=legacy), self.open_after.isChecked(), span_s=span
+        )
 
 
 class ExportWorker(QObject):

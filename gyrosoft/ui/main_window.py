@@ -34,6 +34,7 @@ from gyrosoft.acquisition.engine import MEMORY_FULL, Engine, State, Status
 from gyrosoft.acquisition.recording import RecordingView
 from gyrosoft.settings import AcquisitionSettings, SettingsFile
 from gyrosoft.storage.atomic import atomic_output
+from gyrosoft.storage.spans import rows_between
 from gyrosoft.storage.svg_figure import figure_svg
 from gyrosoft.ui.axes_dialog import AxesDialog
 from gyrosoft.ui.export_flow import ExportDialog, ExportJob, ExportRequest
@@ -226,7 +227,7 @@ class MainWindow(QMainWindow):
         self._update_head_controls()
         self.browser = RecordingBrowser()
         self.browser.selected.connect(self.show_recording)
-        self.browser.changed.connect(self._update_title)
+        self.browser.changed.connect(self._on_browser_changed)
         self.browser_dock = QDockWidget(self.tr("Recordings"), self, objectName="dock_recordings")
         self.browser_dock.setWidget(self.browser)
         self.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self.browser_dock)
@@ -546,16 +547,20 @@ class MainWindow(QMainWindow):
         assert self.recording is not None  # the export actions are enabled only with data
         started = self.recording.info.started_utc.astimezone() if self.recording.info else datetime.now()
         suggested = self._export_folder() / f"gyrosoft-{started:%Y%m%d-%H%M%S}{suffix}"
+        x0, x1 = self.plots.plots[0].getViewBox().viewRange()[0] if self.plots.plots else (0.0, 0.0)
         dialog = ExportDialog(
             suffix,
             suggested,
             bool(self.prefs.get("export_legacy", False)),
             bool(self.prefs.get("export_open_after", False)),
-            self,
+            view_span=(max(0.0, x0), x1) if x1 > max(0.0, x0) else None,
+            parent=self,
         )
         if dialog.exec() != QDialog.DialogCode.Accepted:
             return
         request = dialog.request()
+        if request.span_s is not None:
+            request = replace(request, rows=rows_between(self.recording, *request.span_s))
         if request.path.exists() and not self._confirm(
             self.tr("Replace file?"), self.tr("{0} exists. Replace it?").format(request.path)
         ):
@@ -644,6 +649,16 @@ class MainWindow(QMainWindow):
         summaries = session.recordings()
         if summaries:
             self.browser.select(summaries[-1].id)
+
+    def _on_browser_changed(self) -> None:
+        shown = getattr(self.recording, "id", None)
+        if shown is not None and not self.running:
+            ids = {s.id for s in self.sessions.session.recordings()}
+            if shown not in ids:  # the recording shown was deleted
+                self.recording = None
+                self._show_empty()
+                self._show_idle_status()
+                self._update_actions()
 
     def _on_imported(self, rid: int) -> None:
         self.browser.refresh(select=rid)

@@ -17,6 +17,9 @@ from gyrosoft.acquisition.recording import RecordingView
 
 PAGE_ROWS = 512
 PAGES_KEPT = 16
+# Qt's header keeps pixel positions in 32-bit integers: at about 20 px a row, a table of more than
+# ~100 million rows would overflow. Longer recordings show their first MAX_ROWS rows (and say so).
+MAX_ROWS = 100_000_000
 
 Index = QModelIndex | QPersistentModelIndex
 
@@ -52,7 +55,7 @@ class SamplesTableModel(QAbstractTableModel):
         if self._channels != rec.channels:
             self.set_recording(rec)
             return self._rows
-        n = rec.n_samples
+        n = min(rec.n_samples, MAX_ROWS)
         added = n - self._rows
         if added > 0:
             last_page = (self._rows - 1) // PAGE_ROWS if self._rows else None
@@ -88,6 +91,8 @@ class SamplesTableModel(QAbstractTableModel):
             return None
         if orientation == Qt.Orientation.Horizontal:
             if section == 0:
+                if self._rec is not None and self._rec.n_samples > MAX_ROWS:
+                    return self.tr("Time, s (first {0} samples)").format(f"{MAX_ROWS:,}")
                 return self.tr("Time, s")
             return self.tr("Channel {0}, V").format(section - 1)
         if 0 <= section < self._rows:
