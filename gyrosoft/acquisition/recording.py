@@ -70,6 +70,53 @@ class Snapshot:
         return sum(g.count for g in self.gaps)
 
 
+def snapshot_of(
+    n_samples: int,
+    following: int,
+    gaps: list[Gap],
+    events: list[Event],
+    clipped,
+    counters: dict[str, int],
+    end: RecordingEnd | None,
+) -> Snapshot:
+    """A snapshot; while recording, gaps and events at or after *following* (the index after the
+    last sample) are left out: their samples have not arrived yet."""
+    return Snapshot(
+        n_samples=n_samples,
+        gaps=tuple(g for g in gaps if end is not None or g.index < following),
+        events=tuple(e for e in events if end is not None or e.index < following),
+        clipped=tuple(int(c) for c in clipped),
+        counters=dict(counters),
+        end=end,
+    )
+
+
+class StreamFacts:
+    """The facts every recording derives from its RecordingInfo and its gaps."""
+
+    info: RecordingInfo | None
+    gaps: list[Gap]
+
+    @property
+    def conversion(self):
+        assert self.info is not None
+        return self.info.stream.conversion
+
+    @property
+    def sample_rate_hz(self) -> float:
+        assert self.info is not None
+        return self.info.stream.sample_rate_hz
+
+    @property
+    def channels(self) -> int:
+        assert self.info is not None
+        return self.info.stream.channels
+
+    @property
+    def samples_lost(self) -> int:
+        return sum(g.count for g in self.gaps)
+
+
 class RecordingSink(Protocol):
     def begin(self, info: RecordingInfo) -> None: ...
 
@@ -135,7 +182,7 @@ class RecordingFull(Exception):
     """The recording has filled the memory set aside for it; what it holds is intact."""
 
 
-class MemoryRecording:
+class MemoryRecording(StreamFacts):
     """A recording held in memory; safe to read from one thread while another appends.
 
     Samples live in fixed-size chunks, so appending never copies what is already stored (a
@@ -217,39 +264,14 @@ class MemoryRecording:
         return self._run_index[-1] + (self._rows - self._run_rows[-1])
 
     @property
-    def samples_lost(self) -> int:
-        return sum(g.count for g in self.gaps)
-
-    @property
     def clipped(self) -> list[int]:
         """Per channel, how many codes sat at either end of the ADC's range."""
         return [int(c) for c in self._clipped]
 
-    @property
-    def conversion(self) -> Conversion:
-        assert self.info is not None
-        return self.info.stream.conversion
-
-    @property
-    def sample_rate_hz(self) -> float:
-        assert self.info is not None
-        return self.info.stream.sample_rate_hz
-
-    @property
-    def channels(self) -> int:
-        assert self.info is not None
-        return self.info.stream.channels
-
     def snapshot(self) -> Snapshot:
         with self._lock:
-            end, following = self.end, self.next_index
-            return Snapshot(
-                n_samples=self._rows,
-                gaps=tuple(g for g in self.gaps if end is not None or g.index < following),
-                events=tuple(e for e in self.events if end is not None or e.index < following),
-                clipped=tuple(int(c) for c in self._clipped),
-                counters=dict(self.counters),
-                end=end,
+            return snapshot_of(
+                self._rows, self.next_index, self.gaps, self.events, self._clipped, self.counters, self.end
             )
 
     def rows(self, r0: int, r1: int) -> tuple[np.ndarray, np.ndarray]:

@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from gyrosoft.acquisition.adc import Conversion
 from gyrosoft.acquisition.recording import RecordingView, Snapshot
 from gyrosoft.storage.metadata import metadata_rows
 
@@ -40,6 +41,7 @@ class Chunk:
     times: np.ndarray  # seconds, shape (n,)
     index: np.ndarray  # sample index, shape (n,)
     volts: np.ndarray  # shape (n, channels)
+    codes: np.ndarray | None = None  # uint16, shape (n, channels); None for a recording held as volts
 
 
 class ChunkReader:
@@ -96,7 +98,8 @@ class ChunkReader:
         for r0 in range(self.first, stop, self._chunk_rows):
             self.check_cancel()
             index, codes = self.rec.rows(r0, min(r0 + self._chunk_rows, stop))
-            yield Chunk(index / self.rec.sample_rate_hz, index, conv.to_volts(codes))
+            raw = codes if isinstance(conv, Conversion) else None
+            yield Chunk(index / self.rec.sample_rate_hz, index, conv.to_volts(codes), raw)
             if self._progress is not None:
                 self._progress(min(r0 + self._chunk_rows, stop) - self.first, self.total)
         self.check_cancel()  # a cancel during the last chunk still counts
@@ -107,10 +110,12 @@ class ChunkReader:
 
 
 def writers() -> dict[str, Callable[..., None]]:
+    from gyrosoft.storage.csv_export import write_csv
+    from gyrosoft.storage.mat_export import write_mat
     from gyrosoft.storage.text_export import write_text
     from gyrosoft.storage.xlsx_export import write_xlsx
 
-    return {".xlsx": write_xlsx, ".txt": write_text, ".tsv": write_text}
+    return {".xlsx": write_xlsx, ".txt": write_text, ".tsv": write_text, ".csv": write_csv, ".mat": write_mat}
 
 
 def export_recording(

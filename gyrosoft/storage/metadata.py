@@ -11,10 +11,12 @@ from datetime import datetime, timezone
 from typing import Any
 
 from gyrosoft import __version__
+from gyrosoft.acquisition.adc import Scale, VoltsAsRecorded
 from gyrosoft.acquisition.recording import RecordingInfo, Snapshot
 
 FORMAT_NAME = "Gyrosoft recording"
 CONVERSION_RULE = "U = (adc_vmin_v + code*(adc_vmax_v - adc_vmin_v)/2**adc_bits)/gain"
+VOLTS_RULE = "none: the values are volts as recorded (an imported table, no ADC codes)"
 
 
 def as_text(value: Any) -> str:
@@ -48,12 +50,7 @@ def metadata_rows(
         ("channels", info.stream.channels),
         ("sample_rate_hz", info.stream.sample_rate_hz),
         ("sample_period_s", 1.0 / info.stream.sample_rate_hz),
-        ("gain", conv.gain),
-        ("adc_bits", conv.bits),
-        ("adc_vmin_v", conv.vmin),
-        ("adc_vmax_v", conv.vmax),
-        ("lsb_v", conv.lsb_volts),
-        ("conversion", CONVERSION_RULE),
+        *scale_rows(conv),
         ("recording_length_setting_s", s.length_s),
         ("samples_per_channel", snap.n_samples),
         ("first_row", first_row),
@@ -63,6 +60,20 @@ def metadata_rows(
         ("gaps", gap_rows(snap)),
         ("clipped_samples", list(snap.clipped)),
         ("events", event_rows(snap)),
+    ]
+
+
+def scale_rows(conv: Scale) -> list[tuple[str, Any]]:
+    """The conversion from codes to volts; a recording held as volts has none (and no adc_* keys)."""
+    if isinstance(conv, VoltsAsRecorded):
+        return [("conversion", VOLTS_RULE)]
+    return [
+        ("gain", conv.gain),
+        ("adc_bits", conv.bits),
+        ("adc_vmin_v", conv.vmin),
+        ("adc_vmax_v", conv.vmax),
+        ("lsb_v", conv.lsb_volts),
+        ("conversion", CONVERSION_RULE),
     ]
 
 

@@ -24,9 +24,9 @@ from typing import Any
 import numpy as np
 
 from gyrosoft.acquisition.adc import Conversion, VoltsAsRecorded
+from gyrosoft.storage.metadata import VOLTS_RULE
 
 GRID_TOLERANCE = 0.01  # in codes, and in sample periods for times
-VOLTS_RULE = "none: the values are volts as recorded (an imported table, no ADC codes)"
 
 # An xlsx is a zip of XML files. Limits checked on its directory before anything is unpacked
 # (zipfile never yields more than a member's declared size, so the declared sizes bind):
@@ -108,7 +108,7 @@ def read_export(path: Path | str, kind: str | None = None) -> LoadedRecording | 
 def _read_text(path: Path) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
     metadata: dict[str, Any] = {}
     try:
-        with open(path, encoding="utf-8") as fh:
+        with open(path, encoding="utf-8-sig") as fh:
             number = 0
             for number, line in enumerate(fh, start=1):  # noqa: B007 - number is used after the loop
                 if not line.startswith("#"):
@@ -202,10 +202,40 @@ def open_xlsx(path: Path) -> Any:
     from openpyxl import load_workbook
 
     check_xlsx_archive(path)
+    # Opened here, not by name: openpyxl would refuse a workbook whose name does not end in .xlsx.
+    fh = open(path, "rb")  # noqa: SIM115 - closed with the workbook
     try:
-        return load_workbook(path, read_only=True, data_only=True)
+        wb = load_workbook(fh, read_only=True, data_only=True)
     except Exception as exc:  # openpyxl raises many kinds for a damaged file
-        raise FileFormatError(f"{path.name}: not a readable xlsx workbook ({exc})") from None
+        fh.close()
+        raise xlsx_failure(path, exc) from None
+    close = wb.close
+
+    def close_both() -> None:
+        try:
+            close()
+        finally:
+            fh.close()
+
+    wb.close = close_both
+    return wb
+
+
+def xlsx_failure(path: Path, exc: BaseException) -> FileFormatError:
+    """The error for an exception openpyxl raised, naming an XML entity attack as one."""
+    from defusedxml import DefusedXmlException
+
+    cause: BaseException | None = exc
+    for _ in range(16):  # along the chain of causes
+        if cause is None:
+            break
+        if isinstance(cause, DefusedXmlException):
+            return FileFormatError(
+                f"{path.name}: not a readable xlsx workbook: refused: its XML declares entities or a "
+                f"document type, which no xlsx needs (an XML entity attack?) ({type(cause).__name__})"
+            )
+        cause = cause.__cause__ or cause.__context__
+    return FileFormatError(f"{path.name}: not a readable xlsx workbook ({type(exc).__name__}: {exc})")
 
 
 def xlsx_metadata(wb: Any) -> dict[str, Any]:
@@ -226,9 +256,7 @@ def _read_xlsx(path: Path) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
     except FileFormatError:
         raise
     except Exception as exc:  # a damaged member (bad CRC, bad XML, forbidden entity) is met lazily
-        raise FileFormatError(
-            f"{path.name}: not a readable xlsx workbook ({type(exc).__name__}: {exc})"
-        ) from None
+        raise xlsx_failure(path, exc) from None
     finally:
         wb.close()
 

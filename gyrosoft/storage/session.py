@@ -24,7 +24,14 @@ import numpy as np
 from gyrosoft import __version__
 from gyrosoft.acquisition.adc import Conversion, VoltsAsRecorded
 from gyrosoft.acquisition.device import DeviceInfo, Event, StreamFormat
-from gyrosoft.acquisition.recording import Gap, RecordingEnd, RecordingInfo, Snapshot
+from gyrosoft.acquisition.recording import (
+    Gap,
+    RecordingEnd,
+    RecordingInfo,
+    Snapshot,
+    StreamFacts,
+    snapshot_of,
+)
 from gyrosoft.analysis.envelope import Run, bin_size_for, coarsen_envelope, minmax_envelope
 from gyrosoft.settings import AcquisitionSettings
 from gyrosoft.storage.filelock import FileLock
@@ -335,7 +342,7 @@ def read_rows(con: sqlite3.Connection, rid: int, r0: int, r1: int, dtype) -> tup
     return np.concatenate(parts_index), np.concatenate(parts_values)
 
 
-class StoredRecording:
+class StoredRecording(StreamFacts):
     """A recording in a session file, read as it stands (and as it grows, if still recording)."""
 
     def __init__(self, session: Session, rid: int) -> None:
@@ -411,24 +418,8 @@ class StoredRecording:
         return int(self._row("n_rows")[0])
 
     @property
-    def samples_lost(self) -> int:
-        return sum(g.count for g in self.gaps)
-
-    @property
     def clipped(self) -> list[int]:
         return json.loads(self._row("clipped")[0]) or [0] * self.channels
-
-    @property
-    def conversion(self):
-        return self.info.stream.conversion
-
-    @property
-    def sample_rate_hz(self) -> float:
-        return self.info.stream.sample_rate_hz
-
-    @property
-    def channels(self) -> int:
-        return self.info.stream.channels
 
     def snapshot(self) -> Snapshot:
         con = self.session.reader()
@@ -436,12 +427,11 @@ class StoredRecording:
         try:
             n, counters, clipped, following = self._row("n_rows, counters, clipped, next_index")
             end = self.end
-            gaps = tuple(g for g in self.gaps if end is not None or g.index < following)
-            events = tuple(e for e in self.events if end is not None or e.index < following)
+            gaps, events = self.gaps, self.events
         finally:
             con.execute("COMMIT")
         clipped_list = json.loads(clipped) or [0] * self.channels
-        return Snapshot(n, gaps, events, tuple(clipped_list), json.loads(counters), end)
+        return snapshot_of(n, following, gaps, events, clipped_list, json.loads(counters), end)
 
     def rows(self, r0: int, r1: int) -> tuple[np.ndarray, np.ndarray]:
         index, values = read_rows(self.session.reader(), self.id, max(0, r0), r1, self._dtype)

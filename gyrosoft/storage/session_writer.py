@@ -19,7 +19,14 @@ from pathlib import Path
 import numpy as np
 
 from gyrosoft.acquisition.device import Event
-from gyrosoft.acquisition.recording import Gap, RecordingEnd, RecordingInfo, Snapshot
+from gyrosoft.acquisition.recording import (
+    Gap,
+    RecordingEnd,
+    RecordingInfo,
+    Snapshot,
+    StreamFacts,
+    snapshot_of,
+)
 from gyrosoft.analysis.envelope import minmax_envelope
 from gyrosoft.storage.filelock import FileLock
 from gyrosoft.storage.session_schema import CHUNK_ROWS, INSERT_CHUNK, OVERVIEW_BIN, connect
@@ -31,7 +38,7 @@ def lock_path(session: Path, recording_id: int) -> Path:
     return session.with_name(f".{session.name}.rec{recording_id}.lock")
 
 
-class SessionWriter:
+class SessionWriter(StreamFacts):
     """A RecordingSink (and RecordingView) that writes one new recording into a session file."""
 
     def __init__(self, path: Path, name: str, operator: str = "", sensor_serial: str = "") -> None:
@@ -212,38 +219,13 @@ class SessionWriter:
         return self._rows
 
     @property
-    def samples_lost(self) -> int:
-        return sum(g.count for g in self.gaps)
-
-    @property
     def clipped(self) -> list[int]:
         return [int(c) for c in self._clipped]
 
-    @property
-    def conversion(self):
-        assert self.info is not None
-        return self.info.stream.conversion
-
-    @property
-    def sample_rate_hz(self) -> float:
-        assert self.info is not None
-        return self.info.stream.sample_rate_hz
-
-    @property
-    def channels(self) -> int:
-        assert self.info is not None
-        return self.info.stream.channels
-
     def snapshot(self) -> Snapshot:
         with self._lock:
-            end, following = self.end, self._next
-            return Snapshot(
-                n_samples=self._rows,
-                gaps=tuple(g for g in self.gaps if end is not None or g.index < following),
-                events=tuple(e for e in self.events if end is not None or e.index < following),
-                clipped=tuple(int(c) for c in self._clipped),
-                counters=dict(self.counters),
-                end=end,
+            return snapshot_of(
+                self._rows, self._next, self.gaps, self.events, self._clipped, self.counters, self.end
             )
 
     def rows(self, r0: int, r1: int) -> tuple[np.ndarray, np.ndarray]:

@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from gyrosoft.acquisition.device import DeviceInfo, StreamFormat
-from gyrosoft.acquisition.recording import Gap, RecordingEnd, RecordingInfo, Snapshot
+from gyrosoft.acquisition.recording import Gap, RecordingEnd, RecordingInfo, Snapshot, StreamFacts
 from gyrosoft.settings import AcquisitionSettings
 
 
@@ -32,7 +32,7 @@ def table_info(
     return RecordingInfo(settings, StreamFormat(channels, rate, scale), device, when)
 
 
-class TableRecording:
+class TableRecording(StreamFacts):
     """A RecordingView over arrays held in memory."""
 
     def __init__(self, info: RecordingInfo, index: np.ndarray, values: np.ndarray) -> None:
@@ -52,27 +52,11 @@ class TableRecording:
         return int(self._values.shape[0])
 
     @property
-    def samples_lost(self) -> int:
-        return sum(g.count for g in self.gaps)
-
-    @property
     def clipped(self) -> list[int]:
         conv = self.conversion
         if conv.max_code is None:
             return [0] * self.channels
         return np.count_nonzero((self._values == 0) | (self._values == conv.max_code), axis=0).tolist()
-
-    @property
-    def conversion(self):
-        return self.info.stream.conversion
-
-    @property
-    def sample_rate_hz(self) -> float:
-        return self.info.stream.sample_rate_hz
-
-    @property
-    def channels(self) -> int:
-        return self.info.stream.channels
 
     def snapshot(self) -> Snapshot:
         return Snapshot(

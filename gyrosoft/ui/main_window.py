@@ -635,6 +635,9 @@ class MainWindow(QMainWindow):
             self.engine.stop(timeout_s=1.0)
         self.timer.stop()
         self._bridge.state_changed.disconnect(self._on_engine_state)  # its last news can wait no more
+        self.recording = None  # nothing may read the session once it is closed
+        self.table_model.set_recording(None)
+        self.plots.set_source(None, 1.0, None, len(self.plots.plots))
         self.browser.set_session(None)
         self.sessions.close()
         event.accept()

@@ -20,6 +20,7 @@ PAGES_KEPT = 16
 # Qt's header keeps pixel positions in 32-bit integers: at about 20 px a row, a table of more than
 # ~100 million rows would overflow. Longer recordings show their first MAX_ROWS rows (and say so).
 MAX_ROWS = 100_000_000
+VOLTS_STEP = 1e-6  # for values imported as volts: there is no LSB to size the decimals by
 
 Index = QModelIndex | QPersistentModelIndex
 
@@ -29,6 +30,7 @@ class SamplesTableModel(QAbstractTableModel):
         super().__init__(parent)
         self._rec: RecordingView | None = None
         self._rows = 0
+        self._truncated = False  # the recording has more rows than the table can show
         self._channels = 0
         self._pages: OrderedDict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = OrderedDict()
         self._time_format = "{:.3f}"
@@ -39,11 +41,12 @@ class SamplesTableModel(QAbstractTableModel):
         self.beginResetModel()
         self._rec = rec
         self._rows = 0
+        self._truncated = False
         self._pages.clear()
         self._channels = rec.channels if rec is not None and rec.info is not None else channels
         if rec is not None and rec.info is not None:
             self._time_format = f"{{:.{_decimals(1.0 / rec.sample_rate_hz)}f}}"
-            self._volt_format = f"{{:.{_decimals(rec.conversion.lsb_volts)}f}}"
+            self._volt_format = f"{{:.{_decimals(rec.conversion.lsb_volts or VOLTS_STEP)}f}}"
         self.endResetModel()
         self.refresh()
 
@@ -55,7 +58,11 @@ class SamplesTableModel(QAbstractTableModel):
         if self._channels != rec.channels:
             self.set_recording(rec)
             return self._rows
-        n = min(rec.n_samples, MAX_ROWS)
+        total = rec.n_samples
+        if (total > MAX_ROWS) != self._truncated:
+            self._truncated = total > MAX_ROWS
+            self.headerDataChanged.emit(Qt.Orientation.Horizontal, 0, 0)
+        n = min(total, MAX_ROWS)
         added = n - self._rows
         if added > 0:
             last_page = (self._rows - 1) // PAGE_ROWS if self._rows else None
@@ -91,7 +98,7 @@ class SamplesTableModel(QAbstractTableModel):
             return None
         if orientation == Qt.Orientation.Horizontal:
             if section == 0:
-                if self._rec is not None and self._rec.n_samples > MAX_ROWS:
+                if self._truncated:
                     return self.tr("Time, s (first {0} samples)").format(f"{MAX_ROWS:,}")
                 return self.tr("Time, s")
             return self.tr("Channel {0}, V").format(section - 1)
