@@ -34,6 +34,7 @@ from pathlib import Path
 
 os.environ["QT_QPA_PLATFORM"] = "offscreen"
 CONFIG_DIR = os.environ["GYROSOFT_CONFIG_DIR"] = tempfile.mkdtemp(prefix="gyrosoft-bench-")
+os.environ["GYROSOFT_DATA_DIR"] = CONFIG_DIR  # its scratch session too
 
 import numpy as np
 import pyqtgraph

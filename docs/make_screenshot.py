@@ -14,10 +14,11 @@ from pathlib import Path
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 os.environ["GYROSOFT_CONFIG_DIR"] = tempfile.mkdtemp(prefix="gyrosoft-shot-")
+os.environ["GYROSOFT_DATA_DIR"] = os.environ["GYROSOFT_CONFIG_DIR"]  # its scratch session too
 
-from gyrosoft.settings import AcquisitionSettings  # noqa: E402
-from gyrosoft.ui.app import make_application  # noqa: E402
-from gyrosoft.ui.main_window import MainWindow  # noqa: E402
+from gyrosoft.settings import AcquisitionSettings
+from gyrosoft.ui.app import make_application
+from gyrosoft.ui.main_window import MainWindow
 
 OUT = Path(__file__).resolve().parent / "screenshot-main-window.png"
 

@@ -48,6 +48,9 @@ def test_a_recording_in_the_session_equals_what_the_device_sent(tmp_path):
     assert rec.info.device.identification["seed"] == 8 and rec.info.settings == settings
     assert rec.events == [Event(0, "head", {"h_deg": 0.0, "delta_deg": 0.0})]
     assert rec.end.reason == "recording length reached" and rec.counters["samples_recorded"] == 300_000
+    walls = [w for (w,) in session.con.execute("SELECT first_wall_utc FROM chunks ORDER BY first_row")]
+    assert all(w is not None for w in walls) and walls == sorted(walls)
+    assert walls[0] >= rec.info.started_utc.timestamp() - 1
     chunks = session.con.execute("SELECT COUNT(*) FROM chunks").fetchone()[0]
     assert chunks == -(-300_000 // session_schema.CHUNK_ROWS)  # full chunks, not slivers
 

@@ -300,6 +300,7 @@ class Session:
                             data.astype(dtype).tobytes(),
                             ov_index.astype("<f8").tobytes(),
                             ov_values.astype(dtype).tobytes(),
+                            None,  # an import: when the samples were taken is not known to the second
                         ),
                     )
             con.execute("COMMIT")

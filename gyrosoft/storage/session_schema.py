@@ -5,8 +5,10 @@
   settings, device, times, state (``recording`` → ``complete``, or ``recovered`` after a crash),
   counters, and what the operator adds (name, operator, sensor serial number, notes).
 - ``chunks``: the samples, as raw little-endian codes (``<u2``) or, for tables imported as volts,
-  ``<f8``; each chunk a gap-free run of at most ``CHUNK_ROWS`` rows, with its min/max overview
-  (one min and one max per ``OVERVIEW_BIN`` samples) for drawing long recordings quickly.
+  ``<f8``; each chunk a gap-free run of at most ``CHUNK_ROWS`` rows, with its first sample's
+  index (its time on the sample clock), the wall-clock time (UTC, Unix seconds) its first sample
+  arrived, and its min/max overview (one min and one max per ``OVERVIEW_BIN`` samples) for
+  drawing long recordings quickly.
 - ``gaps`` and ``events``: as the engine reports them.
 """
 
@@ -55,6 +57,7 @@ CREATE TABLE IF NOT EXISTS chunks (
     data BLOB NOT NULL,
     ov_index BLOB NOT NULL,
     ov_values BLOB NOT NULL,
+    first_wall_utc REAL,
     PRIMARY KEY (recording_id, first_row)
 );
 CREATE INDEX IF NOT EXISTS chunks_by_index ON chunks (recording_id, first_index);
@@ -76,8 +79,8 @@ CREATE INDEX IF NOT EXISTS events_by_recording ON events (recording_id);
 
 
 INSERT_CHUNK = (
-    "INSERT OR REPLACE INTO chunks (recording_id, first_row, first_index, n, data, ov_index, ov_values)"
-    " VALUES (?, ?, ?, ?, ?, ?, ?)"
+    "INSERT OR REPLACE INTO chunks (recording_id, first_row, first_index, n, data, ov_index, ov_values,"
+    " first_wall_utc) VALUES (?, ?, ?, ?, ?, ?, ?, ?)"
 )
 
 

@@ -61,6 +61,7 @@ class SessionWriter(StreamFacts):
         self._chunk_first_index = 0
         self._chunk: list[np.ndarray] = []  # its rows (committed or not)
         self._chunk_rows = 0
+        self._chunk_wall = 0.0  # when its first sample arrived (UTC, Unix seconds)
         self._pending_gaps: list[Gap] = []
         self._pending_events: list[Event] = []
         self._last_commit = 0.0
@@ -110,6 +111,7 @@ class SessionWriter(StreamFacts):
                 self._seal_chunk()
             if not self._chunk_rows:
                 self._chunk_first_row, self._chunk_first_index = self._rows, index
+                self._chunk_wall = time.time()
             room = CHUNK_ROWS - self._chunk_rows
             first, rest = codes[:room], codes[room:]
             self._chunk.append(first.copy())
@@ -169,6 +171,7 @@ class SessionWriter(StreamFacts):
                 data.astype("<u2").tobytes(),
                 ov_index.astype("<f8").tobytes(),
                 ov_values.astype("<u2").tobytes(),
+                self._chunk_wall,
             ),
         )
 
