@@ -353,6 +353,9 @@ class MainWindow(QMainWindow):
             self.frames += 1
         if self.table_model.refresh() and self._table_follows:
             self.table.scrollToBottom()
+        rid = getattr(self.recording, "recording_id", None)
+        if rid is not None and self.running:
+            self.browser.show_length(rid, self.recording.n_samples / self.recording.sample_rate_hz)
         self._update_status()
         self._update_actions()
 

@@ -48,10 +48,8 @@ class RecordingBrowser(QWidget):
         self.session: Session | None = None
         self._ids: list[int] = []
         self._busy: set[int] = set()  # recordings being recorded: not to be deleted
-        self.table = QTableWidget(0, 5, objectName="recordings")
-        self.table.setHorizontalHeaderLabels(
-            [self.tr("Name"), self.tr("Started"), self.tr("Length"), self.tr("Channels"), self.tr("State")]
-        )
+        self.table = QTableWidget(0, 3, objectName="recordings")
+        self.table.setHorizontalHeaderLabels([self.tr("Name"), self.tr("Length"), self.tr("State")])
         self.table.verticalHeader().hide()
         self.table.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
         self.table.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)
@@ -60,7 +58,10 @@ class RecordingBrowser(QWidget):
             | QAbstractItemView.EditTrigger.EditKeyPressed
             | QAbstractItemView.EditTrigger.SelectedClicked
         )
-        self.table.horizontalHeader().setSectionResizeMode(0, QHeaderView.ResizeMode.Stretch)
+        header = self.table.horizontalHeader()
+        header.setSectionResizeMode(0, QHeaderView.ResizeMode.Stretch)
+        for column in (1, 2):
+            header.setSectionResizeMode(column, QHeaderView.ResizeMode.ResizeToContents)
         self.table.itemSelectionChanged.connect(self._on_selection)
         self.table.itemChanged.connect(self._on_item_changed)
         self.delete_button = QPushButton(self.tr("Delete…"), objectName="recording_delete")
@@ -116,13 +117,24 @@ class RecordingBrowser(QWidget):
         }.get(s.state, s.state)
         if s.samples_lost:
             state += self.tr(", {0} lost").format(f"{s.samples_lost:,}")
-        cells = [s.name, started, _duration(s.duration_s), str(s.channels), state]
-        for col, text in enumerate(cells):
+        tip = self.tr("Started {0} · {1} channels at {2:g} S/s · {3} samples\n{4}").format(
+            started, s.channels, s.sample_rate_hz, f"{s.n_samples:,}", s.device
+        )
+        if s.source:
+            tip += "\n" + self.tr("Imported from {0}").format(s.source)
+        for col, text in enumerate([s.name, _duration(s.duration_s), state]):
             item = QTableWidgetItem(text)
             if col != 0:
                 item.setFlags(item.flags() & ~Qt.ItemFlag.ItemIsEditable)
-            item.setToolTip(s.device + (f"\n{s.source}" if s.source else ""))
+            item.setToolTip(tip)
             self.table.setItem(row, col, item)
+
+    def show_length(self, rid: int, seconds: float) -> None:
+        """Update a recording's length while it grows (cheaper than a refresh, and no edit is lost)."""
+        if rid in self._ids:
+            item = self.table.item(self._ids.index(rid), 1)
+            if item is not None:
+                item.setText(_duration(seconds))
 
     def current_id(self) -> int | None:
         rows = self.table.selectionModel().selectedRows() if self.table.selectionModel() else []
