@@ -209,10 +209,15 @@ class Engine:
             except Exception:  # closing a broken device must not hide the original problem
                 log.exception("closing the device failed")
             if started:
-                self.recording.update_counters(self._counters())
-                self.recording.finish(
-                    RecordingEnd(datetime.now(timezone.utc), reason, self._t_end - self._t_start)
-                )
+                try:
+                    self.recording.update_counters(self._counters())
+                    self.recording.finish(
+                        RecordingEnd(datetime.now(timezone.utc), reason, self._t_end - self._t_start)
+                    )
+                except Exception as exc:  # the run must still end, and say why
+                    log.exception("finishing the recording failed")
+                    reason = f"internal error: {exc}"
+                    self._message = f"Could not finish writing the recording: {exc}"
             failed = reason.startswith(("device error", "internal error"))
             self._set_state(State.FAILED if failed else State.FINISHED, self._message if failed else reason)
 

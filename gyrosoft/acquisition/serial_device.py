@@ -10,6 +10,7 @@ with ``reconnect``, is reopened as soon as it returns.
 
 from __future__ import annotations
 
+import contextlib
 import time
 from collections import deque
 from collections.abc import Callable
@@ -91,6 +92,7 @@ class SerialDevice:
         self._tracker = SequenceTracker(self.counters)
         self._ascii: AsciiLineParser | None = None
         self._ascii_next = 0
+        self._ascii_synced = False
         self._last_data = 0.0
         self._next_reconnect = 0.0
         self._restarted = False
@@ -103,7 +105,8 @@ class SerialDevice:
     # --- the Device interface ------------------------------------------------------------
     def open(self) -> DeviceInfo:
         self._port = self._open()
-        self._identify()
+        with self._as_device_error():
+            self._identify()
         ident = self._identification
         if self._commands:
             description = f"{ident.get('vendor', '')} {ident.get('model', '')} on {self.name}".strip()
@@ -127,13 +130,23 @@ class SerialDevice:
         conversion = Conversion(self.options.bits, settings.vmin, settings.vmax, settings.gain)
         self._format = StreamFormat(settings.channels, settings.sample_rate_hz, conversion)
         if self._commands:
-            self._send_conf()
+            with self._as_device_error():
+                self._send_conf()
         return self._format
 
     def start(self) -> None:
         if self._commands:
-            self._command("START")
+            with self._as_device_error():
+                self._command("START")
         self._reset_stream()
+
+    @contextlib.contextmanager
+    def _as_device_error(self):
+        """A port failing while we talk to it is a device problem, told as such (not a crash)."""
+        try:
+            yield
+        except (serial.SerialException, OSError) as exc:
+            raise DeviceError(f"{self.name}: {exc}") from exc
 
     def read_block(self, timeout_s: float) -> Block | None:
         if self._queue:
@@ -200,6 +213,13 @@ class SerialDevice:
         self._port.reset_input_buffer()
         self._port.write(b"*IDN?\n")
         answer = self._read_answer(IDN_TIMEOUT_S)
+        if answer is not None and answer.startswith("ERR"):
+            # A board still streaming from an earlier run takes only STOP: stop it, ask again.
+            self._port.write(b"STOP\n")
+            self._read_answer(ANSWER_TIMEOUT_S, discard=True)
+            self._port.reset_input_buffer()
+            self._port.write(b"*IDN?\n")
+            answer = self._read_answer(IDN_TIMEOUT_S)
         self._commands = answer is not None and answer.startswith("OK")
         if self._commands and answer is not None:
             fields = [f.strip() for f in answer[2:].strip().split(",")]
@@ -281,6 +301,9 @@ class SerialDevice:
         assert self._format is not None
         self._ascii = AsciiLineParser(self._format.channels, self.counters)
         self._ascii_next = 0
+        # A board that was sending before we opened the port may be mid-line: skip to the first
+        # line end. After START (commands mode) the stream begins at a line.
+        self._ascii_synced = self._commands
         self._last_data = self._clock()
 
     def _decode(self, data: bytes) -> None:
@@ -300,6 +323,13 @@ class SerialDevice:
 
     def _decode_ascii(self, data: bytes) -> None:
         assert self._ascii is not None and self._format is not None
+        if not self._ascii_synced:
+            cut = data.find(b"\n")
+            if cut < 0:
+                self.counters.bytes_discarded += len(data)
+                return
+            self.counters.bytes_discarded += cut + 1
+            data, self._ascii_synced = data[cut + 1 :], True
         values = self._ascii.feed(data)
         if not values.size:
             return
@@ -342,13 +372,17 @@ class SerialDevice:
             time.sleep(min(timeout_s, self._next_reconnect - now))
             return
         self._next_reconnect = now + RECONNECT_EVERY_S
+        was_commands = self._commands
         try:
             self._port = self._open()
             self._identify()
+            if was_commands and not self._commands:
+                raise DeviceError("the board did not answer yet")  # still booting: try again
             if self._commands:
                 self._send_conf()
                 self._command("START")
-        except DeviceError:
+        except (DeviceError, serial.SerialException, OSError):
+            self._commands = was_commands
             self.close()
             return
         self._reset_stream()

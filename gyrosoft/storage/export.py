@@ -90,7 +90,9 @@ class ChunkReader:
         )
 
     def metadata(self) -> list[tuple[str, Any]]:
-        return metadata_rows(self.rec.info, self.snapshot, self.first, self.recording_rows)
+        rows = metadata_rows(self.rec.info, self.snapshot, self.first, self.recording_rows)
+        # A session's recordings carry the operator's words (name, operator, sensor, notes).
+        return rows + list(getattr(self.rec, "annotations", {}).items())
 
     def __iter__(self) -> Iterator[Chunk]:
         conv = self.rec.conversion

@@ -7,6 +7,7 @@ operating system releases it when a process dies, however it dies).
 
 from __future__ import annotations
 
+import contextlib
 import os
 from pathlib import Path
 
@@ -54,8 +55,9 @@ class FileLock:
     def release(self, remove: bool = True) -> None:
         if self._fd is None:
             return
-        if remove:
-            self.path.unlink(missing_ok=True)
         _unlock(self._fd)
         os.close(self._fd)
         self._fd = None
+        if remove:  # after closing: Windows will not delete an open file
+            with contextlib.suppress(OSError):
+                self.path.unlink()

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import os
 import sqlite3
 import threading
 from dataclasses import dataclass
@@ -47,6 +48,7 @@ from gyrosoft.storage.session_schema import (
 from gyrosoft.storage.session_writer import SessionWriter, lock_path
 
 EDITABLE = ("name", "operator", "sensor_serial", "notes")
+RECOVERED_REASON = "recovered after the program ended unexpectedly"
 
 
 class SessionError(Exception):
@@ -150,14 +152,33 @@ class Session:
             if not lock.acquire():
                 continue  # its writer is alive: a recording in progress, readable as it grows
             try:
+                self.con.execute("BEGIN IMMEDIATE")
                 self._repair_totals(rid)
-                self.con.execute(
-                    "UPDATE recordings SET state = 'recovered', writer_pid = NULL WHERE id = ?", (rid,)
+                ended = self._last_sample_time(rid)
+                cur = self.con.execute(
+                    "UPDATE recordings SET state = 'recovered', writer_pid = NULL, ended_utc = ?,"
+                    " stop_reason = ? WHERE id = ? AND state = 'recording'",
+                    (ended, RECOVERED_REASON, rid),
                 )
-                recovered.append(rid)
+                self.con.execute("COMMIT")
+                if cur.rowcount:
+                    recovered.append(rid)
             finally:
                 lock.release()
         return recovered
+
+    def _last_sample_time(self, rid: int) -> str | None:
+        """When the last committed sample arrived (its chunk's wall time plus its place in it)."""
+        row = self.con.execute(
+            "SELECT c.first_wall_utc, c.n, r.sample_rate_hz FROM chunks c"
+            " JOIN recordings r ON r.id = c.recording_id"
+            " WHERE c.recording_id = ? ORDER BY c.first_row DESC LIMIT 1",
+            (rid,),
+        ).fetchone()
+        if row is None or row[0] is None:
+            return None
+        wall, n, rate = row
+        return datetime.fromtimestamp(wall + (n - 1) / rate, timezone.utc).isoformat()
 
     def _repair_totals(self, rid: int) -> None:
         """After a crash the totals may trail the chunks: recount them from the chunks."""
@@ -217,7 +238,12 @@ class Session:
         self.con.execute("COMMIT")
 
     def next_name(self) -> str:
-        return f"Recording {len(self.recordings()) + 1}"
+        """ "Recording N", N one more than the recordings there are, and not a name in use."""
+        names = {s.name for s in self.recordings()}
+        n = len(names) + 1
+        while f"Recording {n}" in names:
+            n += 1
+        return f"Recording {n}"
 
     # --- recordings in and out -------------------------------------------------------------------
     def new_recording(
@@ -310,18 +336,39 @@ class Session:
         return rid
 
     def save_as(self, target: Path) -> None:
-        """Copy the whole session to *target* (SQLite's online backup: consistent while in use)."""
+        """Copy the whole session to *target* (SQLite's online backup: consistent while in use).
+
+        A session already at *target* is replaced only if nobody is recording into it; its
+        write-ahead log goes with it, so none of its old pages can creep into the copy.
+        """
         target = Path(target)
         if target.resolve() == self.path.resolve():
             raise SessionError(f"{target}: that is this session's own file")
+        if target.exists() and _recording_into(target):
+            raise SessionError(f"{target}: another program is recording into it; choose another name")
         tmp = target.with_name(f".{target.name}.partial")
         tmp.unlink(missing_ok=True)
         dest = sqlite3.connect(str(tmp))
         try:
             self.con.backup(dest)
+            dest.execute("PRAGMA journal_mode=DELETE")  # the copy is one self-contained file
         finally:
             dest.close()
+        with open(tmp, "rb+") as fh:
+            os.fsync(fh.fileno())
+        for suffix in ("-wal", "-shm"):
+            Path(f"{target}{suffix}").unlink(missing_ok=True)
         tmp.replace(target)
+
+
+def _recording_into(path: Path) -> bool:
+    """Whether some process holds a writer's lock on a recording of the session at *path*."""
+    for lock_file in path.parent.glob(f".{path.name}.rec*.lock"):
+        lock = FileLock(lock_file)
+        if not lock.acquire():
+            return True
+        lock.release(remove=False)
+    return False
 
 
 def read_rows(con: sqlite3.Connection, rid: int, r0: int, r1: int, dtype) -> tuple[np.ndarray, np.ndarray]:
@@ -376,6 +423,12 @@ class StoredRecording(StreamFacts):
     def state(self) -> str:
         return self._row("state")[0]
 
+    @property
+    def annotations(self) -> dict[str, str]:
+        """What the operator wrote about the recording, for exports' metadata."""
+        name, operator, sensor, notes = self._row("name, operator, sensor_serial, notes")
+        return {"recording_name": name, "operator": operator, "sensor_serial": sensor, "notes": notes}
+
     # --- RecordingView ------------------------------------------------------------------------------
     def _row(self, columns: str) -> tuple:
         return (
@@ -389,11 +442,10 @@ class StoredRecording(StreamFacts):
         state, ended, reason, elapsed = self._row("state, ended_utc, stop_reason, elapsed_s")
         if state == "recording":
             return None
+        when = datetime.fromisoformat(ended) if ended else self.info.started_utc
         if state == "recovered":
-            return RecordingEnd(
-                datetime.now(timezone.utc), "recovered after the program ended unexpectedly", 0.0
-            )
-        return RecordingEnd(datetime.fromisoformat(ended), reason or "", elapsed or 0.0)
+            return RecordingEnd(when, RECOVERED_REASON, (when - self.info.started_utc).total_seconds())
+        return RecordingEnd(when, reason or "", elapsed or 0.0)
 
     @property
     def gaps(self) -> list[Gap]:

@@ -74,6 +74,7 @@ class MainWindow(QMainWindow):
         self._bridge.state_changed.connect(self._on_engine_state)
 
         self.sessions = SessionManager(self, self.prefs, lambda: self.settings_file.update("ui", self.prefs))
+        self.sessions.session_closing.connect(self._release_session)
         self.sessions.session_changed.connect(self._on_session)
         self.sessions.imported.connect(self._on_imported)
         self._build_actions()
@@ -406,14 +407,15 @@ class MainWindow(QMainWindow):
             labels["link"].setStyleSheet(ALERT_STYLE)
         elif link:
             troubles = link["crc_failures"] + link["bytes_discarded"] + link["lines_skipped"]
-            labels["link"].setText(
-                self.tr("Frames {0} · CRC errors {1} · bytes dropped {2} · lines skipped {3}").format(
-                    f"{link['frames_accepted']:,}",
-                    f"{link['crc_failures']:,}",
-                    f"{link['bytes_discarded']:,}",
-                    f"{link['lines_skipped']:,}",
-                )
+            text = self.tr("Frames {0} · CRC errors {1} · bytes dropped {2} · lines skipped {3}").format(
+                f"{link['frames_accepted']:,}",
+                f"{link['crc_failures']:,}",
+                f"{link['bytes_discarded']:,}",
+                f"{link['lines_skipped']:,}",
             )
+            if link.get("values_off_grid"):
+                text += self.tr(" · values between codes {0}").format(f"{link['values_off_grid']:,}")
+            labels["link"].setText(text)
             labels["link"].setStyleSheet(WARNING_STYLE if troubles else "")
         else:
             labels["link"].setText("")
@@ -432,6 +434,10 @@ class MainWindow(QMainWindow):
         self.action_export_excel.setEnabled(has_data and not exporting)
         self.action_export_text.setEnabled(has_data and not exporting)
         self.action_save_picture.setEnabled(self.plots.points_drawn() > 0)
+        # The session cannot change under a running recording (it is being written into).
+        for action in (self.action_new_session, self.action_open_session, self.action_save_session_as):
+            action.setEnabled(not running)
+        self.action_import.setEnabled(not running)
 
     def _update_title(self) -> None:
         session = self.sessions.session
@@ -638,14 +644,17 @@ class MainWindow(QMainWindow):
             self.engine.stop(timeout_s=1.0)
         self.timer.stop()
         self._bridge.state_changed.disconnect(self._on_engine_state)  # its last news can wait no more
-        self.recording = None  # nothing may read the session once it is closed
-        self.table_model.set_recording(None)
-        self.plots.set_source(None, 1.0, None, len(self.plots.plots))
-        self.browser.set_session(None)
         self.sessions.close()
         event.accept()
 
     # --- sessions and recordings -------------------------------------------------------------------
+    def _release_session(self) -> None:
+        """Before the session closes: keep what is typed, and let nothing read it any more."""
+        self.browser.set_session(None)
+        self.recording = None
+        self.table_model.set_recording(None, self.settings.channels)
+        self.plots.set_source(None, self.settings.sample_rate_hz, None, self.settings.channels)
+
     def _on_session(self, session) -> None:
         self.browser.set_session(session)
         self.recording = None
@@ -653,8 +662,9 @@ class MainWindow(QMainWindow):
         self._update_title()
         self._update_actions()
         summaries = session.recordings()
-        if summaries:
+        if summaries:  # show the latest (select() alone emits nothing if that row was selected already)
             self.browser.select(summaries[-1].id)
+            self.show_recording(summaries[-1].id)
 
     def _on_browser_changed(self) -> None:
         shown = getattr(self.recording, "id", None)
@@ -676,9 +686,12 @@ class MainWindow(QMainWindow):
             return
         rec = self.sessions.session.recording(rid)
         self.recording = rec
+        if self.plots.axes.x_mode == "fixed":  # a span zoomed into elsewhere means nothing here
+            self.apply_axes(replace(self.plots.axes, x_mode=self._last_auto_mode))
         self.plots.set_source(rec, rec.sample_rate_hz, rec.conversion, rec.channels)
         self.table_model.set_recording(rec)
-        self._table_follows = False
+        if self._table_follows:
+            self.table.scrollToBottom()
         snap = rec.snapshot()
         self._show_status(
             Status(

@@ -25,7 +25,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from gyrosoft.storage.session import RecordingSummary, Session
+from gyrosoft.storage.session import RecordingSummary, Session, SessionError
 
 
 class NotesEdit(QPlainTextEdit):
@@ -48,6 +48,7 @@ class RecordingBrowser(QWidget):
         self.session: Session | None = None
         self._ids: list[int] = []
         self._busy: set[int] = set()  # recordings being recorded: not to be deleted
+        self._shown: int | None = None  # the recording whose details the fields show
         self.table = QTableWidget(0, 3, objectName="recordings")
         self.table.setHorizontalHeaderLabels([self.tr("Name"), self.tr("Length"), self.tr("State")])
         self.table.verticalHeader().hide()
@@ -87,14 +88,32 @@ class RecordingBrowser(QWidget):
 
     # --- contents -----------------------------------------------------------------------------
     def set_session(self, session: Session | None) -> None:
+        self.save_edits()
         self.session = session
         self.refresh()
+
+    def save_edits(self) -> None:
+        """Keep what is typed in the fields of the selected recording (before they are reloaded)."""
+        rid, session = self._shown, self.session
+        if rid is None or session is None or rid not in self._ids:
+            return
+        typed = {
+            "operator": self.operator.text(),
+            "sensor_serial": self.sensor.text(),
+            "notes": self.notes.toPlainText(),
+        }
+        stored = next((s for s in session.recordings() if s.id == rid), None)
+        if stored is not None:
+            changed = {k: v for k, v in typed.items() if getattr(stored, k) != v}
+            if changed:
+                session.update(rid, **changed)
 
     def set_busy(self, ids: set[int]) -> None:
         self._busy = ids
         self._show_details(self.current_id())
 
     def refresh(self, select: int | None = None) -> None:
+        self.save_edits()
         keep = select if select is not None else self.current_id()
         summaries = self.session.recordings() if self.session is not None else []
         self.table.blockSignals(True)
@@ -146,6 +165,7 @@ class RecordingBrowser(QWidget):
 
     # --- editing ---------------------------------------------------------------------------
     def _on_selection(self) -> None:
+        self.save_edits()
         rid = self.current_id()
         self._show_details(rid)
         if rid is not None:
@@ -155,9 +175,11 @@ class RecordingBrowser(QWidget):
         summary = None
         if rid is not None and self.session is not None:
             summary = next((s for s in self.session.recordings() if s.id == rid), None)
+        self._shown = rid if summary is not None else None
         for widget in (self.operator, self.sensor, self.notes):
             widget.setEnabled(summary is not None)
-        self.delete_button.setEnabled(summary is not None and rid not in self._busy)
+        deletable = summary is not None and rid not in self._busy and summary.state != "recording"
+        self.delete_button.setEnabled(deletable)
         self.operator.setText(summary.operator if summary else "")
         self.sensor.setText(summary.sensor_serial if summary else "")
         self.notes.setPlainText(summary.notes if summary else "")
@@ -189,7 +211,12 @@ class RecordingBrowser(QWidget):
             self.tr("Delete “{0}” and all its samples from the session? This cannot be undone.").format(name),
         ):
             return
-        self.session.delete(rid)
+        try:
+            self.session.delete(rid)
+        except SessionError as exc:  # e.g. another program is still recording it
+            QMessageBox.warning(self, self.tr("Cannot delete"), str(exc))
+            return
+        self._shown = None
         self.refresh()
         self.changed.emit()
 

@@ -25,6 +25,7 @@ IMPORT_SUFFIXES = (".txt", ".tsv", ".csv", ".xlsx", ".xls")
 
 
 class SessionManager(QObject):
+    session_closing = Signal()  # the Session in use is about to close: stop reading it
     session_changed = Signal(object)  # the Session now in use
     imported = Signal(int)  # the id of a recording just imported
 
@@ -62,6 +63,7 @@ class SessionManager(QObject):
 
     def _use(self, session: Session) -> None:
         if self.session is not None and self.session is not session:
+            self.session_closing.emit()
             self.session.close()
         self.session = session
         path = str(session.path)
@@ -178,5 +180,6 @@ class SessionManager(QObject):
 
     def close(self) -> None:
         if self.session is not None:
+            self.session_closing.emit()
             self.session.close()
             self.session = None
