@@ -137,10 +137,12 @@ class EmulatedDevice:
         self.received.append(command)
         if not self.commands:
             return  # a listen-only source ignores what it is sent
-        if self.streaming:
+        if self.streaming:  # as the reference firmware: only STOP, anything else gets ERR
             if command == "STOP":
                 self.streaming = False
                 os.write(master, b"OK\n")
+            else:
+                os.write(master, f"ERR streaming: only STOP is accepted (got {command!r})\n".encode())
             return
         if command == "*IDN?":
             os.write(master, b"OK Gyrosoft,Emulator,EMU-0001,1.0\n")

@@ -251,3 +251,24 @@ def test_a_bad_file_is_refused_and_the_session_left_as_it_was(qtbot, make_window
     window = make_window()
     assert window.sessions.import_file(bad, default_rate=100.0) is None
     assert "broken.xlsx" in warned[0] and window.sessions.session.recordings() == []
+
+
+def test_notes_typed_while_recording_are_kept(qtbot, make_window):
+    window = make_window()
+    window.action_start.trigger()
+    qtbot.waitUntil(lambda: window.running and window.browser.current_id() is not None, timeout=5000)
+    window.browser.notes.setPlainText("typed during the run")  # not yet saved: the field has focus
+    window.action_stop.trigger()
+    qtbot.waitUntil(lambda: not window.running and window.action_start.isEnabled(), timeout=3000)
+    assert window.sessions.session.recordings()[0].notes == "typed during the run"
+    assert window.action_open_session.isEnabled()  # the session may change again after the run
+
+
+def test_the_session_cannot_change_under_a_running_recording(qtbot, make_window):
+    window = make_window()
+    window.action_start.trigger()
+    qtbot.waitUntil(lambda: window.running, timeout=5000)
+    for name in ("action_new_session", "action_open_session", "action_save_session_as", "action_import"):
+        assert not getattr(window, name).isEnabled(), name
+    window.action_stop.trigger()
+    qtbot.waitUntil(lambda: not window.running and window.action_start.isEnabled(), timeout=3000)

@@ -239,3 +239,23 @@ def test_pyserial_url_options_are_passed_through():
     device = open_device("serial:socket://localhost:7000?logging=debug&baud=57600&format=ascii")
     assert device.options.url == "socket://localhost:7000?logging=debug"
     assert device.options.baud == 57600 and device.options.format == "ascii"
+
+
+def test_a_listen_only_ascii_board_joined_mid_line_loses_no_half_line(board):
+    emu = board(fmt="ascii", commands=False, streaming_from_open=True)
+    engine, rec = start(f"serial:{emu.link}?format=ascii")
+    wait_for(lambda: rec.n_samples >= 100)
+    engine.stop(2.0)
+    _, codes = recorded(rec)
+    sent = {tuple(row) for _, block in emu.sent for row in block.tolist()}
+    assert all(tuple(row) in sent for row in codes.tolist())  # every sample a whole line as sent
+
+
+def test_a_board_still_streaming_from_an_earlier_run_is_stopped_and_configured(board):
+    emu = board()
+    emu.streaming = True  # as if the last run ended without STOP
+    engine, rec = start(f"serial:{emu.link}")
+    wait_for(lambda: rec.n_samples >= 100)
+    engine.stop(2.0)
+    assert emu.received[:4] == ["*IDN?", "STOP", "*IDN?", "CONF 500 2 1"]
+    assert rec.info.device.identification["mode"] == "commands"

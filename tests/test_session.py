@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import signal
+import sqlite3
 import subprocess
 import sys
 import time
 from datetime import datetime
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -23,6 +26,7 @@ from gyrosoft.bench import specific_force
 from gyrosoft.settings import AcquisitionSettings
 from gyrosoft.storage import session_schema
 from gyrosoft.storage.session import Session, SessionError
+from gyrosoft.storage.session_writer import lock_path
 
 
 def record_into(session, device, settings, name=None):
@@ -215,3 +219,82 @@ def test_a_killed_recording_is_recovered_bit_identical_to_what_the_device_sent(t
         [sys.executable, "-m", "gyrosoft", "info", str(path)], capture_output=True, text=True
     )
     assert json.loads(info.stdout)["recordings"][0]["samples_per_channel"] == n
+
+
+def test_save_as_over_an_old_session_leaves_nothing_of_it(tmp_path):
+    old = tmp_path / "target.gyro"
+    previous = Session.create(old)
+    for _ in range(3):
+        record_into(previous, ScriptedDevice([Block(0, ramp(0, 5)), EndOfStream()]), AcquisitionSettings())
+    shutil.copy(old, tmp_path / "keep.gyro")  # its pages, and a -wal as a crash would leave it
+    wal = Path(f"{old}-wal")
+    wal.write_bytes(Path(f"{old}-wal").read_bytes() if wal.exists() else b"")
+    session = Session.create(tmp_path / "new.gyro")
+    record_into(session, ScriptedDevice([Block(0, ramp(0, 7)), EndOfStream()]), AcquisitionSettings())
+    session.save_as(old)
+    copy = Session.open(old)
+    assert [s.n_samples for s in copy.recordings()] == [7]
+
+
+def test_save_as_refuses_a_session_someone_is_recording_into(tmp_path):
+    target = tmp_path / "busy.gyro"
+    busy = Session.create(target)
+    writer = busy.new_recording()
+    engine = Engine(SimulatorDevice(SimParams(seed=1)), AcquisitionSettings(), writer)
+    engine.start()
+    try:
+        while writer.recording_id is None:
+            engine.wait(0.01)
+        with pytest.raises(SessionError, match="recording into it"):
+            Session.create(tmp_path / "other.gyro").save_as(target)
+    finally:
+        engine.stop(2)
+
+
+def test_a_writer_that_cannot_finish_still_ends_the_run(tmp_path, monkeypatch):
+    from gyrosoft.storage import session_writer
+
+    session = Session.create(tmp_path / "s.gyro")
+    writer = session.new_recording()
+
+    def broken(self, end=None):
+        if end is not None:
+            raise sqlite3.OperationalError("disk I/O error")
+        return original(self, end)
+
+    original = session_writer.SessionWriter.commit
+    monkeypatch.setattr(session_writer.SessionWriter, "commit", broken)
+    engine = Engine(ScriptedDevice([Block(0, ramp(0, 10)), EndOfStream()]), AcquisitionSettings(), writer)
+    engine.start()
+    assert engine.wait(10)
+    assert engine.state is State.FAILED and "Could not finish writing" in engine.status().message
+    assert not lock_path(session.path, writer.recording_id).exists()  # the lock was let go
+
+
+def test_names_stay_unique_after_a_delete(tmp_path):
+    session = Session.create(tmp_path / "s.gyro")
+    for _ in range(3):
+        record_into(session, ScriptedDevice([Block(0, ramp(0, 5)), EndOfStream()]), AcquisitionSettings())
+    session.delete(session.recordings()[0].id)
+    assert session.next_name() == "Recording 4"
+
+
+def test_a_recording_copied_between_sessions_keeps_its_events_and_words(tmp_path, capsys):
+    from gyrosoft.cli import main
+
+    source = tmp_path / "a.gyro"
+    session = Session.create(source)
+    blocks = [
+        Block(0, ramp(0, 100), events=(Event(0, "head", {"h_deg": 0.0, "delta_deg": 90.0}),)),
+        EndOfStream(),
+    ]
+    record_into(session, ScriptedDevice(blocks), AcquisitionSettings())
+    rid = session.recordings()[0].id
+    session.update(rid, name="Position 3", operator="Lysenko", notes="δ = 90°")
+    session.close()
+    assert main(["export", str(source), str(tmp_path / "b.gyro")]) == 0
+    copy = Session.open(tmp_path / "b.gyro")
+    [summary] = copy.recordings()
+    assert (summary.name, summary.operator, summary.notes) == ("Position 3", "Lysenko", "δ = 90°")
+    assert copy.recording(summary.id).events == [Event(0, "head", {"h_deg": 0.0, "delta_deg": 90.0})]
+    assert copy.recording(summary.id).end.reason == "end of the device's data"

@@ -64,6 +64,10 @@ class SerialOptions:
         return problems
 
 
+def _printable(text: bytes) -> bool:
+    return 0 < len(text) <= 200 and all(32 <= b < 127 or b == 13 for b in text)
+
+
 def list_ports() -> list[tuple[str, str]]:
     """(device, description) of the serial ports present now."""
     return [(p.device, p.description or "") for p in sorted(serial.tools.list_ports.comports())]
@@ -269,7 +273,11 @@ class SerialDevice:
                     end = buffer.find(b"\n", at)
                     if end < 0:
                         break
-                    if at == 0 or buffer[at - 1 : at] == b"\n":
+                    # An answer begins a line, or (from a board writing it between binary frames)
+                    # follows a binary byte and is printable ASCII up to its line end.
+                    before = buffer[at - 1 : at]
+                    binary_before = bool(before) and not _printable(before)
+                    if at == 0 or before == b"\n" or (binary_before and _printable(buffer[at:end])):
                         if not discard:
                             self._pending += buffer[:at]
                         self._pending += buffer[end + 1 :]

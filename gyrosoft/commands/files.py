@@ -17,10 +17,16 @@ from gyrosoft.storage.table_recording import TableRecording, table_info
 SESSION_SUFFIX = ".gyro"
 
 
-def load_input(path: Path, recording: str | None, sample_rate: float | None, parser: argparse.ArgumentParser):
+def load_input(
+    path: Path,
+    recording: str | None,
+    sample_rate: float | None,
+    parser: argparse.ArgumentParser,
+    what: str = "IN",
+):
     """The recording to convert: from a session (chosen by --recording) or a table file."""
     if not path.is_file():
-        parser.error(f"argument IN: {path}: no such file")
+        parser.error(f"argument {what}: {path}: no such file")
     if path.suffix.lower() == SESSION_SUFFIX:
         try:
             session = Session.open(path)
@@ -35,7 +41,7 @@ def load_input(path: Path, recording: str | None, sample_rate: float | None, par
                 return session.recording(summaries[0].id)
             return session.recording(session.find(recording))
         except SessionError as exc:
-            parser.error(f"argument --recording: {exc}" if recording else f"argument IN: {exc}")
+            parser.error(f"argument --recording: {exc}" if recording else f"argument {what}: {exc}")
     if recording is not None:
         parser.error("argument --recording: only a session (.gyro) holds several recordings")
     from gyrosoft.storage.importing import import_table
@@ -48,7 +54,7 @@ def load_input(path: Path, recording: str | None, sample_rate: float | None, par
     info = table_info(
         path, table.format, table.sample_rate_hz, table.values.shape[1], table.conversion, table.metadata
     )
-    return TableRecording(info, table.index, table.values)
+    return TableRecording(info, table.index, table.values, name=table.name, metadata=table.metadata)
 
 
 def export_command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
@@ -67,8 +73,19 @@ def export_command(args: argparse.Namespace, parser: argparse.ArgumentParser) ->
         try:
             session = Session.create(out)
             index, values = rec.rows(r0, r1)
-            name = getattr(rec, "name", None) or args.input.stem
-            session.add_table(name, rec.info, index, values, source=str(args.input))
+            lo, hi = (int(index[0]), int(index[-1])) if index.size else (0, -1)
+            end = rec.end
+            session.add_table(
+                rec.name,
+                rec.info,
+                index,
+                values,
+                source=str(args.input),
+                events=[e for e in rec.events if lo <= e.index <= hi],
+                annotations=getattr(rec, "annotations", None),
+                counters=rec.counters,
+                stop_reason=end.reason if end is not None else "still recording when copied",
+            )
             session.close()
         except SessionError as exc:
             parser.error(f"argument OUT: {exc}")
@@ -109,7 +126,7 @@ def recording_summary(rec, r0: int = 0, r1: int | None = None) -> dict[str, Any]
         "samples_per_channel": r1 - r0,
         "duration_s": (r1 - r0) / rec.sample_rate_hz,
         "samples_lost": snap.samples_lost,
-        "started_utc": rec.info.started_utc.isoformat(),
+        "started_utc": rec.info.started_utc.isoformat(timespec="milliseconds"),
         "values": "volts" if rec.conversion.max_code is None else "codes",
     }
 
@@ -140,9 +157,9 @@ def info_command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> i
                 file=sys.stderr,
             )
         return 0
-    rec = load_input(path, None, args.sample_rate, parser)
+    rec = load_input(path, None, args.sample_rate, parser, what="FILE")
     summary = recording_summary(rec)
-    summary["metadata"] = rec.info.device.identification
+    summary["metadata"] = rec.metadata  # what the file itself said
     print(
         json.dumps({"file": str(path), "format": rec.info.device.identification.get("format", ""), **summary})
     )

@@ -49,6 +49,10 @@ def record_command(args: argparse.Namespace, parser: argparse.ArgumentParser) ->
         parser.error(f"argument --out: {what}; use {known}")
     if not args.out.parent.resolve().is_dir():
         parser.error(f"argument --out: the folder {args.out.parent} does not exist")
+    words = (("--name", args.name), ("--operator", args.operator), ("--sensor-serial", args.sensor_serial))
+    for option, value in (*words, ("--notes", args.notes)):
+        if value and suffix != SESSION_SUFFIX:
+            parser.error(f"argument {option}: kept in a session only: use --out FILE.gyro")
     if args.legacy_layout and suffix != ".xlsx":
         parser.error("argument --legacy-layout: offered for .xlsx output only")
     if args.legacy_layout and (settings.target_samples or 0) > LEGACY_MAX_SAMPLES:

@@ -263,8 +263,13 @@ class Session:
         values: np.ndarray,
         metadata: dict[str, Any] | None = None,
         source: str = "",
+        events: tuple[Event, ...] | list[Event] = (),
+        annotations: dict[str, str] | None = None,
+        counters: dict[str, int] | None = None,
+        stop_reason: str = "imported",
     ) -> int:
-        """Store a whole recording at once (an import), in one transaction: all of it or nothing."""
+        """Store a whole recording at once (an import, or a recording copied from another
+        session with its events and the operator's words), in one transaction: all or nothing."""
         stream, scale = info.stream, info.stream.conversion
         volts = isinstance(scale, VoltsAsRecorded)
         dtype = "<f8" if volts else "<u2"
@@ -296,10 +301,10 @@ class Session:
                     ),
                     info.started_utc.isoformat(),
                     info.started_utc.isoformat(),
-                    "imported",
+                    stop_reason,
                     int(values.shape[0]),
                     int(index[-1]) + 1 if index.size else 0,
-                    json.dumps({"samples_recorded": int(values.shape[0])}),
+                    json.dumps(counters or {"samples_recorded": int(values.shape[0])}),
                     source,
                 ),
             )
@@ -329,6 +334,15 @@ class Session:
                             None,  # an import: when the samples were taken is not known to the second
                         ),
                     )
+            con.executemany(
+                "INSERT INTO events (recording_id, sample_index, kind, data) VALUES (?, ?, ?, ?)",
+                [(rid, e.index, e.kind, json.dumps(e.data)) for e in events],
+            )
+            words = dict(annotations or {})
+            words.pop("recording_name", None)  # the name is the recording's own column
+            for key in ("operator", "sensor_serial", "notes"):
+                if words.get(key):
+                    con.execute(f"UPDATE recordings SET {key} = ? WHERE id = ?", (words[key], rid))
             con.execute("COMMIT")
         except BaseException:
             con.execute("ROLLBACK")

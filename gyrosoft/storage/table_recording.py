@@ -28,15 +28,28 @@ def table_info(
         when = None
     if when is None:
         when = datetime.fromtimestamp(source.stat().st_mtime, timezone.utc)
-    device = DeviceInfo("import", f"Imported from {source.name}", {"format": fmt, "file": str(source)})
+    recorded_by = metadata.get("device") if isinstance(metadata.get("device"), str) else None
+    description = (
+        f"{recorded_by}, imported from {source.name}" if recorded_by else f"Imported from {source.name}"
+    )
+    device = DeviceInfo("import", description, {"format": fmt, "file": str(source)})
     return RecordingInfo(settings, StreamFormat(channels, rate, scale), device, when)
 
 
 class TableRecording(StreamFacts):
     """A RecordingView over arrays held in memory."""
 
-    def __init__(self, info: RecordingInfo, index: np.ndarray, values: np.ndarray) -> None:
+    def __init__(
+        self,
+        info: RecordingInfo,
+        index: np.ndarray,
+        values: np.ndarray,
+        name: str = "",
+        metadata: dict[str, Any] | None = None,
+    ) -> None:
         self.info = info
+        self.name = name
+        self.metadata = metadata or {}
         self._index = np.asarray(index, dtype=np.int64)
         self._values = values
         self.end = RecordingEnd(info.started_utc, "imported", 0.0)

@@ -172,6 +172,7 @@ class RecordingBrowser(QWidget):
             self.selected.emit(rid)
 
     def _show_details(self, rid: int | None) -> None:
+        self.save_edits()  # what was typed for the recording shown so far is never dropped
         summary = None
         if rid is not None and self.session is not None:
             summary = next((s for s in self.session.recordings() if s.id == rid), None)
