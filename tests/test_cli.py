@@ -93,6 +93,7 @@ def test_realtime_record_takes_its_time(tmp_path):
         (["--seconds", "1", "--legacy-layout", "--out", "OUT.txt"], "--legacy-layout"),
         (["--out", "OUT.txt"], "--seconds"),
         (["--seconds", "200", "--legacy-layout", "--out", "OUT.xlsx"], "--legacy-layout"),
+        (["--seconds", "1", "--name", "Position 1", "--out", "OUT.txt"], "--name"),
     ],
 )
 def test_bad_arguments_exit_2_with_one_line_naming_it(tmp_path, args, named):

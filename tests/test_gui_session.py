@@ -220,7 +220,8 @@ def test_exporting_the_span_in_view(qtbot, make_window, tmp_path):
         if not ln.startswith("#")
     ]
     assert len(lines) == 1 + 1000 and lines[1].startswith("20.0000000")
-    assert "# first_row: 2000" in (tmp_path / "span.txt").read_text(encoding="utf-8")
+    text = (tmp_path / "span.txt").read_text(encoding="utf-8")
+    assert "# first_row: 2000" in text and "# recording_name: Long run" in text
 
 
 def test_an_old_gyrosoft_table_imports_as_volts_and_shows(qtbot, make_window, tmp_path, monkeypatch):
