@@ -66,7 +66,10 @@ def acquire(qtbot, window, samples):
         lambda: window.recording is not None and window.recording.n_samples >= samples, timeout=10_000
     )
     click(qtbot, window, "action_stop")
-    qtbot.waitUntil(lambda: not window.running and window.action_start.isEnabled(), timeout=2_000)
+    qtbot.waitUntil(
+        lambda: not window.running and not window.timer.isActive() and window.action_start.isEnabled(),
+        timeout=2_000,
+    )
 
 
 def when_modal(qtbot, handler):

@@ -64,7 +64,12 @@ def acquire(qtbot, window, samples):
         lambda: window.recording is not None and window.recording.n_samples >= samples, timeout=10_000
     )
     window.action_stop.trigger()
-    qtbot.waitUntil(lambda: not window.running and window.action_start.isEnabled(), timeout=3000)
+    qtbot.waitUntil(lambda: finished(window), timeout=3000)
+
+
+def finished(window) -> bool:
+    """The run is over and the window has taken note of it (its display timer stopped)."""
+    return not window.running and not window.timer.isActive() and window.action_start.isEnabled()
 
 
 def stored_table(session, rows, channels=2, rate=100.0):
@@ -260,7 +265,7 @@ def test_notes_typed_while_recording_are_kept(qtbot, make_window):
     qtbot.waitUntil(lambda: window.running and window.browser.current_id() is not None, timeout=5000)
     window.browser.notes.setPlainText("typed during the run")  # not yet saved: the field has focus
     window.action_stop.trigger()
-    qtbot.waitUntil(lambda: not window.running and window.action_start.isEnabled(), timeout=3000)
+    qtbot.waitUntil(lambda: finished(window), timeout=3000)
     assert window.sessions.session.recordings()[0].notes == "typed during the run"
     assert window.action_open_session.isEnabled()  # the session may change again after the run
 
@@ -272,4 +277,4 @@ def test_the_session_cannot_change_under_a_running_recording(qtbot, make_window)
     for name in ("action_new_session", "action_open_session", "action_save_session_as", "action_import"):
         assert not getattr(window, name).isEnabled(), name
     window.action_stop.trigger()
-    qtbot.waitUntil(lambda: not window.running and window.action_start.isEnabled(), timeout=3000)
+    qtbot.waitUntil(lambda: finished(window), timeout=3000)
