@@ -40,3 +40,25 @@ def record(settings: AcquisitionSettings, **params) -> MemoryRecording:
 def short_recording() -> MemoryRecording:
     """2 channels, 100 S/s, 20 s."""
     return record(AcquisitionSettings(step_ms=500, points=50, channels=2, length_s=20))
+
+
+def wait_for_rows(path, rows, seconds=30):
+    """Poll a session another process is writing until its first recording has *rows* samples."""
+    import time
+
+    from gyrosoft.storage.session import Session, SessionError
+
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        if path.exists():
+            try:
+                session = Session.open(path)
+            except SessionError:  # still being created by the writer
+                session = None
+            if session is not None:
+                summaries = session.recordings()
+                if summaries and summaries[0].n_samples >= rows:
+                    return session, summaries[0]
+                session.close()
+        time.sleep(0.05)
+    raise AssertionError(f"{path} did not reach {rows} samples in {seconds} s")

@@ -6,12 +6,12 @@ import os
 import signal
 import subprocess
 import sys
-import time
 from datetime import datetime, timezone
 from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import wait_for_rows
 from fakes import ramp
 from PySide6.QtCore import QMimeData, QPointF, Qt, QUrl
 from PySide6.QtGui import QDropEvent
@@ -159,15 +159,7 @@ def test_opening_a_session_left_by_a_crash_says_what_was_recovered(
             str(path),
         ]
     )
-    deadline = time.monotonic() + 20
-    while time.monotonic() < deadline:
-        if (
-            path.exists()
-            and Session.open(path).recordings()
-            and Session.open(path).recordings()[0].n_samples > 100
-        ):
-            break
-        time.sleep(0.05)
+    wait_for_rows(path, 100)[0].close()
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()
     window = make_window()

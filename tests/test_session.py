@@ -9,12 +9,12 @@ import signal
 import sqlite3
 import subprocess
 import sys
-import time
 from datetime import datetime
 from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import wait_for_rows
 from fakes import ScriptedDevice, ramp
 
 from gyrosoft.acquisition.device import Block, EndOfStream, Event
@@ -155,22 +155,6 @@ def gyrosoft(*args):
     )
 
 
-def wait_for_rows(path, rows, seconds=20):
-    deadline = time.monotonic() + seconds
-    while time.monotonic() < deadline:
-        if path.exists():
-            try:
-                session = Session.open(path)
-                summaries = session.recordings()
-                if summaries and summaries[0].n_samples >= rows:
-                    return session, summaries[0]
-                session.close()
-            except SessionError:
-                pass
-        time.sleep(0.05)
-    raise AssertionError("the recording did not grow")
-
-
 def test_a_session_can_be_read_while_it_is_being_written(tmp_path):
     path = tmp_path / "live.gyro"
     proc = gyrosoft(*RECORD_1KHZ, "--device", "sim:seed=2", "--seconds", "20", "--out", str(path))
@@ -298,3 +282,16 @@ def test_a_recording_copied_between_sessions_keeps_its_events_and_words(tmp_path
     assert (summary.name, summary.operator, summary.notes) == ("Position 3", "Lysenko", "δ = 90°")
     assert copy.recording(summary.id).events == [Event(0, "head", {"h_deg": 0.0, "delta_deg": 90.0})]
     assert copy.recording(summary.id).end.reason == "end of the device's data"
+
+
+def test_an_sqlite_file_of_another_program_is_refused_untouched(tmp_path):
+    other = tmp_path / "theirs.gyro"
+    con = sqlite3.connect(other)
+    con.execute("CREATE TABLE t (x)")
+    con.commit()
+    con.close()
+    before = other.read_bytes()
+    for opener in (Session.open, Session.create):
+        with pytest.raises(SessionError, match="not a Gyrosoft session"):
+            opener(other)
+    assert other.read_bytes() == before and not Path(f"{other}-wal").exists()

@@ -89,6 +89,8 @@ class Session:
                 self.path.parent.mkdir(parents=True, exist_ok=True)
             elif not self.path.is_file():
                 raise SessionError(f"{self.path}: no such session file")
+            if self.path.is_file() and self.path.stat().st_size:
+                _check_is_session(self.path)  # read-only: a file that is not ours stays untouched
             self.con = connect(self.path, create=create)
             self._check_or_initialise(create)
             self.recovered = self._recover()
@@ -373,6 +375,18 @@ class Session:
         for suffix in ("-wal", "-shm"):
             Path(f"{target}{suffix}").unlink(missing_ok=True)
         tmp.replace(target)
+
+
+def _check_is_session(path: Path) -> None:
+    """Refuse, without writing anything, an SQLite file that is not a Gyrosoft session."""
+    con = sqlite3.connect(f"{path.resolve().as_uri()}?mode=ro", uri=True)
+    try:
+        tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+        facts = dict(con.execute("SELECT key, value FROM session")) if "session" in tables else {}
+    finally:
+        con.close()
+    if facts.get("format") != FORMAT:
+        raise SessionError(f"{path}: not a Gyrosoft session file")
 
 
 def _recording_into(path: Path) -> bool:
