@@ -48,7 +48,8 @@ from gyrosoft.ui.table_model import SamplesTableModel
 
 ALERT_STYLE = "color: #b00020; font-weight: bold;"
 WARNING_STYLE = "color: #b35c00; font-weight: bold;"
-DISPLAY_INTERVAL_MS = 30  # ≈ 33 redraws a second: a margin over the 30 a smooth display needs
+DISPLAY_INTERVAL_MS = 30
+TABLE_EVERY_TICKS = 3  # ≈ 33 redraws a second: a margin over the 30 a smooth display needs
 
 
 class EngineBridge(QObject):
@@ -70,6 +71,7 @@ class MainWindow(QMainWindow):
         self.recording: RecordingView | None = None  # what the plot and the table show
         self.export_job: ExportJob | None = None
         self.frames = 0  # display updates drawn, for the benchmark and tests
+        self._ticks = 0
         self._bridge = EngineBridge(self)
         self._bridge.state_changed.connect(self._on_engine_state)
 
@@ -352,7 +354,10 @@ class MainWindow(QMainWindow):
         """One display update: plot, table and status bar, from what has arrived."""
         if self.plots.redraw():
             self.frames += 1
-        if self.table_model.refresh() and self._table_follows:
+        self._ticks += 1
+        # Numbers scrolling by 30 times a second cannot be read: the table follows at a third of that.
+        table_turn = self._ticks % TABLE_EVERY_TICKS == 0 or not self.running
+        if table_turn and self.table_model.refresh() and self._table_follows:
             self.table.scrollToBottom()
         rid = getattr(self.recording, "recording_id", None)
         if rid is not None and self.running:

@@ -19,6 +19,7 @@ from gyrosoft.acquisition.ring import RingBuffer
 from gyrosoft.storage.svg_figure import Axis, Curve, Panel
 
 LEFT_AXIS_PX = 72
+BOTTOM_AXIS_PX = 26
 PALETTE = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2")
 
 
@@ -96,6 +97,8 @@ class LivePlots(pg.GraphicsLayoutWidget):
             plot.showGrid(x=True, y=True, alpha=0.25)
             plot.setLabel("left", self.tr("Channel {0}").format(c), units="V")
             plot.getAxis("left").setWidth(LEFT_AXIS_PX)  # equal widths keep the linked time axes aligned
+            # A fixed height: else a tick label that grows relayouts the plot, which paints it twice.
+            plot.getAxis("bottom").setHeight(BOTTOM_AXIS_PX)
             plot.setMenuEnabled(True)
             if self.plots:
                 plot.setXLink(self.plots[0])
@@ -108,18 +111,17 @@ class LivePlots(pg.GraphicsLayoutWidget):
             self.curves.append(curve)
         if self.plots:
             self.plots[-1].setLabel("bottom", self.tr("Time"), units="s")
+            self.plots[-1].getAxis("bottom").setHeight(BOTTOM_AXIS_PX + 16)  # room for its label
         self.apply_axes(self.axes)
 
     # --- axes ----------------------------------------------------------------------------------
     def apply_axes(self, axes: AxesConfig) -> None:
         self.axes = axes
         for plot in self.plots:
-            vb = plot.getViewBox()
-            vb.enableAutoRange(x=False)
-            if axes.y_auto:
-                vb.enableAutoRange(y=True)
-            else:
-                vb.enableAutoRange(y=False)
+            # Both ranges are set by redraw() itself: pyqtgraph's auto-range would recompute them
+            # in the next paint and paint everything a second time.
+            plot.getViewBox().enableAutoRange(x=False, y=False)
+            if not axes.y_auto:
                 plot.setYRange(axes.y_min, axes.y_max, padding=0)
         if axes.x_mode == "fixed" and self.plots:
             self._set_x(axes.x_min, axes.x_max)
@@ -188,7 +190,18 @@ class LivePlots(pg.GraphicsLayoutWidget):
         gaps = len(runs) > 1
         for c, curve in enumerate(self.curves):
             curve.setData(t, volts[:, c], connect="finite" if gaps else "all", skipFiniteCheck=not gaps)
+        if a.y_auto:
+            self._fit_y(volts)
         return True
+
+    def _fit_y(self, volts: np.ndarray) -> None:
+        """Each plot's value axis to its data in view, with a margin (what auto-range would do)."""
+        lo, hi = np.nanmin(volts, axis=0), np.nanmax(volts, axis=0)
+        for plot, a, b in zip(self.plots, lo.tolist(), hi.tolist(), strict=True):
+            if not (math.isfinite(a) and math.isfinite(b)):
+                continue
+            span = b - a if b > a else max(abs(a), 1e-6) * 1e-3
+            plot.setYRange(a - 0.05 * span, b + 0.05 * span, padding=0)
 
     def figure(self) -> list[Panel]:
         """What the plots show, as data for :func:`figure_svg`: geometry, axes, curves."""

@@ -23,6 +23,10 @@ MAX_ROWS = 100_000_000
 VOLTS_STEP = 1e-6  # for values imported as volts: there is no LSB to size the decimals by
 
 Index = QModelIndex | QPersistentModelIndex
+DISPLAY = Qt.ItemDataRole.DisplayRole
+TOOLTIP = Qt.ItemDataRole.ToolTipRole
+ALIGNMENT = Qt.ItemDataRole.TextAlignmentRole
+RIGHT_ALIGNED = int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
 
 
 class SamplesTableModel(QAbstractTableModel):
@@ -80,12 +84,11 @@ class SamplesTableModel(QAbstractTableModel):
     def columnCount(self, parent: Index = QModelIndex()) -> int:
         return 0 if parent.isValid() or not self._channels else 1 + self._channels
 
-    def data(self, index: Index, role: int = Qt.ItemDataRole.DisplayRole):
+    def data(self, index: Index, role: int = DISPLAY):
+        # Qt asks for a dozen roles per cell per repaint: answer the unused ones first, cheaply.
+        if role not in (DISPLAY, TOOLTIP):
+            return RIGHT_ALIGNED if role == ALIGNMENT else None
         if not index.isValid():
-            return None
-        if role == Qt.ItemDataRole.TextAlignmentRole:
-            return int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
-        if role not in (Qt.ItemDataRole.DisplayRole, Qt.ItemDataRole.ToolTipRole):
             return None
         _, times, volts = self._page_of(index.row())
         r = index.row() % PAGE_ROWS
@@ -93,8 +96,8 @@ class SamplesTableModel(QAbstractTableModel):
             return self._time_format.format(times[r])
         return self._volt_format.format(volts[r, index.column() - 1])
 
-    def headerData(self, section: int, orientation: Qt.Orientation, role: int = Qt.ItemDataRole.DisplayRole):
-        if role != Qt.ItemDataRole.DisplayRole:
+    def headerData(self, section: int, orientation: Qt.Orientation, role: int = DISPLAY):
+        if role != DISPLAY:
             return None
         if orientation == Qt.Orientation.Horizontal:
             if section == 0:
