@@ -24,6 +24,23 @@ def config_dir(tmp_path, monkeypatch):
     return folder
 
 
+@pytest.fixture(autouse=True)
+def no_questions(monkeypatch, request):
+    """In window tests, a modal question nobody answers would hang the run: fail instead.
+    Information boxes are collected (the list returned) instead of shown."""
+    told: list[str] = []
+    if "qtbot" not in request.fixturenames:
+        return told
+    from PySide6.QtWidgets import QMessageBox
+
+    def question(parent, title, text, *args, **kwargs):
+        raise AssertionError(f"unexpected question: {title}: {text}")
+
+    monkeypatch.setattr(QMessageBox, "question", question)
+    monkeypatch.setattr(QMessageBox, "information", lambda parent, title, text: told.append(text))
+    return told
+
+
 def record(settings: AcquisitionSettings, **params) -> MemoryRecording:
     """A finished recording from the simulator at fast pace (seed 1 unless given)."""
     params.setdefault("seed", 1)

@@ -33,16 +33,6 @@ ACTIONS = (
 )
 
 
-@pytest.fixture(autouse=True)
-def no_unexpected_questions(monkeypatch):
-    """A modal question nobody answers would hang the run: fail instead."""
-
-    def question(parent, title, text, *args, **kwargs):
-        raise AssertionError(f"unexpected question: {title}: {text}")
-
-    monkeypatch.setattr(QMessageBox, "question", question)
-
-
 @pytest.fixture
 def window(qtbot, config_dir):
     w = MainWindow(device_spec="sim:seed=5", settings_file=SettingsFile(config_dir / "settings.json"))

@@ -15,14 +15,6 @@ from gyrosoft.ui.settings_dialog import SettingsDialog
 SETTINGS = AcquisitionSettings(step_ms=500, points=1000, channels=2)
 
 
-@pytest.fixture(autouse=True)
-def no_questions(monkeypatch):
-    def question(parent, title, text, *args, **kwargs):
-        raise AssertionError(f"unexpected question: {title}: {text}")
-
-    monkeypatch.setattr(QMessageBox, "question", question)
-
-
 @pytest.fixture
 def board(tmp_path):
     emu = EmulatedDevice(tmp_path)

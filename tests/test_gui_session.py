@@ -29,18 +29,6 @@ from gyrosoft.ui.main_window import MainWindow
 from gyrosoft.ui.session_manager import SessionManager
 
 
-@pytest.fixture(autouse=True)
-def no_questions(monkeypatch):
-    told = []
-    monkeypatch.setattr(QMessageBox, "information", lambda parent, title, text: told.append(text))
-
-    def question(parent, title, text, *args, **kwargs):
-        raise AssertionError(f"unexpected question: {title}: {text}")
-
-    monkeypatch.setattr(QMessageBox, "question", question)
-    return told
-
-
 @pytest.fixture
 def make_window(qtbot, config_dir):
     windows = []

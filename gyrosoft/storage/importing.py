@@ -48,8 +48,8 @@ from gyrosoft.storage.reading import (
     GRID_TOLERANCE,
     FileFormatError,
     LoadedVolts,
-    open_xlsx,
     read_export,
+    read_workbook,
     xlsx_failure,
     xlsx_metadata,
 )
@@ -708,15 +708,7 @@ def _clock(name: str, times: np.ndarray, given: float | None, line_of) -> tuple[
 
 
 def _import_xlsx(path: Path, rate: float | None) -> ImportedTable:
-    wb = open_xlsx(path)
-    try:
-        return _xlsx_table(path, wb, rate)
-    except FileFormatError:
-        raise
-    except Exception as exc:  # a damaged member (bad CRC, bad XML, forbidden entity) is met lazily
-        raise xlsx_failure(path, exc) from None
-    finally:
-        wb.close()
+    return read_workbook(path, lambda p, wb: _xlsx_table(p, wb, rate))
 
 
 def _sheet_rows(path: Path, sheet: Any) -> Iterator[tuple[int, Sequence[Any]]]:

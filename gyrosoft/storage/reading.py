@@ -17,14 +17,17 @@ import math
 import warnings
 import zipfile
 import zlib
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 
 from gyrosoft.acquisition.adc import Conversion, VoltsAsRecorded
 from gyrosoft.storage.metadata import VOLTS_RULE
+
+T = TypeVar("T")
 
 GRID_TOLERANCE = 0.01  # in codes, and in sample periods for times
 
@@ -249,16 +252,21 @@ def xlsx_metadata(wb: Any) -> dict[str, Any]:
     }
 
 
-def _read_xlsx(path: Path) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
+def read_workbook(path: Path, read: Callable[[Path, Any], T]) -> T:
+    """*read(path, workbook)* on the xlsx at *path*, every failure told as a FileFormatError."""
     wb = open_xlsx(path)
     try:
-        return _xlsx_rows(path, wb)
+        return read(path, wb)
     except FileFormatError:
         raise
     except Exception as exc:  # a damaged member (bad CRC, bad XML, forbidden entity) is met lazily
         raise xlsx_failure(path, exc) from None
     finally:
         wb.close()
+
+
+def _read_xlsx(path: Path) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
+    return read_workbook(path, _xlsx_rows)
 
 
 def _xlsx_rows(path: Path, wb: Any) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
