@@ -207,28 +207,30 @@ def _finite(value: Any) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
 
-def config_dir() -> Path:
-    """Where Gyrosoft keeps its settings: ``$GYROSOFT_CONFIG_DIR`` or the platform's place."""
-    override = os.environ.get("GYROSOFT_CONFIG_DIR")
-    if override:
-        return Path(override)
+def _user_dir(override: str, windows: tuple[str, str], xdg: tuple[str, str]) -> Path:
+    """A per-user folder: the *override* variable, else the platform's convention
+    (Windows: a known folder variable; macOS: Application Support; Linux: an XDG variable)."""
+    if os.environ.get(override):
+        return Path(os.environ[override])
     if sys.platform == "win32":
-        return Path(os.environ.get("APPDATA", Path.home() / "AppData" / "Roaming")) / "Gyrosoft"
+        variable, fallback = windows
+        return Path(os.environ.get(variable, Path.home() / fallback)) / "Gyrosoft"
     if sys.platform == "darwin":
         return Path.home() / "Library" / "Application Support" / "Gyrosoft"
-    return Path(os.environ.get("XDG_CONFIG_HOME", Path.home() / ".config")) / "gyrosoft"
+    variable, fallback = xdg
+    return Path(os.environ.get(variable, Path.home() / fallback)) / "gyrosoft"
+
+
+def config_dir() -> Path:
+    """Where Gyrosoft keeps its settings: ``$GYROSOFT_CONFIG_DIR`` or the platform's place."""
+    return _user_dir("GYROSOFT_CONFIG_DIR", ("APPDATA", "AppData/Roaming"), ("XDG_CONFIG_HOME", ".config"))
 
 
 def data_dir() -> Path:
     """Where Gyrosoft keeps its sessions by default: ``$GYROSOFT_DATA_DIR`` or the platform's place."""
-    override = os.environ.get("GYROSOFT_DATA_DIR")
-    if override:
-        return Path(override)
-    if sys.platform == "win32":
-        return Path(os.environ.get("LOCALAPPDATA", Path.home() / "AppData" / "Local")) / "Gyrosoft"
-    if sys.platform == "darwin":
-        return Path.home() / "Library" / "Application Support" / "Gyrosoft"
-    return Path(os.environ.get("XDG_DATA_HOME", Path.home() / ".local" / "share")) / "gyrosoft"
+    return _user_dir(
+        "GYROSOFT_DATA_DIR", ("LOCALAPPDATA", "AppData/Local"), ("XDG_DATA_HOME", ".local/share")
+    )
 
 
 class SettingsFile:

@@ -117,6 +117,36 @@ class StreamFacts:
         return sum(g.count for g in self.gaps)
 
 
+class GrowingRecording(StreamFacts):
+    """What a recording appended to in memory shares: its clipped counts and its snapshots.
+
+    Subclasses keep ``_lock``, ``_rows``, ``_clipped`` (per channel), ``counters``, ``end`` and
+    a ``next_index`` (the index after the last sample).
+    """
+
+    _lock: threading.Lock
+    _rows: int
+    _clipped: np.ndarray
+    counters: dict[str, int]
+    end: RecordingEnd | None
+    events: list[Event]
+
+    @property
+    def next_index(self) -> int:
+        raise NotImplementedError
+
+    @property
+    def clipped(self) -> list[int]:
+        """Per channel, how many codes sat at either end of the ADC's range."""
+        return [int(c) for c in self._clipped]
+
+    def snapshot(self) -> Snapshot:
+        with self._lock:
+            return snapshot_of(
+                self._rows, self.next_index, self.gaps, self.events, self._clipped, self.counters, self.end
+            )
+
+
 class RecordingSink(Protocol):
     def begin(self, info: RecordingInfo) -> None: ...
 
@@ -182,7 +212,7 @@ class RecordingFull(Exception):
     """The recording has filled the memory set aside for it; what it holds is intact."""
 
 
-class MemoryRecording(StreamFacts):
+class MemoryRecording(GrowingRecording):
     """A recording held in memory; safe to read from one thread while another appends.
 
     Samples live in fixed-size chunks, so appending never copies what is already stored (a
@@ -262,17 +292,6 @@ class MemoryRecording(StreamFacts):
         if not self._rows:
             return 0
         return self._run_index[-1] + (self._rows - self._run_rows[-1])
-
-    @property
-    def clipped(self) -> list[int]:
-        """Per channel, how many codes sat at either end of the ADC's range."""
-        return [int(c) for c in self._clipped]
-
-    def snapshot(self) -> Snapshot:
-        with self._lock:
-            return snapshot_of(
-                self._rows, self.next_index, self.gaps, self.events, self._clipped, self.counters, self.end
-            )
 
     def rows(self, r0: int, r1: int) -> tuple[np.ndarray, np.ndarray]:
         """Sample indices (int64) and a copy of the codes for rows r0 … r1 − 1."""

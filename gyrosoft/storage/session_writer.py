@@ -26,11 +26,9 @@ import numpy as np
 from gyrosoft.acquisition.device import Event
 from gyrosoft.acquisition.recording import (
     Gap,
+    GrowingRecording,
     RecordingEnd,
     RecordingInfo,
-    Snapshot,
-    StreamFacts,
-    snapshot_of,
 )
 from gyrosoft.analysis.envelope import minmax_envelope
 from gyrosoft.storage.filelock import FileLock
@@ -64,7 +62,7 @@ class _Chunk:
         return self.parts[0]
 
 
-class SessionWriter(StreamFacts):
+class SessionWriter(GrowingRecording):
     """A RecordingSink (and RecordingView) that writes one new recording into a session file."""
 
     def __init__(self, path: Path, name: str, operator: str = "", sensor_serial: str = "") -> None:
@@ -285,14 +283,8 @@ class SessionWriter(StreamFacts):
         }
 
     @property
-    def clipped(self) -> list[int]:
-        return [int(c) for c in self._clipped]
-
-    def snapshot(self) -> Snapshot:
-        with self._lock:
-            return snapshot_of(
-                self._rows, self._next, self.gaps, self.events, self._clipped, self.counters, self.end
-            )
+    def next_index(self) -> int:
+        return self._next
 
     def rows(self, r0: int, r1: int) -> tuple[np.ndarray, np.ndarray]:
         """Rows of committed sealed chunks from the file (this thread's own connection), the rest

@@ -26,12 +26,11 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from gyrosoft.acquisition.devices import DeviceSpecError, open_device, serial_options, serial_spec
+from gyrosoft.acquisition.devices import KINDS, DeviceSpecError, open_device, serial_options, serial_spec
 from gyrosoft.acquisition.serial_device import SerialOptions, list_ports
 
 BAUD_RATES = (9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600, 1000000, 2000000)
 PORT_REFRESH_MS = 2000
-KINDS = ("sim", "serial", "replay")
 
 
 class DevicePanel(QWidget):
