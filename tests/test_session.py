@@ -298,3 +298,20 @@ def test_an_sqlite_file_of_another_program_is_refused_untouched(tmp_path):
         with pytest.raises(SessionError, match="not a Gyrosoft session"):
             opener(other)
     assert other.read_bytes() == before and not Path(f"{other}-wal").exists()
+
+
+def test_a_worker_thread_lists_the_recordings_and_reads_them(tmp_path):
+    """Analysis jobs run in worker threads: listing the session there must not trip SQLite's
+    one-connection-per-thread rule."""
+    import threading
+
+    session = Session.create(tmp_path / "s.gyro")
+    settings = AcquisitionSettings(step_ms=100, points=10, channels=1, length_s=1)
+    record_into(session, SimulatorDevice(SimParams(seed=2, pace="fast")), settings, name="h 0°, δ 0°")
+    seen = []
+    worker = threading.Thread(
+        target=lambda: seen.extend((s.name, session.recording(s.id).n_samples) for s in session.recordings())
+    )
+    worker.start()
+    worker.join()
+    assert seen == [("h 0°, δ 0°", 100)]

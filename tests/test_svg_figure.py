@@ -54,3 +54,13 @@ def test_each_panel_gets_its_own_clip(count):
     root = ET.fromstring(figure_svg(300, 500, [panel(top=10.0 + 150 * i) for i in range(count)]))
     assert len(root.findall(f"{SVG}clipPath")) == count
     assert len({g.get("clip-path") for g in root.iter(f"{SVG}g") if g.get("clip-path")}) == count
+
+
+def test_measured_points_are_dots_without_a_line():
+    points = Curve(
+        np.array([0.0, 5.0, np.nan]), np.array([-1.0, 1.0, 0.0]), "green", line=False, markers=True
+    )
+    root = ET.fromstring(figure_svg(300, 150, [panel(curves=[points])]))
+    assert not [p for p in root.iter(f"{SVG}polyline") if p.get("stroke") == "green"]
+    dots = [(c.get("cx"), c.get("cy")) for c in root.iter(f"{SVG}circle") if c.get("fill") == "green"]
+    assert dots == [("50.00", "110.00"), ("150.00", "10.00")]

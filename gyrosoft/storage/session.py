@@ -214,11 +214,16 @@ class Session:
 
     # --- listing and editing -------------------------------------------------------------------
     def recordings(self) -> list[RecordingSummary]:
-        rows = self.con.execute(
-            "SELECT r.id, r.name, r.state, r.started_utc, r.channels, r.sample_rate_hz, r.n_rows,"
-            " (SELECT COALESCE(SUM(count), 0) FROM gaps g WHERE g.recording_id = r.id),"
-            " r.operator, r.sensor_serial, r.notes, r.device, r.source FROM recordings r ORDER BY r.id"
-        ).fetchall()
+        # Through the calling thread's connection: analysis jobs list the recordings they read.
+        rows = (
+            self.reader()
+            .execute(
+                "SELECT r.id, r.name, r.state, r.started_utc, r.channels, r.sample_rate_hz, r.n_rows,"
+                " (SELECT COALESCE(SUM(count), 0) FROM gaps g WHERE g.recording_id = r.id),"
+                " r.operator, r.sensor_serial, r.notes, r.device, r.source FROM recordings r ORDER BY r.id"
+            )
+            .fetchall()
+        )
         return [
             RecordingSummary(*row[:11], device=json.loads(row[11]).get("description", ""), source=row[12])
             for row in rows

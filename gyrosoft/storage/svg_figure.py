@@ -33,6 +33,8 @@ class Curve:
     x: np.ndarray
     y: np.ndarray
     colour: str
+    line: bool = True  # joined by a line
+    markers: bool = False  # a dot at every point (measured points, as against a fitted curve)
 
 
 @dataclass(frozen=True)
@@ -100,8 +102,14 @@ def _panel(number: int, p: Panel) -> list[str]:
     out.append(f'<g clip-path="url(#panel{number})" fill="none" stroke-width="1" stroke-linejoin="round">')
     for curve in p.curves:
         for run in _finite_runs(curve.x, curve.y):
-            points = " ".join(f"{px(x):.2f},{py(y):.2f}" for x, y in run)
-            out.append(f'<polyline points="{points}" stroke="{curve.colour}"/>')
+            if curve.line:
+                points = " ".join(f"{px(x):.2f},{py(y):.2f}" for x, y in run)
+                out.append(f'<polyline points="{points}" stroke="{curve.colour}"/>')
+            if curve.markers:
+                out.extend(
+                    f'<circle cx="{px(x):.2f}" cy="{py(y):.2f}" r="3" fill="{curve.colour}" stroke="none"/>'
+                    for x, y in run
+                )
     out.append("</g>")
     return out
 

@@ -7,6 +7,8 @@ window never waits on it, except when it closes.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from PySide6.QtCore import QObject, Signal
 
 from gyrosoft.acquisition.device import Device, SupportsHead
@@ -23,6 +25,7 @@ class Acquisition(QObject):
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
         self.engine: Engine | None = None
+        self._prepare: Callable[[Device], None] | None = None
         self._from_worker.connect(self._relay)
 
     @property
@@ -33,9 +36,18 @@ class Acquisition(QObject):
     def stopping(self) -> bool:
         return self.engine is not None and self.engine.running and self.engine.stop_requested
 
+    def prepare_next(self, setup: Callable[[Device], None] | None) -> None:
+        """Have *setup* prepare the device of the next run only, before its first sample (the
+        calibration tab sets a simulated generator this way: set once data flows, it could miss a
+        short run in fast pace). None forgets a setup not used yet."""
+        self._prepare = setup
+
     def start(self, device: Device, settings: AcquisitionSettings, sink: RecordingSink) -> Engine:
         if self.running:
             raise RuntimeError("a run is going on already")
+        setup, self._prepare = self._prepare, None
+        if setup is not None:
+            setup(device)
         self.engine = Engine(device, settings, sink, on_state=self._from_worker.emit)
         self.engine.start()
         return self.engine

@@ -45,6 +45,7 @@ class HeadPanel(QWidget):
         self.set_button = QPushButton(self.tr("Set"), objectName="head_set")
         self.set_button.clicked.connect(self._emit)
         self.note = QLabel(objectName="head_note")
+        self.controllable = True  # the head turns itself (a simulator); the window says which
         self.note.setWordWrap(True)
 
         form = QFormLayout()
@@ -80,6 +81,7 @@ class HeadPanel(QWidget):
 
     def set_controllable(self, controllable: bool) -> None:
         """Say whether the panel moves a simulated head or records what the operator set by hand."""
+        self.controllable = controllable
         self.set_button.setText(self.tr("Set") if controllable else self.tr("Record these angles"))
         self.note.setText(
             ""
