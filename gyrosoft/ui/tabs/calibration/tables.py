@@ -1,0 +1,116 @@
+"""Tables as the tab shows them, and as CSV files; the file dialogs for tables and pictures."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+from PySide6.QtCore import QCoreApplication, Qt
+from PySide6.QtWidgets import (
+    QAbstractItemView,
+    QFileDialog,
+    QHeaderView,
+    QMessageBox,
+    QSizePolicy,
+    QStackedWidget,
+    QTableWidget,
+    QTableWidgetItem,
+    QWidget,
+)
+
+from gyrosoft.storage.atomic import atomic_output
+
+
+def make_table(name: str) -> QTableWidget:
+    table = QTableWidget(objectName=name)
+    table.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
+    table.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
+    table.verticalHeader().setVisible(False)
+    table.verticalHeader().setDefaultSectionSize(table.fontMetrics().height() + 6)
+    table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
+    table.horizontalHeader().setStretchLastSection(True)
+    table.setAlternatingRowColors(True)
+    return table
+
+
+def fill(table: QTableWidget, headers: list[str], rows: list[list[str]], right_from: int = 1) -> None:
+    """Replace the table's contents (numbers right-aligned from column *right_from*)."""
+    table.clear()
+    table.setColumnCount(len(headers))
+    table.setRowCount(len(rows))
+    table.setHorizontalHeaderLabels(headers)
+    for r, row in enumerate(rows):
+        for c, text in enumerate(row):
+            item = QTableWidgetItem(text)
+            if c >= right_from:
+                item.setTextAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
+            table.setItem(r, c, item)
+
+
+def contents(table: QTableWidget) -> tuple[list[str], list[list[str]]]:
+    headers = [table.horizontalHeaderItem(c).text() for c in range(table.columnCount())]
+    rows = [
+        [table.item(r, c).text() if table.item(r, c) is not None else "" for c in range(table.columnCount())]
+        for r in range(table.rowCount())
+    ]
+    return headers, rows
+
+
+def write_csv(path: Path, headers: list[str], rows: list[list[str]]) -> None:
+    """A table as CSV (UTF-8 with a BOM, so that Excel reads the units' symbols right)."""
+    with atomic_output(Path(path)) as tmp, open(tmp, "w", newline="", encoding="utf-8-sig") as out:
+        writer = csv.writer(out)
+        writer.writerow(headers)
+        writer.writerows(rows)
+
+
+def ask_csv(parent: QWidget, suggested: str) -> Path | None:
+    name, _ = QFileDialog.getSaveFileName(
+        parent,
+        QCoreApplication.translate("CalibrationTab", "Export the table"),
+        suggested,
+        QCoreApplication.translate("CalibrationTab", "CSV (*.csv)"),
+    )
+    if not name:
+        return None
+    path = Path(name)
+    return path if path.suffix.lower() == ".csv" else path.with_name(path.name + ".csv")
+
+
+def ask_picture(parent: QWidget, suggested: str) -> Path | None:
+    name, chosen = QFileDialog.getSaveFileName(
+        parent,
+        QCoreApplication.translate("CalibrationTab", "Save picture"),
+        suggested,
+        QCoreApplication.translate("CalibrationTab", "PNG image (*.png);;SVG drawing (*.svg)"),
+    )
+    if not name:
+        return None
+    path = Path(name)
+    if path.suffix.lower() not in (".png", ".svg"):
+        path = path.with_name(path.name + (".svg" if "svg" in chosen.lower() else ".png"))
+    return path
+
+
+def warn(parent: QWidget, title: str, text: str) -> None:
+    """A warning that does not block: the display and a plan going on keep running."""
+    box = QMessageBox(QMessageBox.Icon.Warning, title, text, QMessageBox.StandardButton.Ok, parent)
+    box.setObjectName("calibration_warning")
+    box.open()
+
+
+def stack(*pages: QWidget) -> QStackedWidget:
+    """A stack of pages as tall as the page shown (not as the tallest one)."""
+    widget = QStackedWidget()
+    for page in pages:
+        widget.addWidget(page)
+
+    def shown(index: int) -> None:
+        for i in range(widget.count()):
+            policy = QSizePolicy.Policy.Preferred if i == index else QSizePolicy.Policy.Ignored
+            widget.widget(i).setSizePolicy(policy, policy)
+        widget.updateGeometry()
+
+    widget.currentChanged.connect(shown)
+    shown(0)
+    return widget
