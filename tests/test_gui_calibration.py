@@ -191,7 +191,13 @@ def test_positions_confirmed_by_hand_as_on_the_real_bench(qtbot, make_window, mo
         assert page.prompt.big.text() == f"h = {h:g}°, δ = {d:g}°"
         head[:] = [h, d]  # turns the head by hand
         confirmed.append((h, d))
-        qtbot.keyClick(page.prompt.confirm_button, Qt.Key.Key_Return)
+        if k == 1:  # the button, or Enter: on the button, or anywhere in the tab
+            qtbot.mouseClick(page.prompt.confirm_button, Qt.MouseButton.LeftButton)
+        elif k == 3:
+            page.table.setFocus()
+            qtbot.keyClick(page.table, Qt.Key.Key_Enter)
+        else:
+            qtbot.keyClick(page.prompt.confirm_button, Qt.Key.Key_Return)
         qtbot.waitUntil(lambda: not page.prompt.confirm_button.isEnabled())
     qtbot.waitUntil(lambda: idle(page) and page.stored_box.count() == 1, timeout=20_000)
 
@@ -270,7 +276,8 @@ def test_the_frequency_check_finds_the_simulators_minus_3_db_frequency(qtbot, ma
     assert "pass" in bw.verdict.text()
     assert bw.points.rowCount() == 8 and bw.figure.ratio.getData()[0].size == 8
     names = [s.name for s in window.sessions.session.recordings()]
-    assert names[:3] == ["20 Hz", "50 Hz", "100 Hz"]
+    assert names[:2] == ["20 Hz (f_Hz=20)", "50 Hz (f_Hz=50)"]
+    assert window.browser.table.item(0, 0).text() == "20 Hz (f_Hz=20)"
     window.close()
 
     again = make_window()

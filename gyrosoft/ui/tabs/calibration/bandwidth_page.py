@@ -9,6 +9,7 @@ import math
 import re
 from datetime import datetime
 
+from PySide6.QtCore import Qt
 from PySide6.QtWidgets import (
     QComboBox,
     QDoubleSpinBox,
@@ -81,6 +82,7 @@ class BandwidthPage(QWidget):
         ):
             self.source.addItem(text)
         self.frequency_text = QLineEdit(DEFAULT_FREQUENCIES, objectName="bandwidth_frequencies")
+        self.frequency_text.setCursorPosition(0)
         self.frequency_text.setToolTip(self.tr("Generator frequencies in Hz, in the order they are set"))
         self.amplitude = _spin("bandwidth_amplitude", 0.001, 2.0, 0.5, " g", 3)
         self.amplitude.setToolTip(self.tr("The simulator's generator; on the bench, set it on the generator"))
@@ -91,7 +93,7 @@ class BandwidthPage(QWidget):
         form.setContentsMargins(0, 0, 0, 0)
         form.addRow(self.tr("Frequencies (Hz):"), self.frequency_text)
         form.addRow(self.tr("Amplitude:"), self.amplitude)
-        form.addRow(self.tr("Record at each:"), self.seconds)
+        form.addRow(self.tr("Length at each frequency:"), self.seconds)
         form.addRow(self.start_button)
         self.recordings = RecordingList(objectName="bandwidth_recordings")
         self.fit_button = QPushButton(self.tr("Fit the sines"), objectName="bandwidth_fit")
@@ -110,7 +112,7 @@ class BandwidthPage(QWidget):
         column.addWidget(self.fit_button)
         self.csv_source = CsvSource()
         self.csv_source.open.setText(self.tr("Open a CSV of f_Hz, amplitude_V…"))
-        self.sources = tables.stack(record, chosen, self.csv_source)
+        self.sources = tables.Pages(record, chosen, self.csv_source)
         self.channel = QSpinBox(objectName="bandwidth_channel")
         self.channel.setRange(0, 7)
         self.settle = _spin("bandwidth_settle", 0.0, 60.0, 0.2, " s", 2)
@@ -138,7 +140,7 @@ class BandwidthPage(QWidget):
         scroll = QScrollArea()
         scroll.setWidgetResizable(True)
         scroll.setWidget(left)
-        scroll.setMinimumWidth(330)
+        scroll.setMinimumWidth(270)
 
         self.prompt = PromptPanel("frequency_prompt", with_angles=False)
         self.prompt.idle(self.tr("Nothing to set: start the check."))
@@ -153,6 +155,8 @@ class BandwidthPage(QWidget):
         self.figure = BandwidthFigure()
         self.points = tables.make_table("bandwidth_points")
         self.stored_box = QComboBox(objectName="stored_bandwidth")
+        self.stored_box.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
+        self.stored_box.setMinimumContentsLength(8)
         self.save_picture = QPushButton(self.tr("Save picture…"), objectName="bandwidth_save_picture")
         self.export = QPushButton(self.tr("Export table…"), objectName="bandwidth_export")
         header = QHBoxLayout()
@@ -160,11 +164,17 @@ class BandwidthPage(QWidget):
         header.addWidget(self.stored_box, 1)
         header.addWidget(self.save_picture)
         header.addWidget(self.export)
-        plots = QSplitter()
-        plots.addWidget(self.figure)
+        drawn = QWidget()
+        column = QVBoxLayout(drawn)
+        column.setContentsMargins(0, 0, 0, 0)
+        column.addWidget(self.figure, 1)
+        caption = QLabel(self.figure.caption())
+        caption.setWordWrap(True)
+        column.addWidget(caption)
+        plots = QSplitter(Qt.Orientation.Vertical)
+        plots.addWidget(drawn)
         plots.addWidget(self.points)
-        plots.setStretchFactor(0, 3)
-        plots.setStretchFactor(1, 2)
+        plots.setSizes([500, 220])
         right = QWidget()
         column = QVBoxLayout(right)
         column.addWidget(self.prompt)
@@ -177,6 +187,7 @@ class BandwidthPage(QWidget):
         split.addWidget(right)
         split.setStretchFactor(1, 1)
         QHBoxLayout(self).addWidget(split)
+        self.prompt.listen_for_enter(self)
 
         self.source.currentIndexChanged.connect(self.sources.setCurrentIndex)
         self.start_button.clicked.connect(self.start)
@@ -199,6 +210,10 @@ class BandwidthPage(QWidget):
     def block(self, blocked: bool) -> None:
         self.blocked = blocked
         self.start_button.setEnabled(not blocked and not self.sequencer.active)
+
+    def showEvent(self, event) -> None:
+        super().showEvent(event)
+        self.update_rate_note()  # Step and Points may have changed in the Settings
 
     # --- recording at each frequency ---------------------------------------------------------------
     def parse_frequencies(self) -> list[float]:
@@ -232,6 +247,7 @@ class BandwidthPage(QWidget):
             return True
 
     def start(self) -> None:
+        self.update_rate_note()
         try:
             self.frequencies = self.parse_frequencies()
         except ValueError as exc:
@@ -279,19 +295,20 @@ class BandwidthPage(QWidget):
     def _on_recorded(self, step: int, rid: int) -> None:
         self.recorded.append(rid)
         session = self.workspace.session
-        if session is not None:  # the recording says its frequency whatever the device
+        if session is not None:  # its name says the frequency, whatever the device recorded
             f = self.frequencies[step]
             names = {s.name for s in session.recordings()}
-            name, k = f"{f:g} Hz", 2
+            name, k = f"{f:g} Hz (f_Hz={f:g})", 2
             while name in names:
-                name, k = f"{f:g} Hz ({k})", k + 1
-            session.update(rid, name=name, notes=f"f_Hz={f:g}")
+                name, k = f"{f:g} Hz (f_Hz={f:g}), {k}", k + 1
+            session.update(rid, name=name)
+            self.host.browser.refresh()
             self.workspace.recordings_edited.emit()
 
     def _on_ended(self, completed: bool, reason: str) -> None:
         self.start_button.setEnabled(not self.blocked)
         if completed:
-            self.prompt.idle(self.tr("Every frequency is recorded."))
+            self.prompt.idle(self.tr("Every frequency is recorded."), self.tr("Done"))
             self.fit_recordings(self.recorded, keep=True)
         else:
             self.prompt.idle(self.tr("Check stopped ({0}).").format(reason or self.tr("stopped")))

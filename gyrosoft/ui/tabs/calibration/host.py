@@ -7,12 +7,14 @@ from typing import Protocol
 from gyrosoft.channels import ChannelSpec
 from gyrosoft.settings import AcquisitionSettings
 from gyrosoft.ui.head_panel import HeadPanel
+from gyrosoft.ui.recording_browser import RecordingBrowser
 
 
 class Host(Protocol):
     settings: AcquisitionSettings
     head_panel: HeadPanel
     device_spec: str
+    browser: RecordingBrowser
 
     @property
     def running(self) -> bool: ...

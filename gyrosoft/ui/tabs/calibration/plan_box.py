@@ -25,7 +25,7 @@ from PySide6.QtWidgets import (
 from gyrosoft.analysis.calibration.common import CalibrationError
 from gyrosoft.analysis.calibration.plans import factory_plan, full_turn_plan, least_squares_plan, static_plan
 from gyrosoft.studies.plan_text import Plan, parse_plan, read_plan_csv
-from gyrosoft.ui.tabs.calibration.tables import stack
+from gyrosoft.ui.tabs.calibration.tables import Pages
 from gyrosoft.ui.tabs.calibration.texts import translated
 
 KINDS = ("factory", "static", "least_squares", "full_turn", "custom")
@@ -59,10 +59,10 @@ class PlanBox(QWidget):
         for kind, text in zip(
             KINDS,
             (
-                self.tr("Factory method: positions 1–4"),
-                self.tr("Static characteristic: δ 0° → 180° → 0°"),
-                self.tr("Least squares: full turns at two or more tilts"),
-                self.tr("Full turn in N steps (Fourier)"),
+                self.tr("Factory: positions 1–4"),
+                self.tr("Static: δ 0° → 180° → 0°"),
+                self.tr("Least squares: turns at tilts"),
+                self.tr("Full turn in N steps"),
                 self.tr("Custom plan"),
             ),
             strict=True,
@@ -108,7 +108,7 @@ class PlanBox(QWidget):
         column.addWidget(self.custom)
         column.addWidget(load)
         pages.append(custom)
-        self.pages = stack(*pages)
+        self.pages = Pages(*pages)
 
         self.measurements = QSpinBox(objectName="plan_measurements")
         self.measurements.setRange(1, 1000)

@@ -123,7 +123,7 @@ class PositionsPage(QWidget):
         self.recordings_source = RecordingsSource()
         self.still_source = StillSource()
         self.csv_source = CsvSource()
-        self.sources = tables.stack(guided, self.recordings_source, self.still_source, self.csv_source)
+        self.sources = tables.Pages(guided, self.recordings_source, self.still_source, self.csv_source)
         self.channel = QSpinBox(objectName="positions_channel")
         self.channel.setRange(0, 7)
         self.channel.setToolTip(self.tr("The channel the accelerometer's output is on"))
@@ -152,7 +152,7 @@ class PositionsPage(QWidget):
         scroll = QScrollArea()
         scroll.setWidgetResizable(True)
         scroll.setWidget(left)
-        scroll.setMinimumWidth(330)
+        scroll.setMinimumWidth(270)
 
         # --- right, top: what to set now, and the positions so far
         self.prompt = PromptPanel("position_prompt", with_angles=True)
@@ -161,6 +161,7 @@ class PositionsPage(QWidget):
         self.table.setModel(self.model)
         self.table.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
         self.table.verticalHeader().setDefaultSectionSize(self.table.fontMetrics().height() + 6)
+        self.table.setMinimumHeight(3 * self.table.verticalHeader().defaultSectionSize())
         self.table.horizontalHeader().setStretchLastSection(True)
         self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
         self.again_button = QPushButton(self.tr("Measure again"), objectName="positions_again")
@@ -174,18 +175,16 @@ class PositionsPage(QWidget):
         buttons.addWidget(self.export_positions)
         table_box = QGroupBox(self.tr("Positions measured"))
         column = QVBoxLayout(table_box)
+        column.setContentsMargins(6, 2, 6, 4)
         column.addWidget(self.table, 1)
         column.addLayout(buttons)
-        top = QSplitter()
-        top.addWidget(self.prompt)
-        top.addWidget(table_box)
-        top.setStretchFactor(0, 1)
-        top.setStretchFactor(1, 2)
 
         # --- right, bottom: the result, kept calibrations, apply
         self.stored_box = QComboBox(objectName="stored_calibrations")
-        self.stored_box.setMinimumContentsLength(24)
+        self.stored_box.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
+        self.stored_box.setMinimumContentsLength(8)
         self.name = QLineEdit(objectName="calibration_name")
+        self.name.setMinimumWidth(60)
         self.name.setPlaceholderText(self.tr("Name"))
         self.keep_button = QPushButton(self.tr("Keep in the session"), objectName="calibration_keep")
         self.apply_channel = QSpinBox(objectName="apply_channel")
@@ -196,30 +195,37 @@ class PositionsPage(QWidget):
         self.apply_button.setToolTip(self.tr("The channel table shows this channel in g or m/s² from now on"))
         header = QHBoxLayout()
         header.addWidget(QLabel(self.tr("Kept:")))
-        header.addWidget(self.stored_box, 1)
+        header.addWidget(self.stored_box, 2)
         header.addWidget(self.name, 1)
         header.addWidget(self.keep_button)
-        header.addSpacing(12)
-        header.addWidget(self.apply_button)
-        header.addWidget(self.apply_channel)
-        header.addWidget(QLabel(self.tr("in")))
-        header.addWidget(self.apply_unit)
+        apply = QHBoxLayout()
+        apply.addStretch(1)
+        apply.addWidget(self.apply_button)
+        apply.addWidget(self.apply_channel)
+        apply.addWidget(QLabel(self.tr("in")))
+        apply.addWidget(self.apply_unit)
         self.result = ResultView()
         bottom = QWidget()
         column = QVBoxLayout(bottom)
         column.setContentsMargins(4, 4, 4, 4)
         column.addLayout(header)
         column.addWidget(self.result, 1)
-        right = QSplitter(Qt.Orientation.Vertical)
-        right.addWidget(top)
-        right.addWidget(bottom)
-        right.setStretchFactor(0, 1)
-        right.setStretchFactor(1, 2)
+        column.addLayout(apply)
+        lower = QSplitter(Qt.Orientation.Vertical)
+        lower.addWidget(table_box)
+        lower.addWidget(bottom)
+        lower.setSizes([150, 650])  # scaled to the room there is when first shown
+        right = QWidget()
+        column = QVBoxLayout(right)
+        column.setContentsMargins(0, 0, 0, 0)
+        column.addWidget(self.prompt)  # always whole: the angles to set must be readable
+        column.addWidget(lower, 1)
         split = QSplitter()
         split.addWidget(scroll)
         split.addWidget(right)
         split.setStretchFactor(1, 1)
         QHBoxLayout(self).addWidget(split)
+        self.prompt.listen_for_enter(self)
 
         # --- wiring
         self.source.currentIndexChanged.connect(self._on_source)
@@ -265,8 +271,12 @@ class PositionsPage(QWidget):
     def _positions_changed(self) -> None:
         self._update_buttons()
         self.refresh_result()
-        if self.source.currentIndex() != GUIDED:
+        if not self._checking_the_plan():
             self._check_plan()
+
+    def _checking_the_plan(self) -> bool:
+        """The plan check reads the guided plan while one is set up or going on, else the positions."""
+        return self.source.currentIndex() == GUIDED and (bool(self.todo) or not self.positions)
 
     def remove_selected(self) -> None:
         rows = sorted({i.row() for i in self.table.selectionModel().selectedRows()}, reverse=True)
@@ -309,7 +319,7 @@ class PositionsPage(QWidget):
         self.method_box.set_method(METHOD_OF_PLAN[self.plan_box.current_kind()])
 
     def _on_plan_changed(self) -> None:
-        if self.source.currentIndex() == GUIDED:
+        if self._checking_the_plan():
             self._check_plan()
 
     def _on_method_changed(self) -> None:
@@ -334,7 +344,7 @@ class PositionsPage(QWidget):
         if self.workspace.session is None:
             return
         self.plan_name = self.tr("{0}, {1} positions").format(self.plan_box.kind.currentText(), len(plan))
-        self.todo = [Todo(h, d) for h, d in plan]
+        self.todo, self._save_as = [Todo(h, d) for h, d in plan], None
         self.set_positions([])
         self.stored_box.setCurrentIndex(-1)
         self._begin(list(range(len(plan))))
@@ -435,7 +445,7 @@ class PositionsPage(QWidget):
 
     def _on_ended(self, completed: bool, reason: str) -> None:
         if completed:
-            self.prompt.idle(self.tr("Plan done: every position is measured."))
+            self.prompt.idle(self.tr("Plan done: every position is measured."), self.tr("Done"))
             self._save_as = self.plan_name or self.tr("Calibration")
             self._maybe_save()
         else:
@@ -454,7 +464,7 @@ class PositionsPage(QWidget):
                 self.tell(self.tr("{0}: {1}").format(what, error))
             elif positions is not None:
                 loaded, notes = positions
-                self.todo, self.plan_name = [], what
+                self.todo, self.plan_name, self._save_as = [], what, None
                 self.stored_box.setCurrentIndex(-1)
                 self.set_positions(list(loaded))
                 self.tell(
@@ -538,7 +548,7 @@ class PositionsPage(QWidget):
         if self._check_job is not None:
             self._check_dirty = True
             return
-        if self.source.currentIndex() == GUIDED:
+        if self._checking_the_plan():
             try:
                 plan = self.plan_box.plan()
             except (CalibrationError, ValueError):
@@ -623,7 +633,8 @@ class PositionsPage(QWidget):
 
     def show_stored(self, stored: StoredCalibration) -> None:
         """A calibration kept in the session: its positions, parameters and result, as computed."""
-        self.todo, self.plan_name = [], stored.stored.name.split(" — ")[0]
+        self.todo, self._save_as = [], None
+        self.plan_name = stored.stored.name.split(" — ")[0]
         if stored.run is not None:
             self.method_box.set_params(stored.run.params)
         self.row_step = [None] * len(stored.positions)
@@ -631,8 +642,7 @@ class PositionsPage(QWidget):
         self._update_buttons()
         why = "" if stored.run is not None else self.tr("Its positions no longer give a result.")
         self.show_run(stored.run, why)
-        if self.source.currentIndex() != GUIDED:
-            self._check_plan()
+        self._check_plan()
 
     def session_changed(self, session: Session | None) -> None:
         self.sequencer.stop()

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from PySide6.QtCore import Qt, Signal
 from PySide6.QtGui import QKeySequence, QShortcut
-from PySide6.QtWidgets import QFrame, QHBoxLayout, QLabel, QPushButton, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QFrame, QHBoxLayout, QLabel, QPushButton, QSizePolicy, QVBoxLayout, QWidget
 
 from gyrosoft.ui.head_panel import angle_boxes
 
@@ -21,6 +21,7 @@ class PromptPanel(QFrame):
         super().__init__(parent)
         self.setObjectName(name)
         self.setFrameShape(QFrame.Shape.StyledPanel)
+        self.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Maximum)
         self.title = QLabel(objectName=f"{name}_title")
         self.big = QLabel(objectName=f"{name}_big")
         font = self.big.font()
@@ -52,33 +53,48 @@ class PromptPanel(QFrame):
             row.addWidget(self.h)
             row.addWidget(QLabel(self.tr("δ")))
             row.addWidget(self.delta)
-            buttons.addWidget(self.as_set)
+            row.addStretch(1)
         buttons.addStretch(1)
         for button in (self.confirm_button, self.skip_button, self.stop_button):
             buttons.addWidget(button)
         layout = QVBoxLayout(self)
+        layout.setContentsMargins(8, 4, 8, 4)
+        layout.setSpacing(2)
         layout.addWidget(self.title)
         layout.addWidget(self.big)
         layout.addWidget(self.state)
+        if with_angles:
+            layout.addWidget(self.as_set)
         layout.addLayout(buttons)
-        for key in (Qt.Key.Key_Return, Qt.Key.Key_Enter):
-            shortcut = QShortcut(
-                QKeySequence(key), self, context=Qt.ShortcutContext.WidgetWithChildrenShortcut
-            )
-            shortcut.activated.connect(self._confirm)
+        self.shortcuts: list[QShortcut] = []  # see listen_for_enter
         self.idle(self.tr("Nothing to set: start a plan."))
+
+    def listen_for_enter(self, scope: QWidget) -> None:
+        """Enter anywhere in *scope* (the page around the panel) confirms, while there is
+        something to confirm."""
+        for key in (Qt.Key.Key_Return, Qt.Key.Key_Enter):
+            context = Qt.ShortcutContext.WidgetWithChildrenShortcut
+            shortcut = QShortcut(QKeySequence(key), scope, context=context)
+            shortcut.activated.connect(self._confirm)
+            shortcut.setEnabled(False)
+            self.shortcuts.append(shortcut)
+
+    def _listening(self, on: bool) -> None:
+        for shortcut in self.shortcuts:
+            shortcut.setEnabled(on)
 
     def _confirm(self) -> None:
         if self.confirm_button.isEnabled() and self.confirm_button.isVisible():
             self.confirmed.emit()
 
-    def idle(self, text: str) -> None:
+    def idle(self, text: str, big: str = "—") -> None:
         self.title.setText("")
-        self.big.setText("—")
+        self.big.setText(big)
         self.state.setText(text)
         self.as_set.setVisible(False)
         for button in (self.confirm_button, self.skip_button, self.stop_button):
             button.setEnabled(False)
+        self._listening(False)
 
     def ask(self, title: str, big: str, state: str, by_hand: bool) -> None:
         """Show the next setting; *by_hand*: wait for the operator's Enter."""
@@ -89,6 +105,7 @@ class PromptPanel(QFrame):
         self.confirm_button.setEnabled(by_hand)
         self.skip_button.setEnabled(by_hand)
         self.stop_button.setEnabled(True)
+        self._listening(by_hand)
         if by_hand:
             self.confirm_button.setFocus()
 
@@ -98,6 +115,7 @@ class PromptPanel(QFrame):
         self.confirm_button.setEnabled(False)
         self.skip_button.setEnabled(False)
         self.stop_button.setEnabled(True)
+        self._listening(False)
 
     def set_angles(self, h_deg: float, delta_deg: float) -> None:
         self.h.setValue(h_deg)

@@ -81,7 +81,7 @@ class ResultText(QObject):
             self.tr("Unit"),
             "mg",
             "m/s²",
-            self.tr("Verdict"),
+            self.tr("Verdict / 95 % interval"),
         ]
 
     def _row(

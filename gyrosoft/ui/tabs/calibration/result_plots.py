@@ -17,12 +17,17 @@ POINTS, OUTLIERS, LINE, BAND, MARK = "#1f77b4", "#d62728", "#2ca02c", "#888888",
 
 
 class CalibrationFigure(Figure):
+    def caption(self) -> str:
+        return self.tr("Residuals: dashed ±2σ, outliers in red. Output: the positions and the fitted line.")
+
     def __init__(self, parent=None) -> None:
         super().__init__(parent)
         self.setObjectName("calibration_plots")
         self.text = ResultText(self)
-        self.add_panel(0, 0, self.tr("Residuals per position"), self.tr("Position"), self.tr("Residual, mV"))
-        self.add_panel(0, 1, self.tr("Output against input"), self.tr("a = cos δ cos h, g"), self.tr("U, V"))
+        residuals = self.tr("Residuals per position")
+        self.add_panel(0, 0, residuals, self.tr("Position"), self.tr("Residual, mV"))
+        line = self.tr("Output against input")
+        self.add_panel(0, 1, line, self.tr("a = cos δ cos h, g"), self.tr("U, V"))
         self.zero = self.add_curve(0, BAND)
         self.band_hi = self.add_curve(0, BAND, dashed=True)
         self.band_lo = self.add_curve(0, BAND, dashed=True)
@@ -57,6 +62,9 @@ class CalibrationFigure(Figure):
 
 
 class BandwidthFigure(Figure):
+    def caption(self) -> str:
+        return self.tr("Dashed: the ratio 1/√2 and the required frequency; solid: the −3 dB frequency found.")
+
     def __init__(self, parent=None) -> None:
         super().__init__(parent)
         self.setObjectName("bandwidth_plot")

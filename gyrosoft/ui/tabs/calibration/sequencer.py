@@ -116,9 +116,11 @@ class Sequencer(QObject):
             return
         self.phase = RECORDING
         self._setup(step)
+        before = self.acquisition.engine
         self.host.start()
         self._writer = self.workspace.recording
-        if not self.host.running or self._writer is None or not self.workspace.live:
+        # A new engine: the run started (in fast pace it may be over already; its end is on its way).
+        if self.acquisition.engine is before or self._writer is None:
             self.acquisition.prepare_next(None)
             self.queue.insert(0, step)
             self._end(False, self.tr("The recording could not start."))

@@ -11,10 +11,9 @@ from PySide6.QtWidgets import (
     QFileDialog,
     QHeaderView,
     QMessageBox,
-    QSizePolicy,
-    QStackedWidget,
     QTableWidget,
     QTableWidgetItem,
+    QVBoxLayout,
     QWidget,
 )
 
@@ -30,6 +29,7 @@ def make_table(name: str) -> QTableWidget:
     table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
     table.horizontalHeader().setStretchLastSection(True)
     table.setAlternatingRowColors(True)
+    table.setMinimumHeight(3 * table.verticalHeader().defaultSectionSize())
     return table
 
 
@@ -99,18 +99,24 @@ def warn(parent: QWidget, title: str, text: str) -> None:
     box.open()
 
 
-def stack(*pages: QWidget) -> QStackedWidget:
-    """A stack of pages as tall as the page shown (not as the tallest one)."""
-    widget = QStackedWidget()
-    for page in pages:
-        widget.addWidget(page)
+class Pages(QWidget):
+    """Pages of which one is shown, the others hidden and taking no room (a QStackedWidget is as
+    tall as its tallest page)."""
 
-    def shown(index: int) -> None:
-        for i in range(widget.count()):
-            policy = QSizePolicy.Policy.Preferred if i == index else QSizePolicy.Policy.Ignored
-            widget.widget(i).setSizePolicy(policy, policy)
-        widget.updateGeometry()
+    def __init__(self, *pages: QWidget) -> None:
+        super().__init__()
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        self.pages = list(pages)
+        for page in pages:
+            layout.addWidget(page)
+        self._current = -1
+        self.setCurrentIndex(0)
 
-    widget.currentChanged.connect(shown)
-    shown(0)
-    return widget
+    def setCurrentIndex(self, index: int) -> None:
+        self._current = index
+        for i, page in enumerate(self.pages):
+            page.setVisible(i == index)
+
+    def currentIndex(self) -> int:
+        return self._current
