@@ -264,7 +264,7 @@ def _response(f: np.ndarray) -> np.ndarray:
 def test_the_frequency_check_finds_the_simulators_minus_3_db_frequency(qtbot, make_window):
     window = make_window(settings=AcquisitionSettings(step_ms=100, points=500, channels=2))  # 5 kS/s
     bw = window.calibration_tab.bandwidth
-    window.calibration_tab.pages.setCurrentWidget(bw)
+    window.calibration_tab.pages.setCurrentIndex(1)  # the frequency check
     bw.seconds.setValue(1.0)
     qtbot.mouseClick(bw.start_button, Qt.MouseButton.LeftButton)
     qtbot.waitUntil(lambda: bw.stored_box.count() == 1, timeout=30_000)

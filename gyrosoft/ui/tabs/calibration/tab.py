@@ -4,7 +4,7 @@ public methods."""
 
 from __future__ import annotations
 
-from PySide6.QtWidgets import QTabWidget, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QFrame, QScrollArea, QTabWidget, QVBoxLayout, QWidget
 
 from gyrosoft.acquisition.engine import State
 from gyrosoft.ui.acquisition import Acquisition
@@ -23,8 +23,8 @@ class CalibrationTab(QWidget):
         self.positions = PositionsPage(workspace, jobs, acquisition, host)
         self.bandwidth = BandwidthPage(workspace, jobs, acquisition, host)
         self.pages = QTabWidget(objectName="calibration_pages")
-        self.pages.addTab(self.positions, self.tr("Positions and results"))
-        self.pages.addTab(self.bandwidth, self.tr("Frequency check"))
+        self.pages.addTab(_scrolled(self.positions), self.tr("Positions and results"))
+        self.pages.addTab(_scrolled(self.bandwidth), self.tr("Frequency check"))
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(self.pages)
@@ -49,3 +49,13 @@ class CalibrationTab(QWidget):
     def _on_state(self, state: State, message: str) -> None:
         if state in (State.FINISHED, State.FAILED):
             self._on_recordings()  # a new recording of the session
+
+
+def _scrolled(page: QWidget) -> QScrollArea:
+    """*page* whole where the screen has room, and scrolled (never squeezed past its minimum, so
+    that nothing overlaps) where it has not: the lab's smallest screens are 1024×600."""
+    area = QScrollArea()
+    area.setFrameShape(QFrame.Shape.NoFrame)
+    area.setWidgetResizable(True)
+    area.setWidget(page)
+    return area
