@@ -36,10 +36,14 @@ def add_analysis(
     parameters: dict[str, Any],
     result: dict[str, Any],
 ) -> int:
-    """Store a result; its id. The JSON must be strict (no NaN): a result's to_json() is."""
+    """Store a result; its id. The JSON must be strict (no NaN): a result's to_json() is.
+
+    Callable from a worker thread (it writes through that thread's own connection): a result
+    with long curves takes a noticeable time to write, which the window must not wait for.
+    """
     if not name.strip():
         raise ValueError("an analysis needs a name")
-    cur = session.con.execute(
+    cur = session.reader().execute(
         "INSERT INTO analyses (kind, name, recording_ids, parameters, result, created_utc)"
         " VALUES (?, ?, ?, ?, ?, ?)",
         (

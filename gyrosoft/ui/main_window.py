@@ -47,6 +47,7 @@ from gyrosoft.ui.recording_browser import RecordingBrowser
 from gyrosoft.ui.session_manager import IMPORT_SUFFIXES, SessionManager
 from gyrosoft.ui.settings_dialog import SettingsDialog
 from gyrosoft.ui.status_bar import StatusFields
+from gyrosoft.ui.tabs.noise.tab import NoiseTab
 from gyrosoft.ui.workspace import Workspace
 
 DISPLAY_INTERVAL_MS = 30  # ≈ 33 redraws a second: a margin over the 30 a smooth display needs
@@ -230,6 +231,9 @@ class MainWindow(QMainWindow):
         self.tabs.setDocumentMode(True)
         self.acq_tab = AcquisitionTab(self.workspace, self.jobs)
         self.tabs.addTab(self.acq_tab, self.tr("Acquisition"))
+        self.noise_tab = NoiseTab(self.workspace, self.jobs, self.acquisition, self)
+        self.tabs.addTab(self.noise_tab, self.tr("Spectra && noise"))
+        self.acq_tab.span_changed.connect(self.workspace.set_span)
         self.setCentralWidget(self.tabs)
         self.plots = self.acq_tab.plots
         self.table = self.acq_tab.table

@@ -1,0 +1,1 @@
+"""The Spectra & noise tab (manual tasks 5–14 and the Allan deviation): :mod:`.tab` builds it."""

@@ -1,0 +1,146 @@
+"""The six correlation models fitted to the PSD and to the ACF (tasks 11–12): parameters with
+standard errors, the comparison (AIC, residual RMS) and the model drawn, which the user may
+change from the one AIC chose.
+"""
+
+from __future__ import annotations
+
+import math
+
+from PySide6.QtCore import Signal
+from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QVBoxLayout, QWidget
+
+from gyrosoft.analysis.noise import models
+from gyrosoft.analysis.noise.fitting import Fit
+from gyrosoft.studies.noise import NoiseResult
+from gyrosoft.ui.tabs.noise.figure import ExportPlace
+from gyrosoft.ui.tabs.noise.tables import TablePanel
+from gyrosoft.ui.tabs.noise.text import DASH, pm, problem_text
+
+SYMBOL_TEXT = {"A": "A", "sigma": "σ", "mu": "μ", "f0": "f0", "b": "b", "c": "c", "a": "a", "B": "B"}
+
+
+def params_text(fit: Fit | None) -> str:
+    """ "σ = 1.2e-3 ± 3e-05 V; μ = 0.51 ± 0.02 1/s" in the manual's symbols and units."""
+    if fit is None:
+        return DASH
+    if fit.problem is not None or not math.isfinite(fit.aic):
+        return problem_text(fit.problem) if fit.problem else DASH
+    parts = []
+    for key in models.SYMBOLS[fit.model]:
+        value = fit.params.get(key, math.nan)
+        unit = models.UNITS[key]
+        unit = "" if unit == "1" else f" {unit}"
+        if key in fit.fixed:
+            parts.append(f"{SYMBOL_TEXT[key]} = {value:g} (fixed)")
+        else:
+            parts.append(f"{SYMBOL_TEXT[key]} = {pm(value, fit.stderr.get(key, math.nan))}{unit}")
+    return "; ".join(parts)
+
+
+class ModelsView(QWidget):
+    #: The user chose the model to draw (its name).
+    model_chosen = Signal(str)
+
+    def __init__(self, place: ExportPlace, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setObjectName("view_models")
+        self.result: NoiseResult | None = None
+        self.chooser = QComboBox(objectName="model_chooser")
+        self.chooser.activated.connect(lambda _i: self.model_chosen.emit(self.chooser.currentData()))
+        self.best_label = QLabel(objectName="model_best")
+        self.table = TablePanel("models", self.tr("Models fitted (tasks 11–12)"), place)
+        self.formulas = QLabel(objectName="model_formulas", wordWrap=True)
+        self.note = QLabel(
+            self.tr(
+                "The PSD fits (Whittle likelihood on the Welch estimate, with a white floor) choose the "
+                "model: the fewest parameters among those within 2 of the lowest AIC; a searched frequency "
+                "counts 2·ln(bins). The ACF fits (least squares on the unbiased ACF) are the manual's task "
+                "11; their AIC compares them with one another only."
+            ),
+            wordWrap=True,
+        )
+        self.note.setStyleSheet("color: #555;")
+        top = QHBoxLayout()
+        top.addWidget(QLabel(self.tr("Model drawn:")))
+        top.addWidget(self.chooser)
+        top.addWidget(self.best_label)
+        top.addStretch(1)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(4, 4, 4, 4)
+        layout.addLayout(top)
+        layout.addWidget(self.table, 1)
+        layout.addWidget(self.formulas)
+        layout.addWidget(self.note)
+
+    def clear(self) -> None:
+        self.result = None
+        self.chooser.clear()
+        self.best_label.setText("")
+        self.table.fill([], [])
+        self.formulas.setText("")
+
+    def show_result(self, result: NoiseResult, model: str | None) -> None:
+        self.result = result
+        fits = result.fits
+        self.chooser.clear()
+        if fits is None:
+            self.table.fill([], [])
+            self.best_label.setText(self.tr("No models in this result (spectra were not asked for)."))
+            self.formulas.setText("")
+            return
+        for f in fits.psd_fits:
+            if f.ok:
+                self.chooser.addItem(f.model, f.model)
+        self.best_label.setText(
+            self.tr("chosen by AIC: {0}").format(fits.best)
+            if fits.best
+            else self.tr("no model could be fitted")
+        )
+        acf = {f.model: f for f in fits.acf_fits}
+        lowest = min((f.aic for f in fits.psd_fits if f.ok), default=math.nan)
+        rows, bold = [], None
+        for i, f in enumerate(fits.psd_fits):
+            a = acf.get(f.model)
+            if f.model == fits.best:
+                bold = i
+            rows.append(
+                [
+                    f.model + ("  ✓" if f.model == fits.best else ""),
+                    params_text(f),
+                    pm(f.floor_a, f.floor_a_stderr) if math.isfinite(f.floor_a) else DASH,
+                    f.aic,
+                    f.aic - lowest,
+                    f.residual_rms,
+                    params_text(a),
+                    a.residual_rms if a is not None else None,
+                    a.aic if a is not None else None,
+                ]
+            )
+        self.table.fill(
+            [
+                self.tr("Model"),
+                self.tr("PSD fit: parameters ± standard errors"),
+                self.tr("white floor a, V²/Hz"),
+                self.tr("AIC (PSD)"),
+                self.tr("ΔAIC"),
+                self.tr("residual RMS, dB"),
+                self.tr("ACF fit: parameters ± standard errors"),
+                self.tr("ACF residual RMS, V²"),
+                self.tr("AIC (ACF)"),
+            ],
+            rows,
+            bold,
+        )
+        self.set_model(model)
+
+    def set_model(self, model: str | None) -> None:
+        index = self.chooser.findData(model)
+        if index >= 0:
+            self.chooser.setCurrentIndex(index)
+        if model is None:
+            self.formulas.setText("")
+            return
+        self.formulas.setText(
+            self.tr("{0}: {1};  one-sided {2}.").format(model, models.ACF_TEXT[model], models.PSD_TEXT[model])
+        )
