@@ -134,3 +134,18 @@ def test_welch_dof_for_hann_half_overlap():
     w = welch([np.random.default_rng(10).standard_normal(1024 * 201)], 1.0, segment=2048)
     k = w.frames
     assert w.dof == pytest.approx(2 * k / (1 + 2 * (1 / 6) ** 2 * (1 - 1 / k)), rel=1e-3)
+
+
+def test_the_histogram_of_a_quantised_signal_has_a_bin_per_code():
+    step = 10 / 4096  # one code of a 12-bit ADC on ±5 V
+    codes = np.rint(np.random.default_rng(4).normal(0.0, 3.3, 20_000))
+    s = statistics([1.0 + codes * step], step_v=step)
+    h = s.histogram
+    levels, per_level = np.unique(codes, return_counts=True)
+    assert h.counts.size == levels.size and np.array_equal(h.counts, per_level)
+    centres = 0.5 * (h.edges_v[:-1] + h.edges_v[1:])
+    assert np.allclose(centres, levels * step - (s.mean_v - 1.0), atol=1e-12)
+    wide = statistics([codes * step * 100], step_v=step)  # 2000+ codes: several to a bin, still whole
+    widths = np.diff(wide.histogram.edges_v) / step
+    assert wide.histogram.counts.size <= 200 and np.allclose(widths, np.rint(widths[0]))
+    assert wide.histogram.counts.sum() == 20_000

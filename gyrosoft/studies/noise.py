@@ -237,7 +237,7 @@ def run(
         segments=len(runs),
         longest_segment=read.longest,
     )
-    stats = statistics(runs, params.histogram_bins, params.units)
+    stats = statistics(runs, params.histogram_bins, params.units, recording.conversion.lsb_volts)
     steps.finish("stats")
     notes: list[Problem] = []
     result = NoiseResult(params, data, stats)

@@ -197,17 +197,36 @@ def mean_of(segments: Sequence[np.ndarray]) -> float:
     return float(sum(float(np.sum(s, dtype=np.float64)) for s in segments) / n)
 
 
+def code_edges(error: np.ndarray, step_v: float) -> np.ndarray:
+    """Bin edges for a quantised signal: each bin is a whole number of code steps wide and the
+    codes sit at bin centres, so every bin holds as many codes as the next (bins finer than a
+    code, or straddling codes, make a normal error look like a comb)."""
+    lo, hi = float(error.min()), float(error.max())
+    levels = round((hi - lo) / step_v) + 1
+    per_bin = -(-levels // MAX_BINS)
+    n_bins = -(-levels // per_bin)
+    return lo - step_v / 2 + per_bin * step_v * np.arange(n_bins + 1)
+
+
 def statistics(
-    segments: Sequence[np.ndarray], bins: int | None = None, units: Units | None = None
+    segments: Sequence[np.ndarray],
+    bins: int | None = None,
+    units: Units | None = None,
+    step_v: float | None = None,
 ) -> Statistics:
-    """Statistics of all samples of *segments* (gaps do not matter here)."""
+    """Statistics of all samples of *segments* (gaps do not matter here). *step_v*, the
+    quantisation step of the samples (one ADC code), aligns the histogram's bins with the codes
+    unless *bins* is given."""
     n = check_samples(segments, 2)
     mean = mean_of(segments)
     ss = sum(float(np.sum((s - mean) ** 2)) for s in segments)
     error = np.concatenate([s - mean for s in segments])
     std = float(np.sqrt(ss / (n - 1)))
-    edges = np.histogram_bin_edges(error, bins=bins if bins else "auto")
-    if edges.size - 1 > MAX_BINS and not bins:
+    if step_v and not bins:
+        edges = code_edges(error, step_v)
+    else:
+        edges = np.histogram_bin_edges(error, bins=bins if bins else "auto")
+    if edges.size - 1 > MAX_BINS and not bins and not step_v:
         edges = np.linspace(edges[0], edges[-1], MAX_BINS + 1)
     counts, edges = np.histogram(error, bins=edges)
     density = counts / (n * np.diff(edges))

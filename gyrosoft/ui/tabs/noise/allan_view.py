@@ -127,8 +127,8 @@ class AllanView(QWidget):
             "bias_instability": self.tr("bias instability B"),
             "acceleration_random_walk": self.tr("acceleration random walk K"),
         }
-        bound = "≤ " if term.upper_bound else ""
-        return f"{names.get(term.key, term.name)} = {bound}{fmt(term.value, 4)} {term.unit}"
+        relation = "≤" if term.upper_bound else "="
+        return f"{names.get(term.key, term.name)} {relation} {fmt(term.value, 4)} {term.unit}"
 
     def _fill_terms(self, a: AllanDeviation) -> None:
         factors = a.units.factors() if a.units is not None else {}

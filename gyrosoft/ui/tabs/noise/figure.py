@@ -20,6 +20,28 @@ from PySide6.QtWidgets import QFileDialog, QHBoxLayout, QLabel, QToolButton, QVB
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.svg_figure import Axis, Curve, Panel, figure_svg
 
+SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def decade_text(value: float) -> str:
+    """A log axis's label: plain from 0.001 to 10000, a power of ten beyond."""
+    k = round(np.log10(value))
+    if abs(np.log10(value) - k) > 1e-6:
+        return f"{value:.2g}"
+    return f"{value:g}" if -3 <= k <= 4 else "10" + str(k).translate(SUPERSCRIPT)
+
+
+class Axis10(pg.AxisItem):
+    """An axis whose log mode labels the decades only (pyqtgraph's labels every minor tick,
+    which overlap); with less than a decade in view, every tick it draws."""
+
+    def tickStrings(self, values, scale, spacing):
+        if not self.logMode:
+            return super().tickStrings(values, scale, spacing)
+        lo, hi = self.range
+        whole = hi - lo >= 1.0
+        return ["" if whole and abs(v - round(v)) > 1e-6 else decade_text(10.0**v) for v in values]
+
 
 class ExportPlace:
     """Where the tab's pictures and tables go: the folder last chosen, and the file dialog."""
@@ -69,7 +91,9 @@ class PlotPanel(QWidget):
         header.addWidget(self.save_button)
         self.caption = QLabel(objectName=f"caption_{name}", wordWrap=True)
         self.caption.setStyleSheet("color: #555;")
-        self.widget = pg.PlotWidget(background="w")
+        self.widget = pg.PlotWidget(
+            background="w", axisItems={"left": Axis10("left"), "bottom": Axis10("bottom")}
+        )
         self.item = self.widget.getPlotItem()
         self.item.setLogMode(log_x, log_y)
         self.item.showGrid(x=True, y=True, alpha=0.2)

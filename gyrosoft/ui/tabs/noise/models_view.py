@@ -100,34 +100,37 @@ class ModelsView(QWidget):
         acf = {f.model: f for f in fits.acf_fits}
         lowest = min((f.aic for f in fits.psd_fits if f.ok), default=math.nan)
         rows, bold = [], None
-        for i, f in enumerate(fits.psd_fits):
+        for f in fits.psd_fits:
             a = acf.get(f.model)
             if f.model == fits.best:
-                bold = i
+                bold = len(rows)
+            mark = "  ✓" if f.model == fits.best else ""
             rows.append(
                 [
-                    f.model + ("  ✓" if f.model == fits.best else ""),
+                    f.model + mark,
+                    self.tr("PSD"),
                     params_text(f),
-                    pm(f.floor_a, f.floor_a_stderr) if math.isfinite(f.floor_a) else DASH,
+                    _floor(f),
                     f.aic,
                     f.aic - lowest,
                     f.residual_rms,
-                    params_text(a),
-                    a.residual_rms if a is not None else None,
-                    a.aic if a is not None else None,
+                    "dB",
                 ]
             )
+            if a is not None:
+                rows.append(
+                    ["", self.tr("ACF"), params_text(a), _floor(a), a.aic, None, a.residual_rms, "V²"]
+                )
         self.table.fill(
             [
                 self.tr("Model"),
-                self.tr("PSD fit: parameters ± standard errors"),
-                self.tr("white floor a, V²/Hz"),
-                self.tr("AIC (PSD)"),
+                self.tr("Fitted to"),
+                self.tr("Parameters ± standard errors"),
+                self.tr("White floor a, V²/Hz"),
+                self.tr("AIC"),
                 self.tr("ΔAIC"),
-                self.tr("residual RMS, dB"),
-                self.tr("ACF fit: parameters ± standard errors"),
-                self.tr("ACF residual RMS, V²"),
-                self.tr("AIC (ACF)"),
+                self.tr("Residual RMS"),
+                self.tr("unit"),
             ],
             rows,
             bold,
@@ -144,3 +147,7 @@ class ModelsView(QWidget):
         self.formulas.setText(
             self.tr("{0}: {1};  one-sided {2}.").format(model, models.ACF_TEXT[model], models.PSD_TEXT[model])
         )
+
+
+def _floor(fit: Fit) -> str:
+    return pm(fit.floor_a, fit.floor_a_stderr) if math.isfinite(fit.floor_a) else DASH

@@ -43,7 +43,7 @@ class StatsView(QWidget):
     def __init__(self, place: ExportPlace, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.setObjectName("view_statistics")
-        self.table = TablePanel("statistics", self.tr("Statistics (tasks 6–8)"), place)
+        self.table = TablePanel("statistics", self.tr("Statistics (tasks 6–8)"), place, compact=True)
         self.details = QLabel(objectName="statistics_details", wordWrap=True)
         self.details.setMinimumWidth(320)
         self.histogram = PlotPanel(
@@ -56,8 +56,9 @@ class StatsView(QWidget):
         self.histogram.add_curve("counts", self.tr("measured"), MEASURED, width=1)
         self.histogram.add_curve("normal", self.tr("normal density"), MODEL, width=2)
         left = QVBoxLayout()
-        left.addWidget(self.table, 1)
+        left.addWidget(self.table)
         left.addWidget(self.details)
+        left.addStretch(1)
         layout = QHBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addLayout(left, 2)

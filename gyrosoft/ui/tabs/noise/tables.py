@@ -34,9 +34,13 @@ RAW = Qt.ItemDataRole.UserRole
 
 
 class TablePanel(QWidget):
-    def __init__(self, name: str, title: str, place: ExportPlace, parent: QWidget | None = None) -> None:
+    def __init__(
+        self, name: str, title: str, place: ExportPlace, compact: bool = False, parent: QWidget | None = None
+    ) -> None:
+        """A *compact* table is as tall as its rows (it does not stretch)."""
         super().__init__(parent)
         self.setObjectName(f"table_{name}")
+        self.compact = compact
         self.name = name
         self.place = place
         self.title = QLabel(f"<b>{title}</b>")
@@ -79,6 +83,12 @@ class TablePanel(QWidget):
                     item.setFont(font)
                 self.table.setItem(r, c, item)
         self.export_button.setEnabled(bool(rows))
+        if self.compact:
+            self.table.resizeRowsToContents()
+            rows_px = sum(self.table.rowHeight(r) for r in range(self.table.rowCount()))
+            header_px = self.table.horizontalHeader().sizeHint().height()
+            scroll_px = self.table.horizontalScrollBar().sizeHint().height()
+            self.table.setFixedHeight(rows_px + header_px + scroll_px + 2 * self.table.frameWidth() + 2)
 
     def headers(self) -> list[str]:
         return [self.table.horizontalHeaderItem(c).text() for c in range(self.table.columnCount())]
