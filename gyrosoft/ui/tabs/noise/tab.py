@@ -116,7 +116,7 @@ class NoiseTab(QWidget):
         self.live = LiveSpectrum(workspace, jobs, self._live_request, self)
         self.live.updated.connect(self.psd_view.show_live)
         f = self.form
-        f.analyse.clicked.connect(self.analyse)
+        f.analyse.clicked.connect(lambda: self.analyse())
         f.cancel.clicked.connect(self.cancel)
         f.task_record.clicked.connect(self.record_for_task)
         f.live.toggled.connect(self._on_live_toggled)
