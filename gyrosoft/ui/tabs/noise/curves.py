@@ -18,6 +18,8 @@ from gyrosoft.analysis.noise.fitting import Fit
 from gyrosoft.analysis.noise.spectrum import Spectrum
 from gyrosoft.studies.noise import NoiseResult
 
+MAX_DRAWN = 8192  # bins drawn as they are (a default Welch frame has at most 4097)
+
 
 def inner_bins(spectrum: Spectrum) -> slice:
     return slice(1, max(1, spectrum.frequency_hz.size - 1))
@@ -41,10 +43,24 @@ def acf_fit(result: NoiseResult, name: str) -> Fit | None:
     return fit if fit is not None and fit.ok else None
 
 
+def thinned(f: np.ndarray, y: np.ndarray, max_points: int = MAX_DRAWN) -> tuple[np.ndarray, np.ndarray]:
+    """A dense spectrum for a log frequency axis: above *max_points* bins, the bins are grouped
+    evenly in log f and each group drawn as its minimum and maximum (the look of every bin, at a
+    few thousand points: a periodogram of a long record has hundreds of thousands)."""
+    if f.size <= max_points:
+        return f, y
+    groups = max_points // 2
+    starts = np.unique(np.searchsorted(f, np.geomspace(f[0], f[-1], groups, endpoint=False)))
+    ends = np.append(starts[1:], f.size)
+    centre = np.sqrt(f[starts] * f[ends - 1])
+    lo, hi = np.minimum.reduceat(y, starts), np.maximum.reduceat(y, starts)
+    return np.repeat(centre, 2), np.column_stack([lo, hi]).ravel()
+
+
 def spectrum_curve(spectrum: Spectrum, asd: bool) -> tuple[np.ndarray, np.ndarray]:
     k = inner_bins(spectrum)
     y = spectrum.psd_v2_per_hz[k]
-    return spectrum.frequency_hz[k], np.sqrt(y) if asd else y
+    return thinned(spectrum.frequency_hz[k], np.sqrt(y) if asd else y)
 
 
 def model_spectrum(result: NoiseResult, name: str, asd: bool, spectrum: Spectrum | None = None):
@@ -56,7 +72,7 @@ def model_spectrum(result: NoiseResult, name: str, asd: bool, spectrum: Spectrum
     expected = fitting.expected_welch(spectrum, name, fit.params, floor_of(fit))
     k = inner_bins(spectrum)
     y = np.maximum(expected[k], 0.0)
-    return spectrum.frequency_hz[k], np.sqrt(y) if asd else y
+    return thinned(spectrum.frequency_hz[k], np.sqrt(y) if asd else y)
 
 
 def model_acf(result: NoiseResult, name: str, acf: Autocorrelation | None = None):

@@ -26,6 +26,10 @@ from gyrosoft.studies.noise import NoiseParams
 
 WINDOWS = ("hann", "hamming", "blackman", "blackmanharris", "flattop", "boxcar")
 MAX_SEGMENT = 1 << 22
+#: The periodogram of a longer span is left out (Welch's stands): its bins, hundreds of thousands
+#: of numbers, would make the result kept in the session megabytes of JSON, which cannot be written
+#: or read without holding up the window.
+PERIODOGRAM_MAX_SAMPLES = 1 << 17
 
 
 @dataclass(frozen=True)
@@ -135,6 +139,7 @@ class NoiseForm(QWidget):
             units=units,
             allan_taus=self.taus.currentData(),
             confidence=self.confidence.value() / 100.0,
+            periodogram_max_samples=PERIODOGRAM_MAX_SAMPLES,
         )
 
     def task(self) -> TaskPlan:
