@@ -8,7 +8,8 @@ import math
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtWidgets import QHBoxLayout, QVBoxLayout, QWidget
+from PySide6.QtCore import Qt
+from PySide6.QtWidgets import QSplitter, QVBoxLayout, QWidget
 
 from gyrosoft.analysis.noise.allan import BI_FACTOR, AllanDeviation, NoiseTerm
 from gyrosoft.studies.noise import NoiseResult
@@ -58,8 +59,9 @@ class AllanView(QWidget):
             self.tr("τ, s"),
             self.tr("σ(τ), V"),
             place,
-            True,
-            True,
+            log_x=True,
+            log_y=True,
+            legend_at="bottom left",
         )
         self.plot.add_curve("low", self.tr("confidence interval"), "#9ecae1", width=1)
         self.plot.add_curve("high", "", "#9ecae1", width=1, legend=False)
@@ -72,13 +74,17 @@ class AllanView(QWidget):
             self.plot.add_curve(key, key, colour, width=1.5, dash=True)
         self.terms = TablePanel("allan_terms", self.tr("Noise terms read off (IEEE 952)"), place)
         self.values = TablePanel("allan_values", self.tr("Allan deviation values"), place)
-        tables = QHBoxLayout()
-        tables.addWidget(self.terms, 3)
-        tables.addWidget(self.values, 2)
+        tables = QSplitter(Qt.Orientation.Horizontal)
+        tables.addWidget(self.terms)
+        tables.addWidget(self.values)
+        tables.setSizes([600, 400])
+        split = QSplitter(Qt.Orientation.Vertical)
+        split.addWidget(self.plot)
+        split.addWidget(tables)
+        split.setSizes([600, 300])
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
-        layout.addWidget(self.plot, 3)
-        layout.addLayout(tables, 2)
+        layout.addWidget(split)
 
     def clear(self) -> None:
         self.plot.clear()

@@ -70,8 +70,10 @@ class PlotPanel(QWidget):
         place: ExportPlace,
         log_x: bool = False,
         log_y: bool = False,
+        legend_at: str = "top right",
         parent: QWidget | None = None,
     ) -> None:
+        """*legend_at*: "top right" or "bottom left", where the curves leave room for it."""
         super().__init__(parent)
         self.setObjectName(f"plot_{name}")
         self.name = name
@@ -97,12 +99,16 @@ class PlotPanel(QWidget):
         self.item = self.widget.getPlotItem()
         self.item.setLogMode(log_x, log_y)
         self.item.showGrid(x=True, y=True, alpha=0.2)
-        self.item.setLabel("bottom", x_label)
-        self.item.setLabel("left", y_label)
+        self.set_axis_label("bottom", x_label)
+        self.set_axis_label("left", y_label)
         for side in ("left", "bottom"):
-            self.item.getAxis(side).enableAutoSIPrefix(False)
+            axis = self.item.getAxis(side)
+            axis.enableAutoSIPrefix(False)
+            axis.setTextPen("#333333")
+            axis.setPen("#888888")
         self.item.getAxis("left").setWidth(72)
-        self.legend = self.item.addLegend(offset=(-6, 6), labelTextSize="8pt")
+        offset = (6, -6) if legend_at == "bottom left" else (-6, 6)
+        self.legend = self.item.addLegend(offset=offset, labelTextSize="8pt", labelTextColor="#333333")
         self.legend.setBrush(pg.mkBrush(255, 255, 255, 210))
         self.curves: dict[str, pg.PlotDataItem] = {}
         self._names: dict[str, str] = {}
@@ -113,6 +119,9 @@ class PlotPanel(QWidget):
         layout.addLayout(header)
         layout.addWidget(self.caption)
         layout.addWidget(self.widget, 1)
+
+    def set_axis_label(self, side: str, text: str) -> None:
+        self.item.setLabel(side, text, color="#333333")
 
     # --- curves --------------------------------------------------------------------------------
     def add_curve(

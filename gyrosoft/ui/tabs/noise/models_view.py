@@ -105,32 +105,19 @@ class ModelsView(QWidget):
             if f.model == fits.best:
                 bold = len(rows)
             mark = "  ✓" if f.model == fits.best else ""
-            rows.append(
-                [
-                    f.model + mark,
-                    self.tr("PSD"),
-                    params_text(f),
-                    _floor(f),
-                    f.aic,
-                    f.aic - lowest,
-                    f.residual_rms,
-                    "dB",
-                ]
-            )
+            rows.append([f.model + mark, self.tr("PSD"), *_figures(f, f.aic - lowest)])
             if a is not None:
-                rows.append(
-                    ["", self.tr("ACF"), params_text(a), _floor(a), a.aic, None, a.residual_rms, "V²"]
-                )
+                rows.append(["", self.tr("ACF"), *_figures(a, None)])
         self.table.fill(
             [
                 self.tr("Model"),
                 self.tr("Fitted to"),
-                self.tr("Parameters ± standard errors"),
-                self.tr("White floor a, V²/Hz"),
                 self.tr("AIC"),
                 self.tr("ΔAIC"),
                 self.tr("Residual RMS"),
                 self.tr("unit"),
+                self.tr("White floor a, V²/Hz"),
+                self.tr("Parameters ± standard errors"),
             ],
             rows,
             bold,
@@ -151,3 +138,9 @@ class ModelsView(QWidget):
 
 def _floor(fit: Fit) -> str:
     return pm(fit.floor_a, fit.floor_a_stderr) if math.isfinite(fit.floor_a) else DASH
+
+
+def _figures(fit: Fit, delta_aic: float | None) -> list:
+    """AIC, ΔAIC, residual RMS and its unit, the floor, the parameters: a row's figures."""
+    unit = "dB" if fit.target == "psd" else "V²"
+    return [fit.aic, delta_aic, fit.residual_rms, unit, _floor(fit), params_text(fit)]

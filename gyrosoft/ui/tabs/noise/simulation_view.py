@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 from PySide6.QtCore import Qt
-from PySide6.QtWidgets import QHBoxLayout, QLabel, QPushButton, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QHBoxLayout, QLabel, QPushButton, QSplitter, QVBoxLayout, QWidget
 
 from gyrosoft.analysis.noise.shaping import ShapingFilter, discrete_acf
 from gyrosoft.studies.noise import NoiseResult, SimulatedComponent
@@ -54,15 +54,18 @@ class SimulationView(QWidget):
         head = QHBoxLayout()
         head.addWidget(self.equation, 1)
         head.addWidget(self.again)
-        pair = QHBoxLayout()
+        pair = QSplitter(Qt.Orientation.Horizontal)
         pair.addWidget(self.acf)
         pair.addWidget(self.psd)
+        split = QSplitter(Qt.Orientation.Vertical)
+        split.addWidget(self.time)
+        split.addWidget(pair)
+        split.setSizes([400, 500])
         layout = QVBoxLayout(self)
         layout.setContentsMargins(4, 4, 4, 4)
         layout.addLayout(head)
         layout.addWidget(self.status)
-        layout.addWidget(self.time, 1)
-        layout.addLayout(pair, 1)
+        layout.addWidget(split, 1)
 
     def panels(self) -> list[PlotPanel]:
         return [self.time, self.acf, self.psd]

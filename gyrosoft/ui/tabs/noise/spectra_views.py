@@ -143,7 +143,7 @@ class SpectrumView(QWidget):
 
     def _label_axis(self) -> None:
         if self.asd:
-            self.plot.item.setLabel("left", self.tr("ASD, V/√Hz"))
+            self.plot.set_axis_label("left", self.tr("ASD, V/√Hz"))
             self.convention.setText(
                 self.tr(
                     "Amplitude spectral density: the square root of the one-sided PSD, in V/√Hz "
@@ -151,7 +151,7 @@ class SpectrumView(QWidget):
                 )
             )
         else:
-            self.plot.item.setLabel("left", self.tr("PSD, V²/Hz"))
+            self.plot.set_axis_label("left", self.tr("PSD, V²/Hz"))
             self.convention.setText(
                 self.tr(
                     "One-sided power spectral density in V²/Hz on 0 … fs/2: its integral is the variance "

@@ -45,7 +45,7 @@ class StatsView(QWidget):
         self.setObjectName("view_statistics")
         self.table = TablePanel("statistics", self.tr("Statistics (tasks 6–8)"), place, compact=True)
         self.details = QLabel(objectName="statistics_details", wordWrap=True)
-        self.details.setMinimumWidth(320)
+        self.details.setMinimumWidth(240)
         self.histogram = PlotPanel(
             "histogram",
             self.tr("Histogram of the error (task 8)"),
@@ -55,14 +55,13 @@ class StatsView(QWidget):
         )
         self.histogram.add_curve("counts", self.tr("measured"), MEASURED, width=1)
         self.histogram.add_curve("normal", self.tr("normal density"), MODEL, width=2)
-        left = QVBoxLayout()
-        left.addWidget(self.table)
-        left.addWidget(self.details)
-        left.addStretch(1)
-        layout = QHBoxLayout(self)
+        top = QHBoxLayout()
+        top.addWidget(self.table, 3)
+        top.addWidget(self.details, 2)
+        layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
-        layout.addLayout(left, 2)
-        layout.addWidget(self.histogram, 3)
+        layout.addLayout(top)
+        layout.addWidget(self.histogram, 1)
 
     def clear(self) -> None:
         self.table.fill([], [])

@@ -51,7 +51,7 @@ class TablePanel(QWidget):
         self.table.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
         self.table.verticalHeader().setVisible(False)
         self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
-        self.table.horizontalHeader().setStretchLastSection(True)
+        self.table.horizontalHeader().setStretchLastSection(False)  # long cells scroll, never elided
         self.table.setWordWrap(False)
         header = QHBoxLayout()
         header.setContentsMargins(0, 0, 0, 0)
@@ -74,6 +74,7 @@ class TablePanel(QWidget):
         for r, row in enumerate(rows):
             for c, cell in enumerate(row):
                 item = QTableWidgetItem(cell if isinstance(cell, str) else fmt(cell))
+                item.setToolTip(item.text())
                 if not isinstance(cell, str):
                     item.setData(RAW, _number(cell))
                     item.setTextAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
