@@ -9,13 +9,17 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
+from fakes import ScriptedDevice, ramp
 from PySide6.QtCore import Qt
+from PySide6.QtWidgets import QMessageBox
 
+from gyrosoft.acquisition.device import Block, DeviceError
 from gyrosoft.analysis.noise.stats import Units
 from gyrosoft.channels import in_g
 from gyrosoft.settings import AcquisitionSettings, SettingsFile
 from gyrosoft.storage.analyses import analyses
 from gyrosoft.studies import noise as noise_study
+from gyrosoft.ui import main_window as main_window_module
 from gyrosoft.ui.main_window import MainWindow
 from gyrosoft.ui.tabs.noise import curves
 from gyrosoft.ui.tabs.noise.form import TaskPlan
@@ -204,6 +208,18 @@ def test_a_task_recording_that_cannot_start_says_why(qtbot, window):
     assert "stop it first" in tab.form.status.text() and not tab.task.active
     window.stop()
     qtbot.waitUntil(lambda: not window.running, timeout=5000)
+
+
+def test_a_task_recording_whose_device_fails_says_so_and_gives_the_settings_back(qtbot, window, monkeypatch):
+    blocks = [Block(0, ramp(0, 100)), DeviceError("the port /dev/ttyACM0 was closed")]
+    monkeypatch.setattr(main_window_module, "open_device", lambda spec: ScriptedDevice(blocks))
+    operator = window.settings
+    tab = window.noise_tab
+    qtbot.mouseClick(tab.form.task_record, Qt.MouseButton.LeftButton)
+    qtbot.waitUntil(lambda: "failed" in tab.form.status.text(), timeout=5000)
+    assert "/dev/ttyACM0 was closed" in tab.form.status.text() and tab.result is None
+    assert window.settings == operator and tab.form.task_record.isEnabled()
+    window.findChild(QMessageBox, "warning_box").accept()
 
 
 def test_live_mode_redraws_the_spectrum_while_recording(qtbot, config_dir):

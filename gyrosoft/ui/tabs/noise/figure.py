@@ -113,6 +113,7 @@ class PlotPanel(QWidget):
         self.curves: dict[str, pg.PlotDataItem] = {}
         self._names: dict[str, str] = {}
         self._unlisted: set[str] = set()
+        self._listed: dict[str, str] = {}  # the legend's entries: key → name
         layout = QVBoxLayout(self)
         layout.setContentsMargins(4, 4, 4, 4)
         layout.setSpacing(2)
@@ -155,7 +156,7 @@ class PlotPanel(QWidget):
         item = self.curves[key]
         if name is not None:
             self._names[key] = name
-        if x is None or len(x) == 0:
+        if x is None or y is None or len(x) == 0:
             item.setData([], [])
             self._show(key, False)
             return
@@ -186,11 +187,19 @@ class PlotPanel(QWidget):
         self._show(key, True)
 
     def _show(self, key: str, shown: bool) -> None:
+        """Show or hide the curve and its legend entry (the legend is laid out again only when
+        an entry comes, goes or is renamed: that costs more than the curve itself)."""
         item = self.curves[key]
         item.setVisible(shown)
-        self.legend.removeItem(item)
-        if shown and key not in self._unlisted:
-            self.legend.addItem(item, self._names[key])
+        wanted = self._names[key] if shown and key not in self._unlisted else None
+        if self._listed.get(key) == wanted:
+            return
+        if key in self._listed:
+            self.legend.removeItem(item)
+            del self._listed[key]
+        if wanted is not None:
+            self.legend.addItem(item, wanted)
+            self._listed[key] = wanted
 
     def shown_curves(self) -> list[str]:
         return [k for k, c in self.curves.items() if c.isVisible()]

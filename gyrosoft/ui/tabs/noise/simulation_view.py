@@ -8,7 +8,7 @@ import numpy as np
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QPushButton, QSplitter, QVBoxLayout, QWidget
 
-from gyrosoft.analysis.noise.shaping import ShapingFilter, discrete_acf
+from gyrosoft.analysis.noise.shaping import ShapingFilter
 from gyrosoft.studies.noise import NoiseResult, SimulatedComponent
 from gyrosoft.ui.tabs.noise import curves
 from gyrosoft.ui.tabs.noise.figure import ExportPlace, PlotPanel
@@ -106,22 +106,23 @@ class SimulationView(QWidget):
         self,
         result: NoiseResult,
         model: str,
-        shaping: ShapingFilter,
         sim: SimulatedComponent,
         measured: np.ndarray | None,
+        model_acf: np.ndarray,
         seed: int,
     ) -> None:
-        """Draw the simulated component over the measured *excerpt* (signal − mean) and their
-        ACFs and Welch PSDs, with the model's exact ACF and expected Welch estimate."""
+        """Draw the simulated component over the *measured* excerpt (signal − mean) and their
+        ACFs and Welch PSDs, with the model's exact ACF (*model_acf*, at the measured ACF's lags)
+        and expected Welch estimate."""
         fs = result.data.sample_rate_hz
-        k = min(sim.volts.size, measured.size if measured is not None and measured.size else 2000)
+        have = measured is not None and measured.size > 0
+        k = min(sim.volts.size, measured.size if have else 2000)
         t = np.arange(k) / fs
-        self.time.set_curve("measured", t, measured[:k] if measured is not None and measured.size else None)
+        self.time.set_curve("measured", t if have else None, measured[:k] if have else None)
         self.time.set_curve("simulated", t, sim.volts[:k])
         self.acf.set_curve("measured", result.acf.lags_s, result.acf.biased_v2)
         self.acf.set_curve("simulated", sim.acf.lags_s, sim.acf.biased_v2)
-        lags = np.arange(result.acf.biased_v2.size)
-        self.acf.set_curve("model", lags / fs, discrete_acf(shaping, lags, fs))
+        self.acf.set_curve("model", np.arange(model_acf.size) / fs, model_acf)
         self.psd.set_curve("measured", *curves.spectrum_curve(result.welch, False))
         self.psd.set_curve("simulated", *curves.spectrum_curve(sim.welch, False))
         self.psd.set_curve("model", *(curves.model_spectrum(result, model, False) or (None, None)))
@@ -133,7 +134,7 @@ class SimulationView(QWidget):
         )
         self.time.caption.setText(
             self.tr("The first {0} samples of each.").format(count(k))
-            if measured is not None and measured.size
+            if have
             else self.tr("The first {0} simulated samples (the measured recording is not available).").format(
                 count(k)
             )

@@ -13,12 +13,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from datetime import datetime
 
 import numpy as np
 from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import QLabel, QScrollArea, QSplitter, QTabWidget, QVBoxLayout, QWidget
 
-from gyrosoft.analysis.noise.shaping import ShapingFilter, shaping_filter
+from gyrosoft.analysis.noise.shaping import ShapingFilter, discrete_acf, shaping_filter
 from gyrosoft.analysis.noise.stats import Units
 from gyrosoft.storage.analyses import delete_analysis
 from gyrosoft.storage.session import Session, SessionError
@@ -76,7 +77,12 @@ class NoiseTab(QWidget):
         scroll = QScrollArea(objectName="noise_controls", widgetResizable=True)
         scroll.setWidget(self.form)
         scroll.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
-        scroll.setMinimumWidth(self.form.sizeHint().width() + 24)
+        # Always there: a scroll bar that comes and goes changes the width the wrapped labels
+        # have, hence their height, hence whether it is needed — a layout that never settles.
+        scroll.setVerticalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOn)
+        scroll.setMinimumWidth(
+            self.form.sizeHint().width() + scroll.verticalScrollBar().sizeHint().width() + 8
+        )
         self.title = QLabel(objectName="noise_title", wordWrap=True)
         self.stats_view = StatsView(self.place)
         self.acf_view = CorrelationView(self.place)
@@ -110,9 +116,7 @@ class NoiseTab(QWidget):
 
         self.task = TaskRecorder(window, acquisition, self)
         self.task.recorded.connect(self._on_task_recorded)
-        self.task.failed.connect(
-            lambda text: self._say(self.tr("The task's recording failed: {0}").format(text))
-        )
+        self.task.failed.connect(self._on_task_failed)
         self.live = LiveSpectrum(workspace, jobs, self._live_request, self)
         self.live.updated.connect(self.psd_view.show_live)
         f = self.form
@@ -249,7 +253,7 @@ class NoiseTab(QWidget):
         self.source = rec
         if kept_id is not None and session is self.workspace.session:
             self.kept[kept_id] = result
-            self.form.stored.addItem(name, kept_id)
+            self.form.stored.addItem(f"{datetime.now():%Y-%m-%d %H:%M} · {name}", kept_id)
             self.form.stored.setCurrentIndex(self.form.stored.count() - 1)
             self.form.delete.setEnabled(True)
         self.show_result(result)
@@ -345,19 +349,20 @@ class NoiseTab(QWidget):
 
         def work(progress, cancelled):
             sim = simulated_component(replace(r, shaping=f), seed, n)
+            model_acf = discrete_acf(f, np.arange(r.acf.biased_v2.size), r.data.sample_rate_hz)
             measured = None
             if rec is not None and not cancelled():
                 measured = measured_excerpt(rec, r)
-            return sim, measured
+            return sim, measured, model_acf
 
         self.sim_view.show_waiting(self.tr("Simulating {0} samples…").format(count(n)))
         self._sim_job = self.jobs.run(
             work,
-            lambda out, e, c: self._simulated(generation, r, model, f, seed, out, e),
+            lambda out, e, c: self._simulated(generation, r, model, seed, out, e),
             describe_error=error_text,
         )
 
-    def _simulated(self, generation: int, r, model, f, seed: int, out, error: str) -> None:
+    def _simulated(self, generation: int, r, model, seed: int, out, error: str) -> None:
         self._sim_job = None
         if generation != self._sim_wanted:
             self.simulate(self.sim_seed)
@@ -365,8 +370,8 @@ class NoiseTab(QWidget):
         if error or out is None:
             self.sim_view.show_waiting(self.tr("Could not simulate: {0}").format(error) if error else "")
             return
-        sim, measured = out
-        self.sim_view.show_simulation(r, model, f, sim, measured, seed)
+        sim, measured, model_acf = out
+        self.sim_view.show_simulation(r, model, sim, measured, model_acf, seed)
         self.simulation_shown.emit()
 
     def _source_recording(self, r: NoiseResult):
@@ -392,6 +397,10 @@ class NoiseTab(QWidget):
                 fmt(plan.length_s, 4), fmt(plan.period_ms, 4)
             )
         )
+
+    def _on_task_failed(self, text: str) -> None:
+        self._busy(self.job is not None)
+        self._say(self.tr("The task's recording failed: {0}").format(text))
 
     def _on_task_recorded(self, rec) -> None:
         self._busy(False)
@@ -431,11 +440,9 @@ class NoiseTab(QWidget):
             return
         for item in items:
             self.kept[item.stored.id] = item.result
-            label = (
-                item.stored.name
-                if item.result is not None
-                else self.tr("{0} (unreadable)").format(item.stored.name)
-            )
+            label = f"{kept_time(item.stored.created_utc)} · {item.stored.name}"
+            if item.result is None:
+                label = self.tr("{0} (unreadable)").format(label)
             self.form.stored.addItem(label, item.stored.id)
         self.form.delete.setEnabled(bool(items))
         if items and self.result is None:
@@ -467,6 +474,14 @@ class NoiseTab(QWidget):
 
     def table_panels(self) -> list[TablePanel]:
         return self.findChildren(TablePanel)
+
+
+def kept_time(created_utc: str) -> str:
+    """When a result was kept, in local time to the minute (the stored ISO time if unreadable)."""
+    try:
+        return f"{datetime.fromisoformat(created_utc).astimezone():%Y-%m-%d %H:%M}"
+    except ValueError:
+        return created_utc
 
 
 def measured_excerpt(rec, r: NoiseResult, n: int = EXCERPT_SAMPLES) -> np.ndarray | None:
