@@ -25,6 +25,25 @@ def config_dir(tmp_path, monkeypatch):
 
 
 @pytest.fixture(autouse=True)
+def garbage_on_the_gui_thread(request):
+    """In window tests, Python's cycle collector must not run in a worker thread (it would free
+    Qt objects there and deadlock: see gyrosoft/ui/gui_gc.py): off during the test, and run here,
+    on the GUI thread, once the test's windows are deleted."""
+    if "qtbot" not in request.fixturenames:
+        yield
+        return
+    import gc
+
+    from PySide6.QtCore import QCoreApplication, QEvent
+
+    gc.disable()
+    yield
+    QCoreApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
+    gc.collect()
+    gc.enable()
+
+
+@pytest.fixture(autouse=True)
 def no_questions(monkeypatch, request):
     """In window tests, a modal question nobody answers would hang the run: fail instead.
     Information boxes are collected (the list returned) instead of shown."""

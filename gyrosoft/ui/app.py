@@ -8,6 +8,7 @@ import sys
 from PySide6.QtWidgets import QApplication
 
 from gyrosoft import __version__
+from gyrosoft.ui.gui_gc import collect_on_gui_thread
 from gyrosoft.ui.icons import app_icon
 from gyrosoft.ui.main_window import MainWindow
 from gyrosoft.ui.platform_check import xcb_problem
@@ -19,6 +20,7 @@ def make_application(argv: list[str] | None = None) -> QApplication:
     app.setOrganizationName("Gyrosoft")
     app.setApplicationVersion(__version__)
     app.setWindowIcon(app_icon())
+    collect_on_gui_thread(app)
     return app  # type: ignore[return-value]
 
 

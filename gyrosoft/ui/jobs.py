@@ -3,10 +3,19 @@ sentence.
 
 A job is a plain function ``work(progress, cancelled) -> result`` that knows nothing of Qt: it
 calls ``progress(fraction)`` now and then and returns early (raising :class:`JobCancelled`)
-when ``cancelled()`` turns true. The runner moves a worker object to its own ``QThread`` (the
-standard wiring: ``finished → quit → deleteLater``), so the window stays responsive; the result,
-or the error as one sentence, comes back on the GUI thread through signals. Exports use it
-today and the analysis tabs next.
+when ``cancelled()`` turns true. It runs in a plain Python thread, so the window stays
+responsive; its progress and its result (or the error as one sentence) come back on the GUI
+thread as queued signals of the :class:`Job`, which lives in the GUI thread and is deleted there.
+
+No Qt object lives, or is destroyed, in the worker thread, and the worker never holds the last
+reference to anything the work was given. A Python subclass of QObject destroyed in another
+thread (a worker moved to a QThread and deleted there by ``deleteLater``, or a widget whose last
+reference a work function's closure dropped as the thread ended) asks Python about overridden
+virtuals from inside ``~QObject``, holding one of Qt's connection locks while it waits for the
+interpreter lock; a GUI thread that holds the interpreter lock and connects a signal under the
+same lock then waits for it forever. The test suite hung that way about one run in five. So the
+work function is kept by the job, on the GUI thread, and dropped there when the job ends; and a
+runner whose window is closing starts nothing more.
 """
 
 from __future__ import annotations
@@ -15,7 +24,7 @@ import threading
 from collections.abc import Callable
 from typing import Any
 
-from PySide6.QtCore import QObject, Qt, QThread, Signal, Slot
+from PySide6.QtCore import QObject, Qt, Signal
 from PySide6.QtWidgets import QProgressDialog, QWidget
 
 Progress = Callable[[float], None]
@@ -29,28 +38,6 @@ class JobCancelled(Exception):
 
 class JobError(Exception):
     """A failure the work expected (a bad file, no space): its message is shown as it is."""
-
-
-class _Worker(QObject):
-    progress = Signal(float)
-    finished = Signal(object, str, bool)  # result, error sentence, cancelled
-
-    def __init__(self, work: Work, describe_error: Callable[[BaseException], str]) -> None:
-        super().__init__()
-        self.work = work
-        self.describe_error = describe_error
-        self.cancel = threading.Event()
-
-    @Slot()
-    def run(self) -> None:
-        try:
-            result = self.work(self.progress.emit, self.cancel.is_set)
-        except JobCancelled:
-            self.finished.emit(None, "", True)
-        except Exception as exc:  # a job never takes the window down: its failure is a sentence
-            self.finished.emit(None, self.describe_error(exc), False)
-        else:
-            self.finished.emit(result, "", self.cancel.is_set() and result is None)
 
 
 def plain_message(exc: BaseException) -> str:
@@ -69,6 +56,7 @@ class Job(QObject):
     #: The work ended: its result (None when cancelled or failed), the error sentence ("" if
     #: none) and whether it was cancelled.
     done = Signal(object, str, bool)
+    _ended = Signal(object, str, bool)  # emitted by the worker thread, delivered on the GUI thread
 
     def __init__(
         self,
@@ -81,17 +69,11 @@ class Job(QObject):
         super().__init__(parent)
         self.title = title
         self.running = False
-        self._thread = QThread(self)
-        self._worker = _Worker(work, describe_error)
-        self._worker.moveToThread(self._thread)
-        self._thread.started.connect(self._worker.run)
-        self._worker.progress.connect(self.progress)
-        self._worker.finished.connect(self._on_finished)
-        # Directly, from the worker's thread: a queued quit would wait for the GUI thread, which
-        # may itself be waiting for this thread to end (the window closing).
-        self._worker.finished.connect(self._thread.quit, Qt.ConnectionType.DirectConnection)
-        self._worker.finished.connect(self._worker.deleteLater)
-        self._thread.finished.connect(self._thread.deleteLater)
+        self._cancel = threading.Event()
+        self._work: Work | None = work  # released on the GUI thread (see the module)
+        self._describe: Callable[[BaseException], str] | None = describe_error
+        self._thread = threading.Thread(target=self._run, name="gyrosoft-job", daemon=True)
+        self._ended.connect(self._on_finished, Qt.ConnectionType.QueuedConnection)
         self.dialog: QProgressDialog | None = None
         if dialog_parent is not None:
             dialog = QProgressDialog(title, self.tr("Cancel"), 0, 1000, dialog_parent)
@@ -108,22 +90,41 @@ class Job(QObject):
         self._thread.start()
         return self
 
+    def end_at_once(self) -> Job:
+        """End as cancelled without running (the window is closing)."""
+        self._ended.emit(None, "", True)
+        return self
+
     def cancel(self) -> None:
-        self._worker.cancel.set()
+        self._cancel.set()
 
     def cancel_and_wait(self) -> None:
         """When the window closes: ask the work to stop, and wait for it."""
         if self.running:
-            self._worker.cancel.set()
-            self._thread.wait()
+            self._cancel.set()
+            self._thread.join()
+
+    def _run(self) -> None:
+        """The worker thread: the work, then one ``_ended`` signal (result, error sentence,
+        cancelled). It holds the work function only while calling it."""
+        try:
+            result = self._work(self.progress.emit, self._cancel.is_set)
+        except JobCancelled:
+            self._ended.emit(None, "", True)
+        except Exception as exc:  # a job never takes the window down: its failure is a sentence
+            self._ended.emit(None, self._describe(exc), False)
+        else:
+            self._ended.emit(result, "", self._cancel.is_set() and result is None)
 
     def _on_finished(self, result: Any, error: str, cancelled: bool) -> None:
         self.running = False
+        self._work = self._describe = None
         if self.dialog is not None:
             self.dialog.reset()
             self.dialog.deleteLater()
             self.dialog = None
         self.done.emit(result, error, cancelled)
+        self.deleteLater()  # on the GUI thread, where it lives
 
 
 class JobRunner(QObject):
@@ -132,6 +133,7 @@ class JobRunner(QObject):
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
         self.jobs: list[Job] = []
+        self.closing = False  # set by cancel_all_and_wait: no job starts after it
 
     def run(
         self,
@@ -150,12 +152,14 @@ class JobRunner(QObject):
             on_done(result, error, cancelled)
 
         job.done.connect(finished)
-        return job.start()
+        return job.end_at_once() if self.closing else job.start()
 
     @property
     def busy(self) -> bool:
         return bool(self.jobs)
 
     def cancel_all_and_wait(self) -> None:
+        """The window closes: stop every job, wait for them, and start no more."""
+        self.closing = True
         for job in list(self.jobs):
             job.cancel_and_wait()

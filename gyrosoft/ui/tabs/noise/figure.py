@@ -79,18 +79,16 @@ class PlotPanel(QWidget):
         self.name = name
         self.place = place
         self.log_x, self.log_y = log_x, log_y
-        self.title = QLabel(f"<b>{title}</b>")
+        self.title = QLabel(f"<b>{title}</b>", wordWrap=True)  # wraps on a small screen, never elided
         self.options = QHBoxLayout()
         self.options.setSpacing(6)
         self.save_button = QToolButton(objectName=f"save_{name}", text=self.tr("Save picture…"))
         self.save_button.clicked.connect(self.save_dialog)
         header = QHBoxLayout()
         header.setContentsMargins(0, 0, 0, 0)
-        header.addWidget(self.title)
-        header.addSpacing(12)
-        header.addLayout(self.options)
-        header.addStretch(1)
+        header.addWidget(self.title, 1)
         header.addWidget(self.save_button)
+        self.options.addStretch(1)
         self.caption = QLabel(objectName=f"caption_{name}", wordWrap=True)
         self.caption.setStyleSheet("color: #555;")
         self.widget = pg.PlotWidget(
@@ -118,6 +116,7 @@ class PlotPanel(QWidget):
         layout.setContentsMargins(4, 4, 4, 4)
         layout.setSpacing(2)
         layout.addLayout(header)
+        layout.addLayout(self.options)
         layout.addWidget(self.caption)
         layout.addWidget(self.widget, 1)
 

@@ -40,6 +40,21 @@ class TaskPlan:
     period_ms: float = 10.0
 
 
+def _form(box: QGroupBox) -> QFormLayout:
+    """A form whose fields go under their labels when the column is narrow."""
+    form = QFormLayout(box)
+    form.setRowWrapPolicy(QFormLayout.RowWrapPolicy.WrapLongRows)
+    form.setFieldGrowthPolicy(QFormLayout.FieldGrowthPolicy.AllNonFixedFieldsGrow)
+    return form
+
+
+def _narrow(combo: QComboBox, characters: int = 12) -> QComboBox:
+    """A combo box as wide as *characters*, whatever its longest item (a channel's name …)."""
+    combo.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
+    combo.setMinimumContentsLength(characters)
+    return combo
+
+
 def _spin(low: float, high: float, value: float, decimals: int, suffix: str, name: str) -> QDoubleSpinBox:
     box = QDoubleSpinBox(objectName=name, decimals=decimals, suffix=suffix)
     box.setRange(low, high)
@@ -52,7 +67,7 @@ class NoiseForm(QWidget):
         super().__init__(parent)
         self.setObjectName("noise_form")
         # --- what ---
-        self.channel = QComboBox(objectName="noise_channel")
+        self.channel = _narrow(QComboBox(objectName="noise_channel"))
         self.use_span = QCheckBox(self.tr("Only the span selected in the plot"), objectName="noise_use_span")
         self.use_span.setChecked(True)
         self.span_label = QLabel(objectName="noise_span", wordWrap=True)
@@ -61,7 +76,7 @@ class NoiseForm(QWidget):
         self.cancel = QPushButton(self.tr("Cancel"), objectName="noise_cancel", enabled=False)
         self.status = QLabel(objectName="noise_status", wordWrap=True)
         what = QGroupBox(self.tr("Data"))
-        form = QFormLayout(what)
+        form = _form(what)
         form.addRow(self.tr("Channel:"), self.channel)
         form.addRow(self.use_span)
         form.addRow(self.span_label)
@@ -75,11 +90,12 @@ class NoiseForm(QWidget):
         self.acf_lag = _spin(0, 1e6, 0, 3, " s", "noise_acf_lag")
         self.acf_lag.setSpecialValueText(self.tr("automatic"))
         self.taus = QComboBox(objectName="noise_taus")
-        self.taus.addItem(self.tr("octave (1, 2, 4 … samples)"), "octave")
-        self.taus.addItem(self.tr("dense (10 per decade)"), "dense")
+        self.taus.addItem(self.tr("octave"), "octave")
+        self.taus.addItem(self.tr("dense, 10 a decade"), "dense")
+        self.taus.setToolTip(self.tr("Octave: τ of 1, 2, 4 … samples; dense: 10 τ per decade"))
         self.confidence = _spin(50, 99.9, 68.3, 1, " %", "noise_confidence")
         how = QGroupBox(self.tr("Settings"))
-        form = QFormLayout(how)
+        form = _form(how)
         form.addRow(self.tr("Welch frame:"), self.segment)
         form.addRow(self.tr("Window:"), self.window)
         form.addRow(self.tr("Overlap:"), self.overlap)
@@ -91,7 +107,7 @@ class NoiseForm(QWidget):
         self.task_period = _spin(0.01, 1000, 10, 2, " ms", "task_period")
         self.task_record = QPushButton(self.tr("Record and analyse"), objectName="task_record")
         task = QGroupBox(self.tr("Record for the manual's task"))
-        form = QFormLayout(task)
+        form = _form(task)
         form.addRow(self.tr("Length:"), self.task_length)
         form.addRow(self.tr("Sample period:"), self.task_period)
         form.addRow(self.task_record)
@@ -105,16 +121,14 @@ class NoiseForm(QWidget):
         self.live = QCheckBox(self.tr("Follow the recording being made"), objectName="live_follow")
         self.live_seconds = _spin(0.5, 3600, 10, 1, " s", "live_seconds")
         live = QGroupBox(self.tr("Live spectrum"))
-        form = QFormLayout(live)
+        form = _form(live)
         form.addRow(self.live)
         form.addRow(self.tr("The last:"), self.live_seconds)
         # --- stored ---
-        self.stored = QComboBox(objectName="noise_stored")
-        self.stored.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
-        self.stored.setMinimumContentsLength(16)
+        self.stored = _narrow(QComboBox(objectName="noise_stored"), 16)
         self.delete = QPushButton(self.tr("Delete"), objectName="noise_delete", enabled=False)
         kept = QGroupBox(self.tr("Results kept in the session"))
-        form = QFormLayout(kept)
+        form = _form(kept)
         form.addRow(self.stored)
         form.addRow(self.delete)
 

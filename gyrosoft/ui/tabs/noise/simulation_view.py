@@ -29,7 +29,7 @@ class SimulationView(QWidget):
         self.status = QLabel(objectName="simulation_status", wordWrap=True)
         self.time = PlotPanel(
             "simulated_time",
-            self.tr("Random component: measured and simulated (task 14)"),
+            self.tr("Measured and simulated (task 14)"),
             self.tr("time from the first sample, s"),
             self.tr("signal − mean, V"),
             place,

@@ -81,7 +81,7 @@ class NoiseTab(QWidget):
         # have, hence their height, hence whether it is needed — a layout that never settles.
         scroll.setVerticalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOn)
         scroll.setMinimumWidth(
-            self.form.sizeHint().width() + scroll.verticalScrollBar().sizeHint().width() + 8
+            self.form.minimumSizeHint().width() + scroll.verticalScrollBar().sizeHint().width() + 4
         )
         self.title = QLabel(objectName="noise_title", wordWrap=True)
         self.stats_view = StatsView(self.place)

@@ -43,7 +43,7 @@ class TablePanel(QWidget):
         self.compact = compact
         self.name = name
         self.place = place
-        self.title = QLabel(f"<b>{title}</b>")
+        self.title = QLabel(f"<b>{title}</b>", wordWrap=True)
         self.export_button = QToolButton(objectName=f"export_{name}", text=self.tr("Export table…"))
         self.export_button.clicked.connect(self.export_dialog)
         self.table = QTableWidget(0, 0)
@@ -55,8 +55,7 @@ class TablePanel(QWidget):
         self.table.setWordWrap(False)
         header = QHBoxLayout()
         header.setContentsMargins(0, 0, 0, 0)
-        header.addWidget(self.title)
-        header.addStretch(1)
+        header.addWidget(self.title, 1)
         header.addWidget(self.export_button)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(4, 4, 4, 4)
