@@ -82,7 +82,8 @@ class PlotPanel(QWidget):
         self.title = QLabel(f"<b>{title}</b>", wordWrap=True)  # wraps on a small screen, never elided
         self.options = QHBoxLayout()
         self.options.setSpacing(6)
-        self.save_button = QToolButton(objectName=f"save_{name}", text=self.tr("Save picture…"))
+        self.save_button = QToolButton(objectName=f"save_{name}", text=self.tr("Save…"))
+        self.save_button.setToolTip(self.tr("Save the picture as PNG or SVG"))
         self.save_button.clicked.connect(self.save_dialog)
         header = QHBoxLayout()
         header.setContentsMargins(0, 0, 0, 0)

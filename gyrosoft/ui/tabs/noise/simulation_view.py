@@ -35,11 +35,11 @@ class SimulationView(QWidget):
             place,
         )
         self.acf = PlotPanel(
-            "simulated_acf", self.tr("Their autocorrelations"), self.tr("lag, s"), self.tr("K(τ), V²"), place
+            "simulated_acf", self.tr("Their ACFs"), self.tr("lag, s"), self.tr("K(τ), V²"), place
         )
         self.psd = PlotPanel(
             "simulated_psd",
-            self.tr("Their spectral densities"),
+            self.tr("Their PSDs"),
             self.tr("frequency, Hz"),
             self.tr("PSD, V²/Hz"),
             place,

@@ -45,7 +45,7 @@ class StatsView(QWidget):
         self.setObjectName("view_statistics")
         self.table = TablePanel("statistics", self.tr("Statistics (tasks 6–8)"), place, compact=True)
         self.details = QLabel(objectName="statistics_details", wordWrap=True)
-        self.details.setMinimumWidth(160)
+        self.details.setMinimumWidth(140)
         self.histogram = PlotPanel(
             "histogram",
             self.tr("Histogram of the error (task 8)"),

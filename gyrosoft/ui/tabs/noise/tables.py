@@ -44,7 +44,8 @@ class TablePanel(QWidget):
         self.name = name
         self.place = place
         self.title = QLabel(f"<b>{title}</b>", wordWrap=True)
-        self.export_button = QToolButton(objectName=f"export_{name}", text=self.tr("Export table…"))
+        self.export_button = QToolButton(objectName=f"export_{name}", text=self.tr("Export…"))
+        self.export_button.setToolTip(self.tr("Export the table as CSV"))
         self.export_button.clicked.connect(self.export_dialog)
         self.table = QTableWidget(0, 0)
         self.table.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
