@@ -89,7 +89,9 @@ class PlotPanel(QWidget):
         header.setContentsMargins(0, 0, 0, 0)
         header.addWidget(self.title, 1)
         header.addWidget(self.save_button)
-        self.options.addStretch(1)
+        options_row = QHBoxLayout()
+        options_row.addLayout(self.options)
+        options_row.addStretch(1)
         self.caption = QLabel(objectName=f"caption_{name}", wordWrap=True)
         self.caption.setStyleSheet("color: #555;")
         self.widget = pg.PlotWidget(
@@ -117,7 +119,7 @@ class PlotPanel(QWidget):
         layout.setContentsMargins(4, 4, 4, 4)
         layout.setSpacing(2)
         layout.addLayout(header)
-        layout.addLayout(self.options)
+        layout.addLayout(options_row)
         layout.addWidget(self.caption)
         layout.addWidget(self.widget, 1)
 
