@@ -102,7 +102,7 @@ def main() -> None:
         idle.extend(lateness)
         lateness.clear()
         stopper.start()
-        t["wall"], t["cpu"] = time.perf_counter(), time.process_time()
+        t["wall"], t["cpu"], t["gui_cpu"] = time.perf_counter(), time.process_time(), time.thread_time()
         window.action_start.trigger()
         turner.start()
         QTimer.singleShot(1000, lambda: window.plots.set_cursors(window.plots.cursors_in_view()))
@@ -119,6 +119,7 @@ def main() -> None:
     def end() -> None:
         try:
             t["wall"], t["cpu"] = time.perf_counter() - t["wall"], time.process_time() - t["cpu"]
+            t["gui_cpu"] = time.thread_time() - t["gui_cpu"]
             t["frames"] = window.frames
             t["markers"] = len(window.plots.markers())
             t["readout_n"] = window.readout.stats.n if window.readout.stats is not None else 0
@@ -162,6 +163,7 @@ def main() -> None:
     r |= dict(idle_latency_ms={"p50": i50, "p99": i99}, idle_cpu_percent_of_one_core=idle_cpu)
     r |= dict(latency_p99_ratio_to_idle=round(p99 / max(i99, 1e-3), 1))
     r |= dict(cpu_percent_of_one_core=round(100 * t["cpu"] / t["wall"], 1), cpu_cores=os.cpu_count())
+    r |= dict(gui_thread_cpu_ms_per_update=round(1000 * t["gui_cpu"] / max(1, t["frames"]), 2))
     r |= dict(max_rss_mb=round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1))
     r |= dict(python=platform.python_version(), pyside6=PySide6.__version__, qt=qVersion())
     r |= dict(pyqtgraph=pyqtgraph.__version__, numpy=np.__version__, platform=platform.platform())
@@ -181,7 +183,9 @@ def main() -> None:
         f"  with cursors and live statistics ({r['readout_samples']:,} samples between them at the end), "
         f"{r['markers']} markers for {turns[0]} head turns\n"
         f"  CPU: {r['cpu_percent_of_one_core']}% of one core -> {v['cpu<=50%']} (≤ 50 %); "
-        f"peak RSS {r['max_rss_mb']} MB"
+        f"peak RSS {r['max_rss_mb']} MB\n"
+        f"  GUI thread: {r['gui_thread_cpu_ms_per_update']} ms of CPU per display update (all its work: "
+        f"drawing, table, statistics, status)"
     )
     print(json.dumps(r))
     window.close()

@@ -7,6 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+import gyrosoft.acquisition.ring as ring_module
 from gyrosoft.acquisition.recording import MemoryRecording
 from gyrosoft.acquisition.ring import RingBuffer
 from gyrosoft.analysis.envelope import bin_size_for, minmax_envelope
@@ -101,3 +102,71 @@ def test_recording_chunks_join_seamlessly(short_recording, monkeypatch):
     for r0, r1 in ((0, 33), (5, 8), (6, 7), (7, 14), (13, 33), (30, 99)):
         index, codes = rec.rows(r0, r1)
         assert np.array_equal(codes, expected[r0:r1]) and index.tolist() == list(range(r0, min(r1, 33)))
+
+
+@given(
+    capacity=st.integers(64, 600),
+    steps=st.lists(
+        st.tuples(
+            st.integers(0, 3),
+            st.integers(1, 90),
+            st.integers(0, 400),
+            st.integers(1, 500),
+            st.integers(2, 40),
+        ),
+        min_size=1,
+        max_size=30,
+    ),
+)
+def test_whole_bins_kept_between_frames_give_the_envelope_of_the_samples(capacity, steps):
+    """A view moving as the live display's does (the cache of whole bins reused, extended and
+    dropped across the ring's wrap, gaps and bin-size changes) draws exactly the envelope of
+    the samples in view, reduced afresh."""
+    rng = np.random.default_rng(capacity)
+    ring = RingBuffer(capacity, 3)
+    truth: dict[int, np.ndarray] = {}
+    index = 0
+    for gap, n, back, width, bins in steps:
+        index += 1 if gap == 0 else 0  # now and then a one-sample gap
+        codes = rng.integers(0, 4096, (n, 3), dtype=np.uint16)
+        ring.write(index, codes)
+        truth.update({index + k: codes[k] for k in range(n)})
+        index += n
+        start, end = ring.span()
+        i1 = max(start + 1, end - back)
+        i0 = max(start, i1 - width)
+        runs = ring.envelope(i0, i1, max_bins=bins)
+        b = bin_size_for(i1 - i0, bins)
+        held = [i for i in range(i0, i1) if i in truth]
+        expected_runs = []
+        for k, i in enumerate(held):  # consecutive stretches of held indices, each reduced anew
+            if k == 0 or i != held[k - 1] + 1:
+                expected_runs.append([])
+            expected_runs[-1].append(i)
+        assert len(runs) == len(expected_runs)
+        for run, stretch in zip(runs, expected_runs, strict=True):
+            x, y = minmax_envelope(np.array([truth[i] for i in stretch]), stretch[0], b)
+            assert np.array_equal(run.index, x) and np.array_equal(run.codes, y)
+
+
+def test_a_following_view_reduces_only_the_bins_that_came_into_view(monkeypatch):
+    """The live display follows the latest 4,096 samples in 64 bins: after the first frame each
+    frame reduces only the samples written since (the whole bins kept are not read again), and
+    still draws exactly the envelope of the samples in view, across the ring's wrap."""
+    reduced: list[int] = []
+    real = ring_module.reduce_bins
+    monkeypatch.setattr(
+        ring_module,
+        "reduce_bins",
+        lambda parts, size: reduced.append(sum(len(p) for p in parts)) or real(parts, size),
+    )
+    rng = np.random.default_rng(7)
+    ring = RingBuffer(10_000, 2)
+    data = rng.integers(0, 4096, (60_000, 2), dtype=np.uint16)
+    for frame, end in enumerate(range(5_000, 60_000, 300)):
+        first = end - 300 if frame else 0
+        ring.write(first, data[first:end])
+        runs = ring.envelope(end - 4_096, end, max_bins=64)
+        x, y = minmax_envelope(data[end - 4_096 : end], end - 4_096, 64)
+        assert len(runs) == 1 and np.array_equal(runs[0].index, x) and np.array_equal(runs[0].codes, y)
+    assert reduced[0] >= 4_000 and max(reduced[1:]) <= 300 + 64

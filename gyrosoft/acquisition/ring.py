@@ -15,6 +15,7 @@ import threading
 
 import numpy as np
 
+from gyrosoft.acquisition.bin_cache import BinCache, reduce_bins
 from gyrosoft.analysis.envelope import Run, bin_size_for, minmax_envelope
 from gyrosoft.analysis.levels import CodeStats, EnvelopeLevels, RawReader
 
@@ -31,6 +32,8 @@ class RingBuffer:
         self._gaps: list[tuple[int, int]] = []  # [start, stop) spans with no data, inside the span
         self._written = 0
         self._lock = threading.Lock()
+        self._bins = BinCache(channels)
+        self._bins_lock = threading.Lock()
         self.levels = EnvelopeLevels(channels)
 
     def write(self, first_index: int, codes: np.ndarray) -> None:
@@ -81,30 +84,68 @@ class RingBuffer:
         """Min/max envelopes of [i0, i1), one per gap-free run.
 
         Bins of at least the levels' base size are read from the levels (everything written);
-        finer ones are reduced from the held samples. That reduction runs outside the lock, so
-        the worker never waits on the display. The writer only overwrites the oldest slots: if it
-        pushed the start past i0 meanwhile, the points of bins that may hold overwritten samples
-        are dropped.
+        finer ones are reduced from the held samples, whole bins once (:mod:`.bin_cache`). The
+        reduction runs outside the lock, so the worker never waits on the display. The writer
+        only overwrites the oldest slots: if it pushed the start past i0 meanwhile, the points of
+        bins that may hold overwritten samples are dropped.
         """
         first, last = self.levels.span()
         b = bin_size_for(min(i1, last) - max(i0, first), max_bins)
         if b >= self.levels.base:
             return self.levels.envelope(max(i0, first), min(i1, last), b)
-        with self._lock:
-            i0, i1 = max(i0, self._start), min(i1, self._end)
-            if i1 <= i0:
-                return []
-            spans = [list(self._views(a, z)) for a, z in self._valid_spans(i0, i1)]
-        runs = []
-        for views in spans:
-            parts = [minmax_envelope(view, start, b) for start, view in views]
-            runs.append(Run(np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])))
-        with self._lock:
-            start_now = self._start
-        if start_now > i0:
-            keep = [r.index >= start_now + b for r in runs]  # a bin's centre lies within b of its start
-            runs = [Run(r.index[k], r.codes[k]) for r, k in zip(runs, keep, strict=True) if k.any()]
+        with self._bins_lock:  # one reader at a time uses the cache of whole bins
+            with self._lock:
+                i0, i1 = max(i0, self._start), min(i1, self._end)
+                if i1 <= i0:
+                    return []
+                spans = list(self._valid_spans(i0, i1))
+                if len(spans) == 1:
+                    i0, i1 = spans[0]
+                k0, k1 = -(-i0 // b), i1 // b
+                if b > 1 and len(spans) == 1 and k1 > k0:
+                    todo = {
+                        (a, z): [v for _, v in self._views(a * b, z * b)]
+                        for a, z in self._bins.missing(k0, k1, b)
+                    }
+                    edges = [list(self._views(a, z)) for a, z in ((i0, k0 * b), (k1 * b, i1)) if z > a]
+                else:
+                    todo = None
+                    views = [list(self._views(a, z)) for a, z in spans]
+            if todo is not None:
+                reduced = {key: reduce_bins(parts, b) for key, parts in todo.items()}
+                lo, hi = self._bins.take(k0, k1, b, reduced)
+                runs = [self._whole_bins_run(k0, b, lo, hi, edges)]
+            else:
+                # A run across the ring's wrap is joined first, so that no bin is split in two.
+                joined = [
+                    (p[0][0], p[0][1] if len(p) == 1 else np.concatenate([v for _, v in p])) for p in views
+                ]
+                runs = [Run(*minmax_envelope(values, start, b)) for start, values in joined]
+            with self._lock:
+                start_now = self._start
+            if start_now > i0:
+                self._bins.clear()
+                keep = [r.index >= start_now + b for r in runs]  # a bin's centre lies within b of its start
+                runs = [Run(r.index[k], r.codes[k]) for r, k in zip(runs, keep, strict=True) if k.any()]
         return runs
+
+    @staticmethod
+    def _whole_bins_run(k0: int, b: int, lo: np.ndarray, hi: np.ndarray, edges: list[list]) -> Run:
+        """Whole bins k0… (each its min then its max at the bin's centre), with the part-bins at
+        the view's edges before and after them, as :func:`minmax_envelope` lays them out."""
+        index = np.repeat((k0 + np.arange(lo.shape[0])) * float(b) + (b - 1) / 2.0, 2)
+        codes = np.empty((2 * lo.shape[0], lo.shape[1]), lo.dtype)
+        codes[0::2], codes[1::2] = lo, hi
+        for parts in edges:
+            start, width = parts[0][0], sum(v.shape[0] for _, v in parts)
+            part = np.concatenate([v for _, v in parts])
+            centre = np.full(2, start + (width - 1) / 2.0)
+            pair = np.vstack([part.min(0), part.max(0)])
+            if start < k0 * b:
+                index, codes = np.concatenate([centre, index]), np.vstack([pair, codes])
+            else:
+                index, codes = np.concatenate([index, centre]), np.vstack([codes, pair])
+        return Run(index, codes)
 
     def raw(self, i0: int, i1: int) -> np.ndarray | None:
         """A copy of the held codes with indices in [i0, i1) (gaps left out), or None when part of
