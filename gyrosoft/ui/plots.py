@@ -34,6 +34,7 @@ BOTTOM_AXIS_PX = 40
 MIN_SPAN_CODES = 16
 VOLTS_STEP = 1e-6  # the smallest automatic span of values held as volts (no ADC codes)
 MAX_MARKER_LABELS = 16
+ALL_DATA_AHEAD = 1.02  # while recording, "all data" shows 2 % more time than recorded
 CURSOR_COLOUR = "#444444"
 MARKER_COLOURS = {"head": "#2e7d32", "gap": "#c62828", "restart": "#ef6c00", "note": "#455a64"}
 
@@ -152,6 +153,8 @@ class LivePlots(pg.GraphicsLayoutWidget):
         self._rate = 1.0
         self._conversion: Scale | None = None
         self._drawn_key: tuple | None = None
+        self._all_x1: float | None = None  # the right end of "all data" while data keep coming
+        self._last_end = -1
         self._applying_range = False
         self._y_ranges: dict[int, tuple[float, float]] = {}
         self._cursor_lines: list[tuple] = []  # the top plot's two lines, then a curve per plot
@@ -178,6 +181,7 @@ class LivePlots(pg.GraphicsLayoutWidget):
         """Show *source* (or nothing yet); rebuilds the plots when the channel count changes."""
         self._source, self._rate, self._conversion = source, rate, conversion
         self._drawn_key = None
+        self._all_x1, self._last_end = None, -1
         self._y_ranges.clear()
         for curve in self.curves:
             curve.setData([], [])
@@ -306,6 +310,8 @@ class LivePlots(pg.GraphicsLayoutWidget):
             self.redraw()
 
     def _set_x(self, x0: float, x1: float) -> None:
+        if self.plots[0].getViewBox().viewRange()[0] == [x0, x1]:
+            return  # pyqtgraph would redo its bookkeeping of every linked view all the same
         self._applying_range = True
         try:
             self.plots[0].setXRange(x0, x1, padding=0)
@@ -328,8 +334,18 @@ class LivePlots(pg.GraphicsLayoutWidget):
         start, end = source.drawable_span()
         rate = self._rate
         a = self.axes
+        growing, self._last_end = end > self._last_end >= 0, end
         if a.x_mode == "all":
             x0, x1 = start / rate, max(end, start + 1) / rate
+            if growing:
+                # Room ahead for the data to come, taken in steps: between them the time axis,
+                # and with it every view's transform, stays put, and a frame only sets the
+                # curves. Once the data stop, the view fits them exactly again.
+                if self._all_x1 is None or not x1 <= self._all_x1 <= x0 + (x1 - x0) * ALL_DATA_AHEAD**2:
+                    self._all_x1 = x0 + (x1 - x0) * ALL_DATA_AHEAD
+                x1 = self._all_x1
+            else:
+                self._all_x1 = None
         elif a.x_mode == "follow":
             x1 = max(end / rate, a.x_window_s)
             x0 = x1 - a.x_window_s
