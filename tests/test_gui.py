@@ -11,15 +11,17 @@ from openpyxl import load_workbook
 from PySide6.QtCore import Qt, QTimer
 from PySide6.QtWidgets import QApplication, QDialogButtonBox, QLineEdit, QMessageBox
 
+from gyrosoft.acquisition.adc import Conversion
 from gyrosoft.acquisition.device import Block, DeviceError
 from gyrosoft.acquisition.engine import State
+from gyrosoft.acquisition.ring import RingBuffer
 from gyrosoft.settings import AcquisitionSettings, SettingsFile
 from gyrosoft.storage.export import ExportOptions
 from gyrosoft.ui import main_window as main_window_module
 from gyrosoft.ui.axes_dialog import AxesDialog
 from gyrosoft.ui.export_flow import ExportRequest
 from gyrosoft.ui.main_window import MainWindow
-from gyrosoft.ui.plots import PALETTE, AxesConfig
+from gyrosoft.ui.plots import PALETTE, AxesConfig, LivePlots
 from gyrosoft.ui.settings_dialog import SettingsDialog
 
 ACTIONS = (
@@ -396,3 +398,29 @@ def test_the_settings_dialog_shows_the_range_preset_in_use(qtbot):
     custom = SettingsDialog(AcquisitionSettings(vmin=-1.5, vmax=1.5))
     qtbot.addWidget(custom)
     assert custom.range.currentText() == "Custom" and custom.custom_range.isEnabled()
+
+
+def test_all_data_takes_time_ahead_in_steps_while_recording_and_fits_once_stopped(qtbot):
+    """While data keep coming, "All data" shows 2 % more time than recorded and moves its time
+    axis only when the data reach its end (each frame then only sets the curves); with no new
+    data it fits them exactly."""
+    plots = LivePlots()
+    qtbot.addWidget(plots)
+    plots.resize(800, 400)
+    plots.show()
+    ring = RingBuffer(100_000, 1)
+    plots.set_source(ring, 1000.0, Conversion(12, -5.0, 5.0, 1.0), 1)
+    rng = np.random.default_rng(3)
+
+    def grow_to(end: int) -> tuple[float, float]:
+        start = ring.span()[1]
+        ring.write(start, rng.integers(0, 4096, (end - start, 1), dtype=np.uint16))
+        plots.redraw()
+        return tuple(plots.plots[0].getViewBox().viewRange()[0])
+
+    assert grow_to(10_000) == pytest.approx((0.0, 10.0 * 1.02))  # growing: 2 % ahead
+    assert grow_to(10_100) == pytest.approx((0.0, 10.0 * 1.02))  # still inside: the axis stays put
+    assert grow_to(10_150) == pytest.approx((0.0, 10.0 * 1.02))
+    assert grow_to(10_300) == pytest.approx((0.0, 10.3 * 1.02))  # beyond its end: one step
+    plots.redraw()  # no new data: fits them exactly
+    assert tuple(plots.plots[0].getViewBox().viewRange()[0]) == pytest.approx((0.0, 10.3))
