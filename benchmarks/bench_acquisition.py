@@ -33,6 +33,7 @@ import shutil
 import sys
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
 os.environ["QT_QPA_PLATFORM"] = "offscreen"
@@ -60,6 +61,13 @@ def main() -> None:
     parser.add_argument(
         "--channels", type=int, default=4, choices=(4, 8), help="4 × 25 kS/s or 8 × 12.5 kS/s"
     )
+    parser.add_argument(
+        "--follow",
+        type=float,
+        default=0.0,
+        metavar="S",
+        help="follow the latest S seconds (the time axis moves every frame) instead of all data",
+    )
     args = parser.parse_args()
     seconds, channels = args.seconds, args.channels
     rate_hz = TOTAL_RATE_HZ / channels
@@ -72,6 +80,8 @@ def main() -> None:
         AcquisitionSettings(step_ms=500, points=round(rate_hz / 2), channels=channels, length_s=0)
     )
     assert window.settings.sample_rate_hz == rate_hz
+    if args.follow:
+        window.plots.apply_axes(replace(window.plots.axes, x_mode="follow", x_window_s=args.follow))
     window.resize(1280, 800)
     window.show()
 
@@ -155,6 +165,7 @@ def main() -> None:
     }
     v = {k: "goal met" if ok else "goal MISSED" for k, ok in goals.items()}
     r = dict(seconds=round(t["wall"], 3), channels=channels, rate_per_channel_hz=rate_hz)
+    r |= dict(view=f"follow {args.follow:g} s" if args.follow else "all data")
     r |= dict(samples_recorded_per_channel=n, samples_released_by_device=released)
     r |= dict(samples_due_by_clock=round(status.elapsed_s * rate_hz), samples_lost=lost)
     r |= dict(indices_contiguous=contiguous, frames=int(t["frames"]), frames_per_s=fps)
@@ -169,7 +180,8 @@ def main() -> None:
     r |= dict(pyqtgraph=pyqtgraph.__version__, numpy=np.__version__, platform=platform.platform())
     r |= dict(goals_met=goals)
     print(
-        f"{r['seconds']} s at {channels} ch × {rate_hz:,.0f} S/s on {r['platform']}, {r['cpu_cores']} cores\n"
+        f"{r['seconds']} s at {channels} ch × {rate_hz:,.0f} S/s ({r['view']}) on {r['platform']}, "
+        f"{r['cpu_cores']} cores\n"
         f"  Python {r['python']}, PySide6 {r['pyside6']} (Qt {r['qt']}), pyqtgraph {r['pyqtgraph']}, "
         f"numpy {r['numpy']}\n"
         f"  samples per channel: {n:,} recorded, {released:,} released by the device, "
