@@ -401,14 +401,14 @@ def test_the_settings_dialog_shows_the_range_preset_in_use(qtbot):
 
 
 def test_all_data_takes_time_ahead_in_steps_while_recording_and_fits_once_stopped(qtbot):
-    """While data keep coming, "All data" shows 2 % more time than recorded and moves its time
-    axis only when the data reach its end (each frame then only sets the curves); with no new
-    data it fits them exactly."""
+    """While data keep coming, "All data" shows more time than recorded (2 %, at least 0.5 s)
+    and moves its time axis only when the data reach its end (each frame then only sets the
+    curves); with no new data it fits them exactly."""
     plots = LivePlots()
     qtbot.addWidget(plots)
     plots.resize(800, 400)
     plots.show()
-    ring = RingBuffer(100_000, 1)
+    ring = RingBuffer(200_000, 1)
     plots.set_source(ring, 1000.0, Conversion(12, -5.0, 5.0, 1.0), 1)
     rng = np.random.default_rng(3)
 
@@ -418,9 +418,10 @@ def test_all_data_takes_time_ahead_in_steps_while_recording_and_fits_once_stoppe
         plots.redraw()
         return tuple(plots.plots[0].getViewBox().viewRange()[0])
 
-    assert grow_to(10_000) == pytest.approx((0.0, 10.0 * 1.02))  # growing: 2 % ahead
-    assert grow_to(10_100) == pytest.approx((0.0, 10.0 * 1.02))  # still inside: the axis stays put
-    assert grow_to(10_150) == pytest.approx((0.0, 10.0 * 1.02))
-    assert grow_to(10_300) == pytest.approx((0.0, 10.3 * 1.02))  # beyond its end: one step
+    assert grow_to(10_000) == pytest.approx((0.0, 10.5))  # growing: at least 0.5 s ahead
+    assert grow_to(10_400) == pytest.approx((0.0, 10.5))  # still inside: the axis stays put
+    assert grow_to(10_600) == pytest.approx((0.0, 11.1))  # beyond its end: one step
+    assert grow_to(100_000) == pytest.approx((0.0, 102.0))  # 2 % of a long recording
+    assert grow_to(101_900) == pytest.approx((0.0, 102.0))
     plots.redraw()  # no new data: fits them exactly
-    assert tuple(plots.plots[0].getViewBox().viewRange()[0]) == pytest.approx((0.0, 10.3))
+    assert tuple(plots.plots[0].getViewBox().viewRange()[0]) == pytest.approx((0.0, 101.9))

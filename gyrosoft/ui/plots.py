@@ -34,7 +34,9 @@ BOTTOM_AXIS_PX = 40
 MIN_SPAN_CODES = 16
 VOLTS_STEP = 1e-6  # the smallest automatic span of values held as volts (no ADC codes)
 MAX_MARKER_LABELS = 16
-ALL_DATA_AHEAD = 1.02  # while recording, "all data" shows 2 % more time than recorded
+# While recording, "all data" shows this much more time than recorded: 2 % of it, at least 0.5 s
+# (so that its time axis moves at most twice a second).
+ALL_DATA_AHEAD, ALL_DATA_AHEAD_S = 0.02, 0.5
 CURSOR_COLOUR = "#444444"
 MARKER_COLOURS = {"head": "#2e7d32", "gap": "#c62828", "restart": "#ef6c00", "note": "#455a64"}
 
@@ -129,6 +131,17 @@ class ValueAxis(pg.AxisItem):
         ]
 
 
+class ViewCurve(pg.PlotCurveItem):
+    """A live curve: a plain curve item (no PlotDataItem's layer of data processing), bounded by
+    its view. The data drawn are cut to the span in view, and the view clips what lies beyond,
+    so its rectangle bounds all that can show; pyqtgraph's own bound (the data's extremes and
+    the pixel size) was recomputed for every curve in every paint."""
+
+    def boundingRect(self) -> QRectF:
+        view = self.getViewBox()
+        return super().boundingRect() if view is None else view.viewRect()
+
+
 class LivePlots(pg.GraphicsLayoutWidget):
     """Stacked plots with a shared time axis (or one overlaid plot), cursors and markers."""
 
@@ -143,7 +156,7 @@ class LivePlots(pg.GraphicsLayoutWidget):
         self.ci.layout.setSpacing(2)
         self.ci.setContentsMargins(2, 4, 8, 2)
         self.plots: list[pg.PlotItem] = []
-        self.curves: list[pg.PlotDataItem] = []
+        self.curves: list[ViewCurve] = []
         self.labels: list[pg.TextItem] = []
         self.axes = AxesConfig()
         self.specs: tuple[ChannelSpec, ...] = ()
@@ -240,13 +253,14 @@ class LivePlots(pg.GraphicsLayoutWidget):
         for c in range(channels):
             spec = self.spec(c)
             if c not in shown:
-                self.curves.append(pg.PlotDataItem())
+                self.curves.append(ViewCurve())
                 continue
             p = 0 if self.axes.overlay else shown.index(c)
             self._plot_of[c] = p
             # Clipping to the view and downsampling are done before setData (see redraw), so
             # pyqtgraph's own would only repeat the work on every range change.
-            curve = self.plots[p].plot(pen=pg.mkPen(spec.colour, width=1))
+            curve = ViewCurve(pen=pg.mkPen(spec.colour, width=1))
+            self.plots[p].addItem(curve)
             self.curves.append(curve)
         self._label_plots(shown)
         if self.plots:
@@ -341,8 +355,9 @@ class LivePlots(pg.GraphicsLayoutWidget):
                 # Room ahead for the data to come, taken in steps: between them the time axis,
                 # and with it every view's transform, stays put, and a frame only sets the
                 # curves. Once the data stop, the view fits them exactly again.
-                if self._all_x1 is None or not x1 <= self._all_x1 <= x0 + (x1 - x0) * ALL_DATA_AHEAD**2:
-                    self._all_x1 = x0 + (x1 - x0) * ALL_DATA_AHEAD
+                ahead = max((x1 - x0) * ALL_DATA_AHEAD, ALL_DATA_AHEAD_S)
+                if self._all_x1 is None or not x1 <= self._all_x1 <= x1 + 2 * ahead:
+                    self._all_x1 = x1 + ahead
                 x1 = self._all_x1
             else:
                 self._all_x1 = None
