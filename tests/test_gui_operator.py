@@ -242,3 +242,25 @@ def test_the_factory_positions_follow_in_order():
     assert next_position(0.0, 90.0) == (0.0, 270.0)
     assert next_position(0.0, 270.0) == (0.0, 0.0)
     assert next_position(30.0, 45.0) == (0.0, 0.0)
+
+
+def test_the_row_header_is_as_wide_as_the_last_sample_index(qtbot, window):
+    """The vertical header is sized from the last row's label alone: that label, the widest, is
+    shown whole, and the header grows as the indices gain digits."""
+    window.apply_settings(AcquisitionSettings(step_ms=100, points=500, channels=2))  # 5 kS/s
+    window.show()
+    header = window.table.verticalHeader()
+    record_for(qtbot, window, 1_200)
+    qtbot.waitUntil(lambda: window.table_model.rowCount() == window.recording.n_samples, timeout=3000)
+    last = str(window.recording.n_samples - 1)
+    assert len(last) == 4
+    four_digits = header.sizeHint().width()
+    assert four_digits >= header.fontMetrics().horizontalAdvance(last)
+    window.start()
+    qtbot.waitUntil(lambda: window.recording.n_samples > 10_000, timeout=10_000)
+    window.stop()
+    qtbot.waitUntil(lambda: not window.running, timeout=3000)
+    qtbot.waitUntil(lambda: window.table_model.rowCount() == window.recording.n_samples, timeout=3000)
+    last = str(window.recording.n_samples - 1)
+    assert header.sizeHint().width() > four_digits
+    assert header.sizeHint().width() >= header.fontMetrics().horizontalAdvance(last)

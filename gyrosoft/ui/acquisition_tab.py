@@ -21,10 +21,11 @@ from gyrosoft.storage.spans import codes_in, rows_of_indices
 from gyrosoft.ui.jobs import JobCancelled, JobRunner
 from gyrosoft.ui.plots import LivePlots, Marker
 from gyrosoft.ui.readout import Readout
+from gyrosoft.ui.row_header import RowIndexHeader
 from gyrosoft.ui.table_model import SamplesTableModel
 from gyrosoft.ui.workspace import Workspace
 
-TABLE_EVERY_TICKS = 3  # numbers scrolling by 30 times a second cannot be read: the table follows at 10 Hz
+TABLE_EVERY_TICKS = 6  # numbers scrolling by cannot be read: the table follows new rows at 5 Hz
 READOUT_EVERY_TICKS = 8  # statistics while recording: about 4 times a second
 MARKERS_EVERY_TICKS = 10
 INLINE_STATS_ROWS = 2_000_000  # a stored span longer than this is summed in the background
@@ -44,6 +45,7 @@ class AcquisitionTab(QWidget):
         self.plots.setObjectName("plots")
         self.table_model = SamplesTableModel(self)
         self.table = QTableView(objectName="table")
+        self.table.setVerticalHeader(RowIndexHeader(self.table))
         self.table.setModel(self.table_model)
         self.table.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAsNeeded)
         self.table.setHorizontalScrollMode(QTableView.ScrollMode.ScrollPerPixel)
