@@ -28,7 +28,8 @@ import numpy as np
 import scipy
 import scipy.signal
 
-from gyrosoft.analysis.noise.allan import allan_deviation, allan_sums, octave_factors
+from gyrosoft.analysis.noise.allan import allan_deviation, octave_factors
+from gyrosoft.analysis.noise.allan_sums import allan_sums
 from gyrosoft.studies.noise import NoiseParams, spectra
 
 FS = 100.0

@@ -4,12 +4,18 @@ confidence intervals, noise identification and the noise terms."""
 from __future__ import annotations
 
 import math
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
+import scipy.signal
 from scipy.stats import chi2
 
-from gyrosoft.analysis.noise.allan import AllanDeviation, allan_deviation
+from gyrosoft.analysis.noise.allan import AllanDeviation, allan_deviation, dense_factors, octave_factors
+from gyrosoft.analysis.noise.allan_sums import allan_sums
 from gyrosoft.analysis.noise.problems import NoiseError
 
 FS = 100.0
@@ -33,6 +39,21 @@ def reference_avar(runs: list[np.ndarray], m: int) -> float:
 def check_exact(runs, result: AllanDeviation) -> None:
     expected = np.sqrt([reference_avar(runs, int(m)) for m in result.m])
     assert np.max(np.abs(result.adev_v / expected - 1)) < 1e-10
+
+
+def kind_of_data(kind: str, n: int, rng: np.random.Generator) -> np.ndarray:
+    """Random walk, white noise, or a Gauss–Markov process (τ = 2 s) on white noise, offset."""
+    if kind == "random_walk":
+        return 5.0 + np.cumsum(rng.standard_normal(n)) * 1e-3
+    if kind == "white":
+        return 1.0 + 1e-3 * rng.standard_normal(n)
+    phi = math.exp(-0.5 / FS)
+    return (
+        -2.0 + scipy.signal.lfilter([1e-3], [1, -phi], rng.standard_normal(n)) + 1e-4 * rng.standard_normal(n)
+    )
+
+
+KINDS = ["random_walk", "white", "gauss_markov"]
 
 
 @pytest.mark.parametrize("taus", ["octave", "dense"])
@@ -65,12 +86,104 @@ def test_strongly_correlated_data_keeps_its_digits():
     check_exact([y], allan_deviation([y], FS, taus="octave"))
 
 
-def test_matches_allantools_on_octave_taus():
+@pytest.mark.parametrize("kind", KINDS)
+def test_matches_allantools_on_octave_taus(kind):
     allantools = pytest.importorskip("allantools")
-    y = np.random.default_rng(4).standard_normal(200_000)
+    y = kind_of_data(kind, 200_001, np.random.default_rng(4))
     ours = allan_deviation([y], FS, taus="octave", max_m=y.size // 2)
     taus, dev, _, _ = allantools.oadev(y, rate=FS, data_type="freq", taus=ours.tau_s)
-    assert np.allclose(taus, ours.tau_s) and np.max(np.abs(dev / ours.adev_v - 1)) < 1e-12
+    assert np.allclose(taus, ours.tau_s) and np.max(np.abs(dev / ours.adev_v - 1)) < 1e-9
+
+
+@pytest.mark.parametrize("kind", KINDS)
+@pytest.mark.parametrize("taus", ["octave", "dense"])
+def test_pooled_runs_of_awkward_lengths_equal_the_reference(kind, taus):
+    """Odd lengths, a run just past a block of 4096, runs shorter than 2m, one- to three-sample
+    runs; τ up to the top of the range (2m ≤ the longest run), so that the blocked phases run
+    (octave m ≥ 4096, dense m ≥ 32768) and the largest m has a handful of terms."""
+    rng = np.random.default_rng(11)
+    sizes = [90_001, 12_289, 4097, 1, 2, 3]
+    runs = [kind_of_data(kind, n, rng) for n in sizes]
+    result = allan_deviation(runs, FS, taus=taus, max_m=sizes[0] // 2)
+    assert result.m[-1] >= (40_960 if taus == "dense" else 32_768)
+    assert np.all(np.isfinite(result.adev_v)) and np.all(result.adev_v > 0)
+    check_exact(runs, result)
+    expected = [sum(n - 2 * int(m) + 1 for n in sizes if n >= 2 * m) for m in result.m]
+    assert result.n_terms.tolist() == expected
+    assert result.n_terms[-1] == sizes[0] - 2 * int(result.m[-1]) + 1
+
+
+@pytest.mark.parametrize("n", [8192, 8193, 12_287, 16_384, 16_385, 65_535, 65_536 + 8191, 131_073])
+def test_lengths_at_the_edges_of_pieces_and_blocks(n):
+    """Lengths on either side of the 4096-column rows and the 65,536-position pieces, octave τ
+    up to m = n/2: the last (partial) row and piece are counted once, never twice."""
+    y = kind_of_data("random_walk", n, np.random.default_rng(n))
+    result = allan_deviation([y], FS, taus="octave", max_m=n // 2)
+    assert 2 * result.m[-1] <= n < 4 * result.m[-1]
+    check_exact([y], result)
+
+
+def test_the_largest_factor_with_a_single_term():
+    y = kind_of_data("gauss_markov", 1 << 15, np.random.default_rng(12))
+    result = allan_deviation([y], FS, taus=[1 << 14, 1 << 13])
+    assert result.n_terms.tolist() == [(1 << 14) + 1, 1]
+    check_exact([y], result)
+    halves = y[1 << 14 :].mean() - y[: 1 << 14].mean()  # the one difference of the two means
+    assert result.adev_v[1] == pytest.approx(abs(halves) / math.sqrt(2), rel=1e-10)
+
+
+def test_one_sample_runs_change_nothing():
+    rng = np.random.default_rng(13)
+    runs = [rng.standard_normal(9000), rng.standard_normal(5000)]
+    with_ones = [np.array([7.0]), runs[0], np.array([-3.0]), runs[1], np.array([0.5])]
+    for taus in ("octave", "dense"):
+        a = allan_deviation(runs, FS, taus=taus).to_json()
+        b = allan_deviation(with_ones, FS, taus=taus).to_json()
+        assert a == b
+
+
+def test_any_array_layout_and_dtype_gives_the_same_values():
+    """A strided view and float32 samples are summed as contiguous float64."""
+    rng = np.random.default_rng(14)
+    table = rng.standard_normal((30_000, 3)).astype(np.float32)
+    column = table[:, 1]
+    assert not column.flags.c_contiguous
+    for taus in ("octave", "dense"):
+        a = allan_deviation([column], FS, taus=taus)
+        b = allan_deviation([np.ascontiguousarray(column, dtype=np.float64)], FS, taus=taus)
+        assert np.array_equal(a.adev_v, b.adev_v)
+
+
+BOUNDS_LENGTHS = (2, 3, 4097, 8192, 8193, 12_287, 65_535, 73_727, 131_073)
+
+
+def bounds_case_sums(n: int, octave: bool) -> np.ndarray:
+    y = np.cumsum(np.random.default_rng(n).standard_normal(n))
+    ms = (octave_factors if octave else dense_factors)(n, max_m=n // 2)
+    return allan_sums([y], ms, octave)[0]
+
+
+def test_the_compiled_sums_stay_within_their_arrays(tmp_path):
+    """The loops run without bounds checks. Compiled with them (NUMBA_BOUNDSCHECK, in a cache of
+    its own), every length above — pieces, rows and blocks cut at every edge — raises no
+    IndexError and gives the same sums (but for the order of additions: checks stop vectorising)."""
+    code = (
+        "import sys\n"
+        f"sys.path.insert(0, {str(Path(__file__).parent)!r})\n"
+        "from test_noise_allan import BOUNDS_LENGTHS, bounds_case_sums\n"
+        "for n in BOUNDS_LENGTHS:\n"
+        "    for octave in (True, False):\n"
+        "        print(' '.join(repr(float(s)) for s in bounds_case_sums(n, octave)))\n"
+    )
+    env = {**os.environ, "NUMBA_BOUNDSCHECK": "1", "NUMBA_CACHE_DIR": str(tmp_path)}
+    checked = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
+    assert checked.returncode == 0, checked.stderr
+    lines = checked.stdout.splitlines()
+    cases = [(n, octave) for n in BOUNDS_LENGTHS for octave in (True, False)]
+    assert len(lines) == len(cases)
+    for line, (n, octave) in zip(lines, cases, strict=True):
+        expected = bounds_case_sums(n, octave)
+        assert np.allclose(np.array(line.split(), dtype=float), expected, rtol=1e-12, atol=0), (n, octave)
 
 
 def sp1065_edf(alpha: int, n: int, m: int) -> float:
@@ -109,6 +222,14 @@ def test_edf_of_pooled_runs_is_the_sum():
     result = allan_deviation(runs, FS, taus=[1, 4, 300], alpha=0)
     assert result.edf[0] == pytest.approx(sp1065_edf(0, 3000, 1) + sp1065_edf(0, 500, 1))
     assert result.edf[2] == pytest.approx(sp1065_edf(0, 3000, 300))  # 500 samples cannot reach m = 300
+
+
+def test_a_two_sample_run_has_one_degree_of_freedom():
+    """SP 1065's random-walk formula has a pole at N = 3 phase points (two samples, m = 1)."""
+    y = np.cumsum(np.random.default_rng(17).standard_normal(3000))
+    result = allan_deviation([y, np.array([0.0, 1.0])], FS, taus=[1, 2], alpha=-2)
+    assert result.edf[0] == pytest.approx(sp1065_edf(-2, 3000, 1) + 1)
+    assert result.edf[1] == pytest.approx(sp1065_edf(-2, 3000, 2))
 
 
 def flicker(n: int, rng) -> np.ndarray:
@@ -171,6 +292,11 @@ def test_too_little_data_is_refused():
         allan_deviation([np.array([1.0, 2.0, 3.0])], FS, taus=[2])
     with pytest.raises(NoiseError, match="constant"):
         allan_deviation([np.zeros(100)], FS)
+    for bad in (np.nan, np.inf):  # the compiled sums are only ever given finite samples
+        y = np.random.default_rng(16).standard_normal(1000)
+        y[500] = bad
+        with pytest.raises(NoiseError, match="not finite"):
+            allan_deviation([np.ones(50), y], FS)
     with pytest.raises(NoiseError, match="confidence"):
         allan_deviation([np.arange(100.0)], FS, confidence=1.5)
 

@@ -8,14 +8,10 @@ For samples y_i (volts) at τ0 = 1/fs, with averaging factor m and τ = m·τ0:
 ``allantools.oadev(y, data_type="freq")``). Several gap-free runs are pooled: their squared
 differences and their counts n are summed; no difference spans a gap.
 
-Speed: every value is the exact sum (no decimation), computed from running sums in cache-sized
-pieces. For octave τ the moving sums B_m of width m = 2^k are built from each other
-(B_2m(i) = B_m(i) + B_m(i+m)), so each τ costs one addition and one dot product per sample,
-and σ² follows from (b − a)² = 2a² + 2b² − (a + b)²; where that identity would lose digits
-(strongly correlated data) the sum of squared differences is taken directly instead. For large
-m the moving sums are arranged as a matrix of M columns (i = q·M + r), so that the same work runs
-over rows that fit in the cache. Dense τ (≥ 10 per decade) are direct sums of squared
-differences; above 8·M their m is rounded to a multiple of M (M = 4096, so by less than 6 %).
+Speed: every value is the exact sum (no decimation), by the compiled loops of
+:mod:`gyrosoft.analysis.noise.allan_sums`. Dense τ (≥ 10 per decade) above 8·M have their m rounded
+to a multiple of M (M = 4096, so by less than 6 %), which lets those sums run over blocks of
+columns that stay in the cache too.
 
 Confidence intervals: the χ² interval with the equivalent degrees of freedom of NIST SP 1065
 Table 5 (its simple formulas for the overlapping Allan variance) for the noise type found at each
@@ -32,226 +28,24 @@ from typing import Any
 import numpy as np
 from scipy.stats import chi2
 
+from gyrosoft.analysis.noise.allan_sums import COARSE_M, allan_sums
 from gyrosoft.analysis.noise.jsonable import array, ints, num, nums, unnum
 from gyrosoft.analysis.noise.problems import CONTEXT, NoiseError
 from gyrosoft.analysis.noise.stats import Units, check_samples
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
 
 DEFAULT_CONFIDENCE = 0.683
-CHUNK = 1 << 16  # positions per in-cache piece
-FINE_LEVELS = 12  # octave levels 0 … 12 (m ≤ 4096) built along the sequence
-COARSE_M = 1 << FINE_LEVELS
-COARSE_CELLS = 1 << 17  # doubles per column block of the coarse phase
 SMALL_DOT = 8192
-ILL_CONDITIONED = 1e6
 MIN_NOISE_ID_POINTS = 30  # SP 1065: the lag-1 ACF method needs about 30 averages
 NOISE_ID_POINTS = 1 << 17
 BI_FACTOR = 0.664  # bias instability = flat minimum / 0.664 (IEEE 952)
 
 
-# --- the sums -------------------------------------------------------------------------------------
 def _sq(v: np.ndarray) -> float:
     """Σ v² of a 1-D array: BLAS's dot while it runs on one thread (up to 10,000 elements in
     OpenBLAS; its quickest call), numpy's own loop above that — waking BLAS's threads for a
     cache-sized piece costs more than it saves (on a busy machine, far more)."""
     return float(np.dot(v, v)) if v.size <= SMALL_DOT else float(np.einsum("i,i->", v, v))
-
-
-def _octave_energies(y: np.ndarray, mean: float, top: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """For the moving sums B_m of *y* − *mean*, m = 2^k, k = 0 … top: F_k = Σ_i B_m(i)² over every
-    position, and the sums over the first m positions (head) and the last m (tail)."""
-    n = y.size
-    energy, head, tail = np.zeros(top + 1), np.zeros(top + 1), np.zeros(top + 1)
-    fine_top = min(top, FINE_LEVELS)
-    big_m = 1 << fine_top
-    blocks = _coarse_layout(n, big_m) if top > fine_top else None
-    bufs = (np.empty(CHUNK + big_m), np.empty(CHUNK + big_m))
-    for c in range(0, n, CHUNK):
-        seg = y[c : c + CHUNK + big_m - 1]
-        a = bufs[0][: seg.size]
-        np.subtract(seg, mean, out=a)
-        which, m = 1, 1
-        for k in range(fine_top + 1):
-            owned = min(CHUNK, n - m + 1 - c)  # positions c … c + owned − 1 of B_m
-            if owned <= 0:
-                break
-            v = a[:owned]
-            energy[k] += _sq(v)
-            if c == 0:
-                head[k] = _sq(a[:m])
-            lo, hi = max(c, n - 2 * m + 1), c + owned
-            if hi > lo:
-                tail[k] += _sq(a[lo - c : hi - c])
-            if k == fine_top:
-                if blocks is not None:
-                    _scatter(blocks, v, c // big_m)
-                break
-            size = a.size - m
-            if size <= 0:  # the end of the data: no position of the next level starts here
-                break
-            nxt = bufs[which][:size]
-            np.add(a[:size], a[m : m + size], out=nxt)
-            a, which, m = nxt, 1 - which, 2 * m
-    if blocks is not None:
-        _coarse_energies(blocks, n, fine_top, top, (energy, head, tail))
-    return energy, head, tail
-
-
-def _coarse_layout(n: int, big_m: int) -> np.ndarray:
-    """Zeros for B_M (M = *big_m*) laid out for the coarse phase: position i = q·M + r goes to
-    ``blocks[r // W, q, r % W]``, blocks of W columns (a power of two) small enough for the cache."""
-    rows = n // big_m
-    width = 1 << int(np.log2(max(1, min(big_m, COARSE_CELLS // max(rows, 1)))))
-    return np.zeros((big_m // width, rows, width))
-
-
-def _scatter(blocks: np.ndarray, v: np.ndarray, q0: int) -> None:
-    """Put B_M at positions q0·M … (from the chunk in cache) into the column blocks."""
-    n_blocks, rows, width = blocks.shape
-    big_m = n_blocks * width
-    count = min(-(-v.size // big_m), rows - q0)
-    if count <= 0:
-        return
-    if v.size != count * big_m:
-        whole = np.zeros(count * big_m)
-        whole[: min(v.size, whole.size)] = v[: whole.size]
-        v = whole
-    blocks[:, q0 : q0 + count, :] = v.reshape(count, n_blocks, width).transpose(1, 0, 2)
-
-
-def _coarse_energies(
-    blocks: np.ndarray, n: int, k0: int, top: int, out: tuple[np.ndarray, np.ndarray, np.ndarray]
-) -> None:
-    """Levels k0+1 … top from the moving sums of width M = 2^k0 as rows (i = q·M + r), a block of
-    columns at a time so that it stays in cache. Columns r ≤ n mod M hold one more valid row."""
-    energy, head, tail = out
-    n_blocks, rows, cols = blocks.shape
-    big_m = 1 << k0
-    rem = n % big_m
-    bufs = (np.empty(rows * cols), np.empty(rows * cols))
-    for j in range(n_blocks):
-        r0 = j * cols
-        zb = blocks[j]
-        split = max(0, min(cols, rem + 1 - r0))  # columns [0, split) have the extra row
-        which, w = 0, 1
-        for k in range(k0 + 1, top + 1):
-            nrows = zb.shape[0] - w
-            if nrows <= 0:
-                break
-            nxt = bufs[which][: nrows * cols].reshape(nrows, cols)
-            np.add(zb[:-w], zb[w:], out=nxt)  # moving sums of 2w rows: B at m = 2w·M
-            zb, which, w = nxt, 1 - which, 2 * w
-            last = rows - w  # the extra row of columns [0, split)
-            if last < 0:
-                break
-            energy[k] += _sq(zb[: last + 1].ravel()) - _sq(zb[last, split:])
-            head[k] += _sq(zb[:w].ravel())
-            # the last w valid rows: rows last−w+1 … last for columns [0, split), one less for the rest
-            tail[k] += _sq(zb[max(0, last - w + 1) : last].ravel()) + _sq(zb[last, :split])
-            if last - w >= 0:
-                tail[k] += _sq(zb[last - w, split:])
-
-
-def _direct(x: np.ndarray, m: int) -> float:
-    """Σ_i (X_{i+2m} − 2X_{i+m} + X_i)² for the running sum *x* (X_0 = 0)."""
-    n = x.size - 2 * m
-    d = x[2 * m :] - x[m : m + n]
-    d -= x[m : m + n]
-    d += x[:n]
-    return _sq(d)
-
-
-def _running_sum(y: np.ndarray, mean: float) -> np.ndarray:
-    x = np.empty(y.size + 1)
-    x[0] = 0.0
-    np.cumsum(y - mean, out=x[1:])
-    return x
-
-
-def _octave_sums(y: np.ndarray, mean: float, ms: np.ndarray) -> np.ndarray:
-    """Σ D² for averaging factors 2^k: 4F_m − 2(head + tail) − F_2m (see the module); a value
-    where that would cancel to too few digits is summed directly."""
-    top = int(np.log2(ms[-1])) + 1
-    energy, head, tail = _octave_energies(y, mean, top)
-    out = np.empty(ms.size)
-    x = None
-    for j, m in enumerate(ms.tolist()):
-        k = int(np.log2(m))
-        value = 4 * energy[k] - 2 * (head[k] + tail[k]) - energy[k + 1]
-        scale = 4 * energy[k] + energy[k + 1]  # what cancels: digits lost ≈ log10(scale/value)
-        if value > 0 and scale < ILL_CONDITIONED * value:
-            out[j] = value
-        else:
-            x = _running_sum(y, mean) if x is None else x
-            out[j] = _direct(x, m)
-    return out
-
-
-def _dense_sums(y: np.ndarray, mean: float, ms: np.ndarray) -> np.ndarray:
-    """Σ D² for any averaging factors: direct sums, in cache-sized pieces."""
-    x = _running_sum(y, mean)
-    length = x.size
-    out = np.zeros(ms.size)
-    fine = [(j, m) for j, m in enumerate(ms.tolist()) if m < 8 * COARSE_M or m % COARSE_M]
-    coarse = [(j, m) for j, m in enumerate(ms.tolist()) if m >= 8 * COARSE_M and m % COARSE_M == 0]
-    if fine:
-        reach = 2 * max(m for _, m in fine)
-        b_buf, d_buf = np.empty(CHUNK + reach), np.empty(CHUNK)
-        for c in range(0, length, CHUNK):
-            for j, m in fine:
-                k = min(CHUNK, length - 2 * m - c)
-                if k <= 0:
-                    continue
-                b = b_buf[: k + m]
-                np.subtract(x[c + m : c + 2 * m + k], x[c : c + m + k], out=b)
-                d = d_buf[:k]
-                np.subtract(b[m : m + k], b[:k], out=d)
-                out[j] += _sq(d)
-    if coarse:
-        _coarse_dense(x, coarse, out)
-    return out
-
-
-def _coarse_dense(x: np.ndarray, coarse: list[tuple[int, int]], out: np.ndarray) -> None:
-    """Σ D² for m = w·M over columns of the moving sums of width M (i = q·M + r)."""
-    n = x.size - 1
-    big_m = COARSE_M
-    b = x[big_m:] - x[: n - big_m + 1]
-    rows = n // big_m
-    rem = n % big_m
-    z = np.zeros(rows * big_m)
-    z[: b.size] = b
-    z = z.reshape(rows, big_m)
-    width = max(1, COARSE_CELLS // rows)
-    for r0 in range(0, big_m, width):
-        r1 = min(big_m, r0 + width)
-        cz = np.zeros((rows + 1, r1 - r0))
-        np.cumsum(z[:, r0:r1], axis=0, out=cz[1:])
-        for j, m in coarse:
-            w = m // big_m
-            full = rows - 2 * w  # rows valid in every column; row `full` only for r ≤ rem
-            if full < 0:
-                continue
-            d = cz[2 * w : 2 * w + full + 1] - 2 * cz[w : w + full + 1] + cz[: full + 1]
-            out[j] += _sq(d[:full].ravel())
-            if rem >= r0:
-                last = d[full, : min(r1, rem + 1) - r0]
-                out[j] += _sq(last)
-
-
-def allan_sums(runs: Sequence[np.ndarray], ms: np.ndarray, octave: bool) -> tuple[np.ndarray, np.ndarray]:
-    """(Σ D², n) for each averaging factor, pooled over runs (each gap-free)."""
-    sums = np.zeros(ms.size)
-    counts = np.zeros(ms.size, dtype=np.int64)
-    for run in runs:
-        usable = ms[2 * ms <= run.size]
-        if usable.size == 0:
-            continue
-        mean = float(np.mean(run))
-        part = _octave_sums(run, mean, usable) if octave else _dense_sums(run, mean, usable)
-        sums[: usable.size] += part
-        counts[: usable.size] += run.size - 2 * usable + 1
-    return sums, counts
 
 
 # --- τ lists ---------------------------------------------------------------------------------------
@@ -284,6 +78,8 @@ def edf_sp1065(alpha: int, n_phase: float, m: float) -> float:
     if alpha == -1:
         return 2 * (n - 2) / (2.3 * n - 4.9) if m == 1 else 5 * n**2 / (4 * m * (n + 3 * m))
     if alpha == -2:
+        if n == 3:  # two samples, one difference (χ² with one degree of freedom): the formula's pole
+            return 1.0
         return (n - 2) / (m * (n - 3) ** 2) * ((n - 1) ** 2 - 3 * m * (n - 1) + 4 * m**2)
     raise ValueError(f"noise exponent must be −2 … 2, got {alpha}")
 
