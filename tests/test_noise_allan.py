@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import math
 import os
+import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -14,6 +16,7 @@ import pytest
 import scipy.signal
 from scipy.stats import chi2
 
+import gyrosoft
 from gyrosoft.analysis.noise.allan import AllanDeviation, allan_deviation, dense_factors, octave_factors
 from gyrosoft.analysis.noise.allan_sums import allan_sums
 from gyrosoft.analysis.noise.problems import NoiseError
@@ -155,6 +158,7 @@ def test_any_array_layout_and_dtype_gives_the_same_values():
 
 
 BOUNDS_LENGTHS = (2, 3, 4097, 8192, 8193, 12_287, 65_535, 73_727, 131_073)
+BOUNDS_CASES = [(n, octave) for n in BOUNDS_LENGTHS for octave in (True, False)]
 
 
 def bounds_case_sums(n: int, octave: bool) -> np.ndarray:
@@ -163,27 +167,75 @@ def bounds_case_sums(n: int, octave: bool) -> np.ndarray:
     return allan_sums([y], ms, octave)[0]
 
 
-def test_the_compiled_sums_stay_within_their_arrays(tmp_path):
-    """The loops run without bounds checks. Compiled with them (NUMBA_BOUNDSCHECK, in a cache of
-    its own), every length above — pieces, rows and blocks cut at every edge — raises no
-    IndexError and gives the same sums (but for the order of additions: checks stop vectorising)."""
+def run_sums_elsewhere(package_root: Path, env: dict[str, str]) -> list[np.ndarray]:
+    """The sums of every bounds case, computed by a new process importing the package from
+    *package_root*; which file it imported is checked too."""
     code = (
         "import sys\n"
         f"sys.path.insert(0, {str(Path(__file__).parent)!r})\n"
-        "from test_noise_allan import BOUNDS_LENGTHS, bounds_case_sums\n"
-        "for n in BOUNDS_LENGTHS:\n"
-        "    for octave in (True, False):\n"
-        "        print(' '.join(repr(float(s)) for s in bounds_case_sums(n, octave)))\n"
+        "import gyrosoft\n"
+        "print(gyrosoft.__file__)\n"
+        "from test_noise_allan import BOUNDS_CASES, bounds_case_sums\n"
+        "for n, octave in BOUNDS_CASES:\n"
+        "    print(' '.join(repr(float(s)) for s in bounds_case_sums(n, octave)))\n"
     )
-    env = {**os.environ, "NUMBA_BOUNDSCHECK": "1", "NUMBA_CACHE_DIR": str(tmp_path)}
-    checked = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
-    assert checked.returncode == 0, checked.stderr
-    lines = checked.stdout.splitlines()
-    cases = [(n, octave) for n in BOUNDS_LENGTHS for octave in (True, False)]
-    assert len(lines) == len(cases)
-    for line, (n, octave) in zip(lines, cases, strict=True):
-        expected = bounds_case_sums(n, octave)
-        assert np.allclose(np.array(line.split(), dtype=float), expected, rtol=1e-12, atol=0), (n, octave)
+    env = {**{k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}, **env}
+    env["PYTHONPATH"] = str(package_root)
+    done = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, env=env, cwd=package_root
+    )
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert Path(lines[0]).parent.parent == package_root, lines[0]
+    assert len(lines) == 1 + len(BOUNDS_CASES)
+    return [np.array(line.split(), dtype=float) for line in lines[1:]]
+
+
+def test_without_a_writable_cache_the_sums_compile_and_stay_within_their_arrays(tmp_path):
+    """A copy of the package where numba can cache nowhere (its __pycache__ and the user's cache
+    folder are files, not folders): importing still works, the loops compiled in the process.
+    They are compiled with bounds checks there (NUMBA_BOUNDSCHECK): every length above — pieces,
+    rows and blocks cut at every edge — raises no IndexError and gives the same sums (but for the
+    order of additions: the checks stop the vectorising)."""
+    root = tmp_path / "pkg"
+    shutil.copytree(
+        Path(gyrosoft.__file__).parent, root / "gyrosoft", ignore=shutil.ignore_patterns("__pycache__")
+    )
+    (root / "gyrosoft" / "analysis" / "noise" / "__pycache__").write_text("not a folder")
+    blocked = tmp_path / "no-cache-here"
+    blocked.write_text("not a folder")
+    env = {"NUMBA_BOUNDSCHECK": "1", "HOME": str(blocked), "XDG_CACHE_HOME": str(blocked)}
+    env |= {"LOCALAPPDATA": str(blocked), "USERPROFILE": str(blocked)}
+    for got, (n, octave) in zip(run_sums_elsewhere(root, env), BOUNDS_CASES, strict=True):
+        assert np.allclose(got, bounds_case_sums(n, octave), rtol=1e-12, atol=0), (n, octave)
+    assert not list(tmp_path.rglob("*.nbi"))
+
+
+def test_the_compiled_sums_are_cached_on_disk(tmp_path):
+    """Compiled once, loaded by the next process (NUMBA_DEBUG_CACHE says which), same sums."""
+    cache = tmp_path / "cache"
+    env = {"NUMBA_CACHE_DIR": str(cache), "NUMBA_DEBUG_CACHE": "1"}
+    root = Path(gyrosoft.__file__).parent.parent
+    code = (
+        "import numpy as np\n"
+        "from gyrosoft.analysis.noise.allan import allan_deviation\n"
+        "y = np.random.default_rng(18).standard_normal(20_000)\n"
+        "print(repr(float(allan_deviation([y], 100.0, taus='octave').adev_v[-1])))\n"
+        "print(repr(float(allan_deviation([y], 100.0, taus='dense').adev_v[-1])))\n"
+    )
+    runs = []
+    for _ in range(2):
+        full = {**{k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}, **env}
+        full["PYTHONPATH"] = str(root)
+        runs.append(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=full))
+        assert runs[-1].returncode == 0, runs[-1].stderr
+    first, second = (r.stdout for r in runs)
+    for kernel in ("_octave_sums", "_dense_sums"):
+        assert re.search(rf"data saved to .*{kernel}", first), first
+        assert re.search(rf"data loaded from .*{kernel}", second), second
+    assert "data saved" not in second
+    values = [[ln for ln in out.splitlines() if not ln.startswith("[cache]")] for out in (first, second)]
+    assert values[0] == values[1] and len(values[0]) == 2
 
 
 def sp1065_edf(alpha: int, n: int, m: int) -> float:

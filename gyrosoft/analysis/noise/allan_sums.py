@@ -15,13 +15,13 @@ compiled loops (numba) that make one pass per τ over data held in the cache:
   M above 8·M, over blocks of columns of X laid out with M columns as above.
 
 The loops reorder the additions of the sum (vector lanes, per-piece partial sums), nothing else.
-Compiled code is cached on disk (numba's ``cache=True``): the first call on a machine compiles
-it (see docs/benchmarks.md for how long), later processes load it.
+The machine code is cached on disk (see :func:`_compiled`): the first call on a machine compiles
+it (about 5 s; docs/benchmarks.md), later processes load it (0.3 s for numba to start).
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numba
 import numpy as np
@@ -30,10 +30,27 @@ CHUNK = 1 << 16  # positions per in-cache piece
 COARSE_M = 1 << 12  # columns of the matrix layout for large m (a power of two)
 COARSE_CELLS = 1 << 17  # doubles per block of columns (two blocks fit the 2 MB L2 cache)
 FINE_TOP = COARSE_M.bit_length() - 2  # octave levels up to M/2 run along the record
+CENTRE_SAMPLES = 4096  # the data are centred on the mean of about this many, evenly spaced
 FAST = {"reassoc", "contract"}  # vectorised sums of squares (their order of additions only)
 
 
-@numba.njit(cache=True, nogil=True, fastmath=FAST)
+def _compiled(fastmath: bool = False) -> Callable[[Callable], Callable]:
+    """numba.njit, releasing the GIL, its machine code cached on disk where numba finds a
+    writable place: beside this file, else the user's cache folder (~/.cache/numba, or under
+    %LOCALAPPDATA% on Windows). Where neither is writable numba refuses to cache (it raises
+    when the function is decorated); the loops are then compiled in each process instead."""
+
+    def wrap(fn: Callable) -> Callable:
+        options = {"nogil": True, "fastmath": FAST if fastmath else False}
+        try:
+            return numba.njit(cache=True, **options)(fn)
+        except RuntimeError:  # "cannot cache function …: no locator available for file …"
+            return numba.njit(**options)(fn)
+
+    return wrap
+
+
+@_compiled(fastmath=True)
 def _pairs(src: np.ndarray, dst: np.ndarray, shift: int, n_sum: int, n_out: int) -> float:
     """Σ (src[i+shift] − src[i])² for i < *n_sum*, writing dst[i] = src[i] + src[i+shift] for
     i < *n_out* (≥ *n_sum*): one level of the octave sums."""
@@ -52,7 +69,7 @@ def _pairs(src: np.ndarray, dst: np.ndarray, shift: int, n_sum: int, n_out: int)
     return total
 
 
-@numba.njit(cache=True, nogil=True, fastmath=FAST)
+@_compiled(fastmath=True)
 def _second_differences(x: np.ndarray, shift: int, n: int) -> float:
     """Σ ((x[i+2s] − x[i+s]) − (x[i+s] − x[i]))² for i < *n*, s = *shift*."""
     lo = x[:n]
@@ -65,7 +82,7 @@ def _second_differences(x: np.ndarray, shift: int, n: int) -> float:
     return total
 
 
-@numba.njit(cache=True, nogil=True)
+@_compiled()
 def _block_width(rows: int) -> int:
     """Columns per block: a power of two, at most M, with rows × width ≤ COARSE_CELLS."""
     width = COARSE_M
@@ -74,21 +91,21 @@ def _block_width(rows: int) -> int:
     return width
 
 
-@numba.njit(cache=True, nogil=True)
+@_compiled()
 def _gather(flat: np.ndarray, r0: int, width: int, out: np.ndarray) -> None:
     """Columns r0 … r0 + width − 1 of *flat* seen as rows of M, as a compact rows × width block
     (out[q·width + j] = flat[q·M + r0 + j]; zero past the end)."""
-    rows = out.size // width
-    for q in range(rows):
+    for q in range(out.size // width):
         start = q * COARSE_M + r0
-        count = max(0, min(width, flat.size - start))
-        for j in range(count):
-            out[q * width + j] = flat[start + j]
-        for j in range(count, width):
-            out[q * width + j] = 0.0
+        src = flat[start : start + width]  # slices, not start + j: no negative-index handling
+        row = out[q * width : (q + 1) * width]
+        for j in range(src.size):
+            row[j] = src[j]
+        for j in range(src.size, width):
+            row[j] = 0.0
 
 
-@numba.njit(cache=True, nogil=True)
+@_compiled()
 def _valid(last: int, r0: int, width: int) -> int:
     """How many leading elements of a block (columns r0 …, rows of M) are positions ≤ *last*:
     the whole rows before the first that reaches past it, then that row's first columns."""
@@ -99,22 +116,23 @@ def _valid(last: int, r0: int, width: int) -> int:
     return full * width + min(width, max(0, reach - full * COARSE_M + 1))
 
 
-@numba.njit(cache=True, nogil=True)
-def octave_sums(y: np.ndarray, mean: float, top: int) -> np.ndarray:
-    """Σ D_m² for m = 2^k, k = 0 … *top* (2^(top+1) ≤ y.size), of *y* − *mean*."""
+@_compiled()
+def _octave_sums(y: np.ndarray, mean: float, top: int, b_big: np.ndarray) -> np.ndarray:
+    """Σ D_m² for m = 2^k, k = 0 … *top* (2^(top+1) ≤ y.size), of *y* − *mean*; *b_big* holds
+    B_M (y.size − M + 1 positions) when top reaches the blocked levels."""
     n = y.size
     out = np.zeros(top + 1)
     coarse = top > FINE_TOP
     last_fine = min(top, FINE_TOP)
     span = CHUNK + 2 * (1 << last_fine) - 1  # a piece and the overlap its levels need
     bufs = (np.empty(span), np.empty(span))
-    held = n - COARSE_M + 1 if coarse else 0  # positions of B_M
-    b_big = np.empty(held)
+    held = b_big.size
     for c in range(0, n, CHUNK):
-        length = min(n - c, span)
-        cur = bufs[0][:length]
+        piece = y[c : c + span]
+        length = piece.size
+        cur = bufs[0]
         for i in range(length):
-            cur[i] = y[c + i] - mean
+            cur[i] = piece[i] - mean
         which = 1
         for k in range(last_fine + 1):
             m = 1 << k
@@ -145,14 +163,16 @@ def octave_sums(y: np.ndarray, mean: float, top: int) -> np.ndarray:
     return out
 
 
-@numba.njit(cache=True, nogil=True)
-def dense_sums(y: np.ndarray, mean: float, ms: np.ndarray) -> np.ndarray:
-    """Σ D_m² for any averaging factors *ms* (2m ≤ y.size) of *y* − *mean*."""
+@_compiled()
+def _dense_sums(y: np.ndarray, mean: float, ms: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Σ D_m² for any averaging factors *ms* (2m ≤ y.size) of *y* − *mean*, with *x* (y.size + 1
+    elements) for the running sum."""
     n = y.size
-    x = np.empty(n + 1)
     x[0] = 0.0
+    running, after = 0.0, x[1:]
     for i in range(n):
-        x[i + 1] = x[i] + (y[i] - mean)
+        running += y[i] - mean
+        after[i] = running
     out = np.zeros(ms.size)
     coarse = (ms >= 8 * COARSE_M) & (ms % COARSE_M == 0)
     for c in range(0, n + 1, CHUNK):
@@ -176,7 +196,13 @@ def dense_sums(y: np.ndarray, mean: float, ms: np.ndarray) -> np.ndarray:
 
 def allan_sums(runs: Sequence[np.ndarray], ms: np.ndarray, octave: bool) -> tuple[np.ndarray, np.ndarray]:
     """(Σ D², n) for each averaging factor (ascending; powers of two when *octave*), pooled over
-    runs (each gap-free)."""
+    runs (each gap-free).
+
+    Each run is centred first, only to keep the moving sums small (D does not depend on it): on
+    the mean of a few thousand evenly spaced samples, as good for that as the mean of all, which
+    would cost a tenth of the time in reading the record once more. The large scratch arrays
+    come from numpy, whose big allocations ask the system for huge pages (a fresh 80 MB array
+    from numba's allocator costs 30 ms in page faults)."""
     sums = np.zeros(ms.size)
     counts = np.zeros(ms.size, dtype=np.int64)
     for run in runs:
@@ -184,12 +210,13 @@ def allan_sums(runs: Sequence[np.ndarray], ms: np.ndarray, octave: bool) -> tupl
         if usable.size == 0:
             continue
         y = np.ascontiguousarray(run, dtype=np.float64)
-        mean = float(np.mean(y))
+        mean = float(np.mean(y[:: max(1, y.size // CENTRE_SAMPLES)]))
         if octave:
             levels = np.log2(usable).astype(np.int64)
-            part = octave_sums(y, mean, int(levels[-1]))[levels]
+            b_big = np.empty(y.size - COARSE_M + 1 if levels[-1] > FINE_TOP else 0)
+            part = _octave_sums(y, mean, int(levels[-1]), b_big)[levels]
         else:
-            part = dense_sums(y, mean, usable.astype(np.int64))
+            part = _dense_sums(y, mean, usable.astype(np.int64), np.empty(y.size + 1))
         sums[: usable.size] += part
         counts[: usable.size] += run.size - 2 * usable + 1
     return sums, counts
