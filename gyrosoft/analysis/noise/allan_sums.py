@@ -1,5 +1,6 @@
 """The sums behind the overlapping Allan deviation: Σ_i D_m(i)² for each averaging factor m, where
-D_m(i) = B_m(i+m) − B_m(i) and B_m(i) = Σ_{j<m} (y_{i+j} − ȳ) is the moving sum of width m.
+D_m(i) = B_m(i+m) − B_m(i) and B_m(i) = Σ_{j<m} (y_{i+j} − c) is the moving sum of width m of the
+samples less a centre c near their mean (D does not depend on c; it keeps the sums small).
 
 Every value is the exact sum over all N − 2m + 1 positions (no decimation), in float64, by
 compiled loops (numba) that make one pass per τ over data held in the cache:
@@ -198,11 +199,10 @@ def allan_sums(runs: Sequence[np.ndarray], ms: np.ndarray, octave: bool) -> tupl
     """(Σ D², n) for each averaging factor (ascending; powers of two when *octave*), pooled over
     runs (each gap-free).
 
-    Each run is centred first, only to keep the moving sums small (D does not depend on it): on
-    the mean of a few thousand evenly spaced samples, as good for that as the mean of all, which
-    would cost a tenth of the time in reading the record once more. The large scratch arrays
-    come from numpy, whose big allocations ask the system for huge pages (a fresh 80 MB array
-    from numba's allocator costs 30 ms in page faults)."""
+    Each run is centred on the mean of a few thousand evenly spaced samples: as good for that as
+    the mean of all, which would cost a tenth of the time in reading the record once more. The
+    large scratch arrays come from numpy, whose big allocations ask the system for huge pages (a
+    fresh 80 MB array from numba's allocator costs 30 ms in page faults)."""
     sums = np.zeros(ms.size)
     counts = np.zeros(ms.size, dtype=np.int64)
     for run in runs:
