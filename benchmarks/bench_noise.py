@@ -4,8 +4,10 @@ On the same 10⁷ samples (white noise, a Gauss–Markov process and a slow rand
 in one run, each figure the median of ``--runs`` repetitions:
 
 1. overlapping Allan deviation at octave τ: Gyrosoft's sums against ``allantools.oadev`` side by
-   side (goal: the same values to 1e-9 relative, at least 10× faster), and Gyrosoft's whole
-   result (confidence intervals and noise terms too);
+   side (goal: the same values to 1e-9 relative, at least 10× faster — 15× in the median of
+   three runs, for headroom on slower lab PCs), and Gyrosoft's whole result (confidence
+   intervals and noise terms too); the process's first Allan calls are timed apart (numba
+   loading its compiled code, or compiling it);
 2. dense τ (10 per decade), the whole result (goal: under 3 s);
 3. ACF + Welch PSD + all six model fits (to the PSD and to the ACF) and the shaping filter, as
    the noise study runs them (goal: under 3 s).
@@ -60,6 +62,11 @@ def main() -> None:
     times: dict[str, list[float]] = {
         k: [] for k in ("allantools", "octave", "octave_full", "dense", "spectra")
     }
+    # The process's first calls: numba loads the compiled loops from its disk cache (or compiles
+    # them, the first time on a machine); timed apart so that no repetition below includes it.
+    first, _ = timed(
+        lambda: (allan_sums([y[:20_000]], ms[:12], True), allan_sums([y[:20_000]], ms[:3] + 2, False))
+    )
     worst = 0.0
     for _ in range(args.runs):
         t, theirs = timed(lambda: allantools.oadev(y, rate=FS, data_type="freq", taus=taus))
@@ -81,8 +88,9 @@ def main() -> None:
     print(f"machine: {platform.platform()}, {cpu}, {os.cpu_count()} cores")
     print(f"python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}")
     print(f"samples: {y.size:,}, octave τ: {ms.size}, dense τ: {dense.m.size}, runs: {args.runs} (medians)")
+    print(f"first Allan calls in the process: {first:.3f} s  (numba's cache loaded, or the loops compiled)")
     print(f"allantools.oadev, octave:        {med['allantools']:.3f} s")
-    print(f"Gyrosoft Allan sums, octave:     {med['octave']:.3f} s  ({ratio:.1f}× faster; goal ≥ 10×)")
+    print(f"Gyrosoft Allan sums, octave:     {med['octave']:.3f} s  ({ratio:.1f}×; goal ≥ 10×, 15× headroom)")
     print(f"  largest relative difference:   {worst:.2e}  (goal ≤ 1e-9)")
     print(
         f"Gyrosoft whole result, octave:   {med['octave_full']:.3f} s  (with EDF intervals and noise terms)"
@@ -91,7 +99,14 @@ def main() -> None:
     print(f"ACF + Welch + six model fits:    {med['spectra']:.3f} s  (goal < 3 s; chosen: {part.fits.best})")
     print(
         json.dumps(
-            {"samples": y.size, "runs": args.runs, "median_s": med, "speedup": ratio, "max_rel_diff": worst}
+            {
+                "samples": y.size,
+                "runs": args.runs,
+                "first_call_s": first,
+                "median_s": med,
+                "speedup": ratio,
+                "max_rel_diff": worst,
+            }
         )
     )
 
