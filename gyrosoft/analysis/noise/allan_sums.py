@@ -202,7 +202,7 @@ def allan_sums(runs: Sequence[np.ndarray], ms: np.ndarray, octave: bool) -> tupl
     Each run is centred on the mean of a few thousand evenly spaced samples: as good for that as
     the mean of all, which would cost a tenth of the time in reading the record once more. The
     large scratch arrays come from numpy, whose big allocations ask the system for huge pages (a
-    fresh 80 MB array from numba's allocator costs 30 ms in page faults)."""
+    fresh 80 MB array from numba's allocator costs 25–30 ms in page faults)."""
     sums = np.zeros(ms.size)
     counts = np.zeros(ms.size, dtype=np.int64)
     for run in runs:
