@@ -11,15 +11,20 @@ The offscreen main window (1280×800) records from the real-time-paced simulator
 * GUI event-loop latency: a separate 10 ms precise timer notes how late each timeout arrives
   against when it was due; goal: 99th percentile ≤ 50 ms (what a user feels as lag);
 * CPU use of the process (all threads: the worker, the session writer and the window) as a
-  percentage of one core; goal ≤ 50 %.
+  percentage of one core; goal ≤ 50 %; and the GUI thread's own CPU time per display update,
+  which does not depend on how many updates a loaded machine lets through.
+
+The view is "All data" (the default), or with ``--follow S`` the latest S seconds (the time axis
+then moves with every frame).
 
 A baseline of the same figures with the window shown but idle, for ``IDLE_S`` seconds before
 the acquisition, in the same process, is printed beside them with the ratio of the two: on a
 shared machine the ratio says more than the absolute figure.
 
 The event loop runs under ``app.exec()`` (a busy ``processEvents`` loop would distort the
-latency). Usage: ``python benchmarks/bench_acquisition.py [--seconds 30]``. Exits 0 even when
-a goal is missed; the result is printed as readable lines and as one JSON line.
+latency). Usage: ``python benchmarks/bench_acquisition.py [--seconds 30] [--channels 4|8]
+[--follow S]``. Exits 0 even when a goal is missed; the result is printed as readable lines and
+as one JSON line.
 """
 
 from __future__ import annotations
