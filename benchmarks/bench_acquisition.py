@@ -135,6 +135,7 @@ def main() -> None:
         try:
             t["wall"], t["cpu"] = time.perf_counter() - t["wall"], time.process_time() - t["cpu"]
             t["gui_cpu"] = time.thread_time() - t["gui_cpu"]
+            t["rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # before the checks
             t["frames"] = window.frames
             t["markers"] = len(window.plots.markers())
             t["readout_n"] = window.readout.stats.n if window.readout.stats is not None else 0
@@ -156,7 +157,11 @@ def main() -> None:
     assert engine is not None and rec is not None and t["ended"], "the engine did not finish"
     status, n = engine.status(), rec.n_samples
     released = engine.device._next  # samples the simulator handed out (private: the ground truth)
-    contiguous = bool(np.array_equal(rec.rows(0, n)[0], np.arange(n)))
+    # Checked a million rows at a time: reading 15 M rows at once would itself take 600 MB.
+    contiguous = all(
+        np.array_equal(rec.rows(a, min(a + 1_000_000, n))[0], np.arange(a, min(a + 1_000_000, n)))
+        for a in range(0, n, 1_000_000)
+    )
     lost = max(status.samples_lost, rec.samples_lost)
     p50, p99, pmax = (round(float(np.percentile(lateness, q)) * 1000, 2) for q in (50, 99, 100))
     fps = round(t["frames"] / t["wall"], 2)
@@ -180,7 +185,7 @@ def main() -> None:
     r |= dict(latency_p99_ratio_to_idle=round(p99 / max(i99, 1e-3), 1))
     r |= dict(cpu_percent_of_one_core=round(100 * t["cpu"] / t["wall"], 1), cpu_cores=os.cpu_count())
     r |= dict(gui_thread_cpu_ms_per_update=round(1000 * t["gui_cpu"] / max(1, t["frames"]), 2))
-    r |= dict(max_rss_mb=round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1))
+    r |= dict(max_rss_mb=round(t["rss_mb"], 1))
     r |= dict(python=platform.python_version(), pyside6=PySide6.__version__, qt=qVersion())
     r |= dict(pyqtgraph=pyqtgraph.__version__, numpy=np.__version__, platform=platform.platform())
     r |= dict(goals_met=goals)
@@ -200,7 +205,7 @@ def main() -> None:
         f"  with cursors and live statistics ({r['readout_samples']:,} samples between them at the end), "
         f"{r['markers']} markers for {turns[0]} head turns\n"
         f"  CPU: {r['cpu_percent_of_one_core']}% of one core -> {v['cpu<=50%']} (≤ 50 %); "
-        f"peak RSS {r['max_rss_mb']} MB\n"
+        f"peak RSS during the run {r['max_rss_mb']} MB\n"
         f"  GUI thread: {r['gui_thread_cpu_ms_per_update']} ms of CPU per display update (all its work: "
         f"drawing, table, statistics, status)"
     )
