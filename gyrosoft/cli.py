@@ -32,6 +32,7 @@ from gyrosoft.commands.noise import (
     noise_command,
 )
 from gyrosoft.commands.record import record_command
+from gyrosoft.commands.report import add_report_arguments, report_command
 from gyrosoft.devices import DeviceSpecError, open_device
 from gyrosoft.settings import AcquisitionSettings
 
@@ -222,7 +223,28 @@ def build_parser() -> Parser:
     add_common_arguments(ala, number)
     add_allan_arguments(ala, number)
     ala.set_defaults(run=allan_command, command_parser=ala)
+
+    rep = sub.add_parser(
+        "report",
+        help="the lab report of a session, as PDF or HTML",
+        description="The lab report of SESSION: the sensor and bench, then every task its data allow "
+        "(results stored by the window or --save, or computed from the recordings), with tables, plots "
+        "and the datasheet's pass/fail. --out chooses the format by extension: .pdf or .html (one file).",
+    )
+    add_report_arguments(rep)
+    rep.set_defaults(run=report_command, command_parser=rep, write_pdf=_report_pdf)
     return parser
+
+
+def _window_module():
+    """gyrosoft.ui.app, imported only when Qt is wanted: the window, or a report as PDF."""
+    import gyrosoft.ui.app as app
+
+    return app
+
+
+def _report_pdf(report, path: Path) -> None:
+    _window_module().report_pdf(report, path)
 
 
 def _calibration_parser(sub, name: str, help_text: str, description: str, gravity: bool = True) -> Parser:
@@ -305,11 +327,9 @@ def main(argv: list[str] | None = None) -> int:
         except CommandFailed as exc:  # one rule and one style for every command: see docs/cli.md
             print(f"gyrosoft {args.command}: {exc}", file=sys.stderr)
             return 1
-    from gyrosoft.ui.app import run_gui  # Qt only when the window is wanted
-
     if args.gui_device is not None:
         try:
             open_device(args.gui_device)
         except DeviceSpecError as exc:
             parser.error(f"argument --device: {exc}")
-    return run_gui(args.gui_device)
+    return _window_module().run_gui(args.gui_device)

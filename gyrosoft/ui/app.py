@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import sys
 
+from PySide6.QtGui import QGuiApplication
 from PySide6.QtWidgets import QApplication
 
 from gyrosoft import __version__
@@ -12,6 +13,7 @@ from gyrosoft.ui.gui_gc import collect_on_gui_thread
 from gyrosoft.ui.icons import app_icon
 from gyrosoft.ui.main_window import MainWindow
 from gyrosoft.ui.platform_check import xcb_problem
+from gyrosoft.ui.report_pdf import write_report_pdf
 
 
 def make_application(argv: list[str] | None = None) -> QApplication:
@@ -51,3 +53,13 @@ def run_gui(device_spec: str | None = None) -> int:
     window = MainWindow(device_spec=device_spec)
     window.show()
     return app.exec()
+
+
+def report_pdf(report, path) -> None:
+    """``gyrosoft report --out x.pdf``: paint *report* with Qt's PDF writer, starting a
+    windowless Qt (the offscreen platform, unless the user chose one) when none runs yet."""
+    if QGuiApplication.instance() is None:
+        os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+        app = QGuiApplication(sys.argv[:1])
+        app.setApplicationName("Gyrosoft")
+    write_report_pdf(report, path)

@@ -1,0 +1,612 @@
+"""The report's sections, each a pure function of one task's result JSON (see docs/cli.md).
+
+Every English string here is marked for translation in the context ``Report`` and passed
+through the translator the caller gives, so the report is in the reader's language.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from gyrosoft.i18n import QT_TRANSLATE_NOOP
+from gyrosoft.report.document import Paragraph, Section, Table, Translate
+from gyrosoft.report.plots import Series, plot
+from gyrosoft.report.sources import ReportData, TaskResult
+
+CONTEXT = "Report"
+Json = dict[str, Any]
+
+VERDICTS = {
+    "pass": QT_TRANSLATE_NOOP(CONTEXT, "pass"),
+    "fail": QT_TRANSLATE_NOOP(CONTEXT, "fail"),
+    "inconclusive": QT_TRANSLATE_NOOP(CONTEXT, "inconclusive"),
+}
+
+
+def num(value: Any, digits: int = 5) -> str:
+    """A number for a table: *digits* significant figures, "—" where there is none."""
+    if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value):
+        return "—"
+    return f"{value:.{digits}g}"
+
+
+def pm(value: Any, std: Any, digits: int = 5) -> str:
+    return num(value, digits) if num(std) == "—" else f"{num(value, digits)} ± {num(std, 2)}"
+
+
+def verdict(tr: Translate, value: str | None) -> str:
+    return tr(VERDICTS[value]) if value in VERDICTS else "—"
+
+
+def _origin(tr: Translate, task: TaskResult) -> Paragraph:
+    if task.origin == "stored":
+        return Paragraph(tr(QT_TRANSLATE_NOOP(CONTEXT, "As stored in the session: “{0}”.")).format(task.name))
+    return Paragraph(
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Computed from the session's recordings for this report."))
+    )
+
+
+def _notes(tr: Translate, notes: list) -> list[Paragraph]:
+    texts = [n if isinstance(n, str) else n.get("message", "") for n in notes]
+    return [Paragraph(tr(QT_TRANSLATE_NOOP(CONTEXT, "Note: {0}")).format(t)) for t in texts if t]
+
+
+def factory(tr: Translate, task: TaskResult) -> Section:
+    j = task.json
+    rows = [
+        *((f"U{i}", pm(j.get(f"U{i}_V"), j.get(f"U{i}_std_V")), "V") for i in range(1, 5)),
+        ("Ku", pm(j.get("Ku_V_per_g"), j.get("Ku_std_V_per_g")), "V/g"),
+        ("Ki", pm(j.get("Ki_A_per_g"), j.get("Ki_std_A_per_g")), "A/g"),
+        ("U0", pm(j.get("U0_V"), j.get("U0_std_V")), "V"),
+        ("A0", pm(j.get("A0_mg"), j.get("A0_std_mg")), "mg"),
+        ("H1", pm(j.get("H1_percent"), j.get("H1_std_percent")), "%"),
+        ("H2", pm(j.get("H2_percent"), j.get("H2_std_percent")), "%"),
+    ]
+    head = (
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Quantity")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Value")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Unit")),
+    )
+    limits = (
+        (tr(QT_TRANSLATE_NOOP(CONTEXT, "Scale factor Ki, 1 mA/g ± 15 %")), j.get("scale_verdict")),
+        (tr(QT_TRANSLATE_NOOP(CONTEXT, "Null signal |A0| ≤ 20·10⁻³ g")), j.get("bias_verdict")),
+        (tr(QT_TRANSLATE_NOOP(CONTEXT, "Nonlinearity |H| ≤ 0.1 %")), j.get("nonlinearity_verdict")),
+    )
+    check = (tr(QT_TRANSLATE_NOOP(CONTEXT, "Datasheet limit")), tr(QT_TRANSLATE_NOOP(CONTEXT, "Verdict")))
+    return Section(
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Factory method")),
+        (
+            _origin(tr, task),
+            Paragraph(
+                tr(
+                    QT_TRANSLATE_NOOP(
+                        CONTEXT, "Positions 1–4: h = 0°; δ = 0°, 180°, 90°, 270°; readings per position: {0}."
+                    )
+                ).format(", ".join(map(str, j.get("readings_per_position", []))))
+            ),
+            Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "Factory method: results")), head, tuple(rows)),
+            Table(
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "Factory method: against the datasheet")),
+                check,
+                tuple((name, verdict(tr, v)) for name, v in limits),
+            ),
+            *_notes(tr, j.get("notes", [])),
+        ),
+    )
+
+
+def static(tr: Translate, task: TaskResult) -> Section:
+    j = task.json
+    head = (
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Quantity")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Value")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Unit")),
+    )
+    rows = (
+        ("K0", pm(j.get("K0_V"), j.get("K0_std_V")), "V"),
+        ("K1", pm(j.get("K1_V_per_g"), j.get("K1_std_V_per_g")), "V/g"),
+        (tr(QT_TRANSLATE_NOOP(CONTEXT, "bias")), pm(j.get("bias_mg"), j.get("bias_std_mg")), "mg"),
+        ("K2", pm(j.get("K2_V_per_g2"), j.get("K2_std_V_per_g2")), "V/g²"),
+        (tr(QT_TRANSLATE_NOOP(CONTEXT, "nonlinearity")), num(j.get("nonlinearity_percent")), "%"),
+        (tr(QT_TRANSLATE_NOOP(CONTEXT, "residual std")), num(j.get("residual_std_V")), "V"),
+        (tr(QT_TRANSLATE_NOOP(CONTEXT, "hysteresis")), num(j.get("hysteresis_percent")), "%"),
+    )
+    res = j.get("residuals", [])
+    a = np.array([r["input_g"] for r in res], float)
+    u = np.array([r["U_V"] for r in res], float)
+    blocks: list = [
+        _origin(tr, task),
+        Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "Static characteristic: the line U = K0 + K1·a")), head, rows),
+    ]
+    if res:
+        line_a = np.linspace(a.min(), a.max(), 50)
+        k0, k1 = j.get("K0_V") or 0.0, j.get("K1_V_per_g") or 0.0
+        blocks.append(
+            plot(
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "Static characteristic U(a)")),
+                [
+                    Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "measured")), a, u, line=False, markers=True),
+                    Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "fitted line")), line_a, k0 + k1 * line_a),
+                ],
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "input a, g")),
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "output U, V")),
+            )
+        )
+        blocks.append(
+            plot(
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "Static characteristic: residuals from the line")),
+                [Series("", a, [r["residual_V"] * 1e3 for r in res], line=False, markers=True)],
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "input a, g")),
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "residual, mV")),
+            )
+        )
+    blocks += _notes(tr, j.get("notes", []))
+    return Section(tr(QT_TRANSLATE_NOOP(CONTEXT, "Static characteristic")), tuple(blocks))
+
+
+def statistics(tr: Translate, j: Json) -> Section:
+    head = (
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Quantity")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Value")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Unit")),
+    )
+    rows = [
+        (tr(QT_TRANSLATE_NOOP(CONTEXT, "samples")), str(j.get("samples", "")), ""),
+        (tr(QT_TRANSLATE_NOOP(CONTEXT, "sample rate")), num(j.get("fs_Hz")), "Hz"),
+        (tr(QT_TRANSLATE_NOOP(CONTEXT, "mean")), num(j.get("mean"), 7), "V"),
+        (tr(QT_TRANSLATE_NOOP(CONTEXT, "standard deviation")), num(j.get("std")), "V"),
+        (tr(QT_TRANSLATE_NOOP(CONTEXT, "RMS instability")), num(j.get("rms_instability")), "V"),
+        (tr(QT_TRANSLATE_NOOP(CONTEXT, "minimum")), num(j.get("min"), 7), "V"),
+        (tr(QT_TRANSLATE_NOOP(CONTEXT, "maximum")), num(j.get("max"), 7), "V"),
+    ]
+    normality = j.get("normality")
+    if normality:
+        rows.append(
+            (tr(QT_TRANSLATE_NOOP(CONTEXT, "normality test p-value")), num(normality["p_value"], 3), "")
+        )
+    text = tr(
+        QT_TRANSLATE_NOOP(
+            CONTEXT, "Recording “{0}”, channel {1}: {2} samples at {3} Hz, {4} lost, {5} segment(s)."
+        )
+    ).format(
+        j["recording"], j["channel"], j["samples_in_span"], num(j["fs_Hz"]), j["samples_lost"], j["segments"]
+    )
+    return Section(
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Statistics")),
+        (
+            Paragraph(text),
+            Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "Statistics of the signal")), head, tuple(rows)),
+        ),
+    )
+
+
+def histogram(tr: Translate, j: Json) -> Section | None:
+    h = j.get("histogram")
+    if not h or not h.get("counts"):
+        return None
+    edges = np.asarray(h["edges_v"], float) * 1e3
+    centres = (edges[:-1] + edges[1:]) / 2
+    steps_x = np.repeat(edges, 2)[1:-1]
+    steps_y = np.repeat(np.asarray(h["density_per_v"], float), 2)
+    return Section(
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Histogram")),
+        (
+            plot(
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "Histogram of the error and the normal density")),
+                [
+                    Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "measured")), steps_x, steps_y),
+                    Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "normal")), centres, h["normal_density_per_v"]),
+                ],
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "signal − mean, mV")),
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "density, 1/V")),
+            ),
+        ),
+    )
+
+
+def _acf_series(j: Json) -> tuple[np.ndarray, np.ndarray] | None:
+    acf = j.get("acf") or {}
+    if "biased_V2" not in acf:
+        return None
+    y = np.asarray(acf["biased_V2"], float)
+    return np.arange(y.size) * acf["lag_step_s"], y
+
+
+def acf(tr: Translate, j: Json) -> Section | None:
+    series = _acf_series(j)
+    if series is None:
+        return None
+    return Section(
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Autocorrelation function")),
+        (
+            plot(
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "Autocorrelation function (biased estimate)")),
+                [Series("", series[0], series[1] * 1e6)],
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "lag, s")),
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "R(τ), mV²")),
+            ),
+        ),
+    )
+
+
+def psd(tr: Translate, j: Json) -> Section | None:
+    p = j.get("psd") or {}
+    if "frequency_Hz" not in p:
+        return None
+    f, s = np.asarray(p["frequency_Hz"], float), np.asarray(p["psd_V2_per_Hz"], float)
+    text = tr(
+        QT_TRANSLATE_NOOP(
+            CONTEXT,
+            "Welch's estimate: {0}-sample {1} frames, {2} % overlap, {3} frames; area / variance = {4}.",
+        )
+    ).format(
+        p["segment_samples"],
+        p["window"],
+        num(100 * p["overlap"], 3),
+        p["frames"],
+        num(p["parseval_ratio"], 4),
+    )
+    return Section(
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Power spectral density")),
+        (
+            Paragraph(text),
+            plot(
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "Power spectral density (Welch)")),
+                [Series("", f[1:], s[1:])],
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "frequency, Hz")),
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "PSD, V²/Hz")),
+                x_log=True,
+                y_log=True,
+            ),
+        ),
+    )
+
+
+def models(tr: Translate, j: Json) -> Section | None:
+    fitted = j.get("models") or []
+    if not fitted:
+        return None
+    head = (
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Model")),
+        "AIC",
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Parameters")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Best")),
+    )
+    rows = tuple(
+        (
+            m["name"],
+            num(m.get("aic"), 5),
+            ", ".join(f"{k} = {pm(v, (m.get('stderr') or {}).get(k), 4)}" for k, v in m["params"].items()),
+            "✓" if m["name"] == j.get("best") else "",
+        )
+        for m in fitted
+    )
+    return Section(
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Fitted correlation models")),
+        (
+            Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "The manual's models fitted to the PSD")), head, rows),
+            Paragraph(tr(QT_TRANSLATE_NOOP(CONTEXT, "Chosen model: {0}.")).format(j.get("best") or "—")),
+        ),
+    )
+
+
+def shaping(tr: Translate, j: Json, data: ReportData) -> Section | None:
+    f = j.get("shaping_filter")
+    if not f:
+        return None
+    blocks: list = [
+        Paragraph(
+            tr(QT_TRANSLATE_NOOP(CONTEXT, "Shaping filter of the model {0}: {1}")).format(
+                f["model"], f["equation"]
+            )
+        )
+    ]
+    if f.get("problem"):
+        blocks += _notes(tr, [f["problem"]])
+    sim, measured = data.simulated, _acf_series(j)
+    if sim is not None and measured is not None:
+        blocks.append(
+            plot(
+                tr(
+                    QT_TRANSLATE_NOOP(
+                        CONTEXT, "Autocorrelation: measured and simulated by the shaping filter"
+                    )
+                ),
+                [
+                    Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "measured")), measured[0], measured[1] * 1e6),
+                    Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "simulated")), sim.acf_lag_s, sim.acf_v2 * 1e6),
+                ],
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "lag, s")),
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "R(τ), mV²")),
+            )
+        )
+        p = j["psd"]
+        blocks.append(
+            plot(
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "PSD: measured and simulated by the shaping filter")),
+                [
+                    Series(
+                        tr(QT_TRANSLATE_NOOP(CONTEXT, "measured")),
+                        p["frequency_Hz"][1:],
+                        p["psd_V2_per_Hz"][1:],
+                    ),
+                    Series(
+                        tr(QT_TRANSLATE_NOOP(CONTEXT, "simulated")), sim.psd_f_hz[1:], sim.psd_v2_per_hz[1:]
+                    ),
+                ],
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "frequency, Hz")),
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "PSD, V²/Hz")),
+                x_log=True,
+                y_log=True,
+            )
+        )
+    return Section(tr(QT_TRANSLATE_NOOP(CONTEXT, "Shaping filter and simulated noise")), tuple(blocks))
+
+
+def allan(tr: Translate, j: Json) -> Section | None:
+    if not j.get("tau_s"):
+        return None
+    tau = j["tau_s"]
+    figure = plot(
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Overlapping Allan deviation with its confidence interval")),
+        [
+            Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "Allan deviation")), tau, j["adev"], markers=True),
+            Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "interval, low")), tau, j["adev_low"]),
+            Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "interval, high")), tau, j["adev_high"]),
+        ],
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "τ, s")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "σ(τ), V")),
+        x_log=True,
+        y_log=True,
+    )
+    head = (
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Noise term")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Value")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Unit")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "read at τ, s")),
+    )
+    rows = tuple(
+        (
+            t["name"]
+            + (" (" + tr(QT_TRANSLATE_NOOP(CONTEXT, "upper bound")) + ")" if t.get("upper_bound") else ""),
+            num(t.get("value"), 4),
+            t["unit"],
+            num(t.get("read_at_tau_s"), 3),
+        )
+        for t in j.get("noise_terms", [])
+    )
+    return Section(
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Allan deviation")),
+        (
+            figure,
+            Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "Noise terms read from the Allan deviation")), head, rows),
+        ),
+    )
+
+
+def least_squares(tr: Translate, task: TaskResult) -> Section:
+    j = task.json
+    head = (
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Parameter")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Value")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Unit")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Estimable")),
+    )
+    yes, no = tr(QT_TRANSLATE_NOOP(CONTEXT, "yes")), tr(QT_TRANSLATE_NOOP(CONTEXT, "no"))
+    rows = tuple(
+        (name, pm(p.get("value"), p.get("std"), 6), p.get("unit", ""), yes if p.get("estimable") else no)
+        for name, p in (j.get("parameters") or {}).items()
+    )
+    text = tr(
+        QT_TRANSLATE_NOOP(
+            CONTEXT, "{0} positions; rank {1} of {2} columns; condition number {3}; residual RMS {4} V."
+        )
+    ).format(
+        j.get("positions"),
+        j.get("rank"),
+        j.get("columns"),
+        num(j.get("condition_number"), 4),
+        num(j.get("residual_rms_V"), 3),
+    )
+    blocks: list = [
+        _origin(tr, task),
+        Paragraph(text),
+        Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "Least squares: estimates")), head, rows),
+    ]
+    confounded = j.get("confounded") or []
+    if confounded:
+        groups = "; ".join(", ".join(g) for g in confounded)
+        blocks.append(
+            Paragraph(
+                tr(
+                    QT_TRANSLATE_NOOP(CONTEXT, "Not identifiable apart (they enter only together): {0}.")
+                ).format(groups)
+            )
+        )
+    for c in j.get("combinations") or []:
+        blocks.append(
+            Paragraph(
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "Estimable combination {0} = {1} {2}.")).format(
+                    c["name"], pm(c.get("value"), c.get("std")), c.get("unit", "")
+                )
+            )
+        )
+    terms = j.get("identifiable_terms") or []
+    blocks.append(
+        Paragraph(
+            tr(QT_TRANSLATE_NOOP(CONTEXT, "Terms this plan would also identify: {0}.")).format(
+                ", ".join(terms) or "—"
+            )
+        )
+    )
+    res = j.get("residuals") or []
+    if res:
+        blocks.append(
+            plot(
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "Least squares: residuals by position")),
+                [Series("", np.arange(1, len(res) + 1), [r["residual_V"] * 1e3 for r in res], markers=True)],
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "position")),
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "residual, mV")),
+            )
+        )
+    blocks += _notes(tr, j.get("notes", []))
+    return Section(tr(QT_TRANSLATE_NOOP(CONTEXT, "Least squares and identifiability")), tuple(blocks))
+
+
+def bandwidth(tr: Translate, task: TaskResult) -> Section:
+    j = task.json
+    pts = j.get("points") or []
+    head = (
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Frequency, Hz")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Amplitude, V")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Ratio")),
+        "dB",
+    )
+    rows = tuple(
+        (
+            num(p["f_Hz"]),
+            pm(p["amplitude_V"], p.get("amplitude_std_V")),
+            num(p["ratio"], 4),
+            num(p["ratio_dB"], 3),
+        )
+        for p in pts
+    )
+    text = tr(
+        QT_TRANSLATE_NOOP(
+            CONTEXT,
+            "−3 dB frequency: {0} Hz (reference {1} Hz); the datasheet asks for at least {2} Hz: {3}.",
+        )
+    ).format(
+        num(j.get("f3dB_Hz"), 4),
+        num(j.get("reference_Hz")),
+        num(j.get("required_Hz")),
+        verdict(tr, j.get("verdict")),
+    )
+    return Section(
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Bandwidth")),
+        (
+            _origin(tr, task),
+            Paragraph(text, j.get("verdict")),
+            Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "Amplitude at each generator frequency")), head, rows),
+            plot(
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "Amplitude-frequency response")),
+                [Series("", [p["f_Hz"] for p in pts], [p["ratio_dB"] for p in pts], markers=True)],
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "frequency, Hz")),
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "ratio, dB")),
+                x_log=True,
+            ),
+            *_notes(tr, j.get("notes", [])),
+        ),
+    )
+
+
+def conversion(tr: Translate, data: ReportData) -> Section | None:
+    """The main figures in acceleration: V divided by the scale factor, g times the local g."""
+    k, g = data.scale_v_per_g, data.bench.local_g_mps2
+    if not k:
+        return None
+    rows = []
+
+    def volts(label: str, value: Any, unit: str) -> None:
+        if isinstance(value, (int, float)):
+            rows.append(
+                (
+                    label,
+                    f"{num(value, 4)} {unit}",
+                    f"{num(value / k * 1e3, 4)} m{unit.replace('V', 'g')}",
+                    f"{num(value / k * g, 4)} {unit.replace('V', 'm/s²')}",
+                )
+            )
+
+    for task in (data.factory, data.static):
+        if task is not None:
+            key = "A0" if task is data.factory else "bias"
+            value = task.json.get(f"{key}_g")
+            if isinstance(value, (int, float)):
+                rows.append(
+                    (
+                        tr(QT_TRANSLATE_NOOP(CONTEXT, "null signal {0}")).format(key),
+                        "",
+                        f"{num(value * 1e3, 4)} mg",
+                        f"{num(value * g, 4)} m/s²",
+                    )
+                )
+    if data.noise is not None:
+        j = data.noise.json
+        volts(tr(QT_TRANSLATE_NOOP(CONTEXT, "noise standard deviation")), j.get("std"), "V")
+        for t in j.get("noise_terms", []):
+            if t.get("value") is not None:
+                volts(t["name"], t["value"], t["unit"])
+    head = (
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Quantity")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "at the output")),
+        "g",
+        "m/s²",
+    )
+    text = tr(QT_TRANSLATE_NOOP(CONTEXT, "Scale factor {0} V/g, local g = {1} m/s².")).format(
+        num(k, 6), num(g, 7)
+    )
+    return Section(
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Conversion to m/s²")),
+        (
+            Paragraph(text),
+            Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "The results in units of acceleration")), head, tuple(rows)),
+        ),
+    )
+
+
+def datasheet(tr: Translate, data: ReportData) -> Section | None:
+    rows = []
+    if data.factory is not None:
+        j = data.factory.json
+        rows += [
+            (
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "Scale factor Ki, 1 mA/g ± 15 %")),
+                pm(j.get("Ki_A_per_g"), j.get("Ki_std_A_per_g")) + " A/g",
+                verdict(tr, j.get("scale_verdict")),
+            ),
+            (
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "Null signal |A0| ≤ 20·10⁻³ g")),
+                pm(j.get("A0_mg"), j.get("A0_std_mg")) + " mg",
+                verdict(tr, j.get("bias_verdict")),
+            ),
+            (
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "Nonlinearity |H| ≤ 0.1 %")),
+                pm(j.get("H_percent"), j.get("H_std_percent")) + " %",
+                verdict(tr, j.get("nonlinearity_verdict")),
+            ),
+        ]
+    if data.bandwidth is not None:
+        j = data.bandwidth.json
+        rows.append(
+            (
+                tr(QT_TRANSLATE_NOOP(CONTEXT, "Bandwidth f(−3 dB) ≥ 100 Hz")),
+                num(j.get("f3dB_Hz"), 4) + " Hz",
+                verdict(tr, j.get("verdict")),
+            )
+        )
+    if not rows:
+        return None
+    head = (
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Datasheet limit")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Value")),
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Verdict")),
+    )
+    return Section(
+        tr(QT_TRANSLATE_NOOP(CONTEXT, "Against the datasheet")),
+        (
+            Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "Pass/fail against the datasheet")), head, tuple(rows)),
+            Paragraph(
+                tr(
+                    QT_TRANSLATE_NOOP(
+                        CONTEXT,
+                        "A verdict is “pass” only when the value is inside the limit by more than two "
+                        "standard uncertainties, “fail” when outside by as much.",
+                    )
+                )
+            ),
+        ),
+    )
