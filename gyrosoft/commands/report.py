@@ -61,9 +61,13 @@ def report_command(args: argparse.Namespace, parser: argparse.ArgumentParser) ->
         print(f"gyrosoft report: {exc}", file=sys.stderr)
         return 1
     try:
-        if not session.recordings():
+        recordings = session.recordings()
+        if not recordings:
             print(f"gyrosoft report: {args.session}: the session holds no recordings", file=sys.stderr)
             return 1
+        channels = max(s.channels for s in recordings)
+        if args.channel >= channels:
+            parser.error(f"argument --channel: the session has {channels} channel(s), 0…{channels - 1}")
         report = build_report(report_data(session, channel=args.channel))
     finally:
         session.close()

@@ -5,7 +5,6 @@ from __future__ import annotations
 import os
 import sys
 
-from PySide6.QtGui import QGuiApplication
 from PySide6.QtWidgets import QApplication
 
 from gyrosoft import __version__
@@ -57,9 +56,9 @@ def run_gui(device_spec: str | None = None) -> int:
 
 def report_pdf(report, path) -> None:
     """``gyrosoft report --out x.pdf``: paint *report* with Qt's PDF writer, starting a
-    windowless Qt (the offscreen platform, unless the user chose one) when none runs yet."""
-    if QGuiApplication.instance() is None:
+    windowless Qt (the offscreen platform, unless the user chose one) when none runs yet. It is
+    a QApplication, as the window's would be, so that a window may still open in this process."""
+    if QApplication.instance() is None:
         os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-        app = QGuiApplication(sys.argv[:1])
-        app.setApplicationName("Gyrosoft")
+        make_application()
     write_report_pdf(report, path)

@@ -34,6 +34,7 @@ from gyrosoft.settings import AcquisitionSettings, SettingsFile
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.spans import rows_between
 from gyrosoft.storage.svg_figure import figure_svg
+from gyrosoft.ui import report_flow
 from gyrosoft.ui.acquisition import Acquisition
 from gyrosoft.ui.acquisition_tab import AcquisitionTab
 from gyrosoft.ui.axes_dialog import AxesDialog
@@ -70,6 +71,7 @@ class MainWindow(QMainWindow):
         self.acquisition = Acquisition(self)
         self.acquisition.state_changed.connect(self._on_engine_state)
         self.export_job = None
+        self.report_job = None
         self.frames = 0  # display updates drawn, for the benchmark and tests
         self._ticks = 0
         self._next_after_stop = False  # "Next position" waits for the run to end
@@ -214,6 +216,7 @@ class MainWindow(QMainWindow):
             None,
             QKeySequence.StandardKey.SaveAs,
         )
+        self.action_report = self._action("action_report", self.tr("Lab report…"), self.report_dialog)
         self.action_import = self._action(
             "action_import",
             self.tr("Import a table…"),
@@ -280,6 +283,7 @@ class MainWindow(QMainWindow):
         file_menu.addAction(self.action_import)
         file_menu.addSeparator()
         file_menu.addActions([self.action_save_picture, self.action_export_excel, self.action_export_text])
+        file_menu.addAction(self.action_report)
         file_menu.addSeparator()
         file_menu.addAction(self.action_quit)
         run_menu = menu.addMenu(self.tr("&Acquisition"))
@@ -560,6 +564,7 @@ class MainWindow(QMainWindow):
         self.action_export_excel.setEnabled((has_data or self._session_has_data()) and not exporting)
         self.action_export_text.setEnabled(has_data and not exporting)
         self.action_save_picture.setEnabled(self.plots.points_drawn() > 0)
+        self.action_report.setEnabled(self._session_has_data() and self.report_job is None)
         # The session cannot change under a running recording (it is being written into).
         for action in (self.action_new_session, self.action_open_session, self.action_save_session_as):
             action.setEnabled(not running)
@@ -782,6 +787,53 @@ class MainWindow(QMainWindow):
         else:
             self._warn(self.tr("Export failed"), error)
         self._update_actions()
+
+    # --- the lab report --------------------------------------------------------------------------
+    def report_dialog(self) -> None:
+        session = self.sessions.session
+        if session is None:
+            return
+        name, chosen = QFileDialog.getSaveFileName(
+            self,
+            self.tr("Lab report"),
+            str(self._export_folder() / f"{session.path.stem}-report.pdf"),
+            self.tr("PDF document (*.pdf);;HTML page (*.html)"),
+        )
+        if name:
+            path = Path(name)
+            if path.suffix.lower() not in (".pdf", ".html", ".htm"):
+                path = path.with_name(path.name + (".html" if "html" in chosen.lower() else ".pdf"))
+            self._save_pref("export_folder", str(path.parent))
+            self.write_report(path)
+
+    def write_report(self, path: Path):
+        """Build the open session's report in the background and write it to *path*."""
+        session = self.sessions.session
+        assert session is not None
+        self.report_job = self.jobs.run(
+            report_flow.report_work(session.path, Path(path)),
+            lambda report, error, cancelled: self._on_report_done(Path(path), report, error, cancelled),
+            self.tr("Building the lab report…"),
+            dialog_parent=self,
+        )
+        self._update_actions()
+        return self.report_job
+
+    def _on_report_done(self, path: Path, report, error: str, cancelled: bool) -> None:
+        self.report_job = None
+        self._update_actions()
+        if report is not None:
+            try:
+                report_flow.finish(report, path)
+            except OSError as exc:
+                error = f"{path}: {exc.strerror or exc}"
+            else:
+                self.statusBar().showMessage(self.tr("Wrote the lab report to {0}").format(path), 15000)
+                return
+        if cancelled:
+            self.statusBar().showMessage(self.tr("Lab report cancelled; no file was written."), 10000)
+        else:
+            self._warn(self.tr("Lab report"), error)
 
     # --- closing and questions -------------------------------------------------------------------
     def _confirm(self, title: str, text: str) -> bool:
