@@ -22,6 +22,8 @@ from gyrosoft.report.html import report_html
 from gyrosoft.report.sources import report_data
 from gyrosoft.settings import SettingsFile
 from gyrosoft.storage.session import Session
+from gyrosoft.studies.noise import run as run_noise
+from gyrosoft.studies.noise_store import save_noise
 from gyrosoft.ui.main_window import MainWindow
 
 SECTIONS = [
@@ -213,3 +215,18 @@ def test_the_window_writes_the_report_of_its_session(qtbot, full_session, tmp_pa
     assert all(title in text for title in SECTIONS) and all(caption in text for caption in FIGURES)
     assert window.action_report.isEnabled()
     window.close()
+
+
+def test_a_noise_result_kept_in_the_session_is_the_one_reported(tmp_path):
+    path = tmp_path / "kept.gyro"
+    noise_record(path, seconds=20)
+    session = Session.open(path)
+    try:
+        kept = run_noise(session.recording(session.recordings()[0].id), 0, (2.0, 12.0))
+        save_noise(session, kept, "Ten seconds")
+        report = build_report(report_data(session))
+    finally:
+        session.close()
+    stats = next(s for s in report.sections if s.title == "Statistics")
+    assert stats.blocks[0].text == "As stored in the session: “Ten seconds”."
+    assert "1000 samples at 100 Hz" in stats.blocks[1].text  # the stored span, not the whole record

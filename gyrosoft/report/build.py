@@ -60,7 +60,7 @@ def build_report(data: ReportData, tr: Translate = english) -> Report:
     ]
     if noise is not None:
         parts += [
-            s.statistics(tr, noise),
+            s.statistics(tr, data.noise),
             s.histogram(tr, noise),
             s.acf(tr, noise),
             s.psd(tr, noise),

@@ -147,7 +147,8 @@ def static(tr: Translate, task: TaskResult) -> Section:
     return Section(tr(QT_TRANSLATE_NOOP(CONTEXT, "Static characteristic")), tuple(blocks))
 
 
-def statistics(tr: Translate, j: Json) -> Section:
+def statistics(tr: Translate, task: TaskResult) -> Section:
+    j = task.json
     head = (
         tr(QT_TRANSLATE_NOOP(CONTEXT, "Quantity")),
         tr(QT_TRANSLATE_NOOP(CONTEXT, "Value")),
@@ -177,6 +178,7 @@ def statistics(tr: Translate, j: Json) -> Section:
     return Section(
         tr(QT_TRANSLATE_NOOP(CONTEXT, "Statistics")),
         (
+            _origin(tr, task),
             Paragraph(text),
             Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "Statistics of the signal")), head, tuple(rows)),
         ),
