@@ -114,6 +114,9 @@ def test_the_html_is_one_file_with_its_figures_inline(full_session, tmp_path):
     assert len(svgs) == len(FIGURES)
     for svg in svgs:
         ElementTree.fromstring(svg)  # each well-formed
+    ids = re.findall(r'id="([^"]+)"', html)
+    assert len(ids) == len(set(ids)) >= len(FIGURES)  # each figure clipped to its own panel
+    assert all(f'id="{ref}"' in html for ref in re.findall(r"url\(#([^)]+)\)", html))
     assert not re.search(r"\b(src|href)=", html.replace('xmlns="http://www.w3.org/2000/svg"', ""))
     for title in SECTIONS:
         assert title in html

@@ -20,9 +20,11 @@ figure { margin: 1em 0; } figcaption { font-style: italic; }
 """
 
 
-def _svg(figure: Figure) -> str:
-    """The figure's SVG without its XML prologue, scaled to the page's width."""
+def _svg(figure: Figure, number: int) -> str:
+    """The figure's SVG without its XML prologue, scaled to the page's width, its clip paths'
+    ids made unique in the page (ids are the document's, not each SVG's)."""
     svg = re.sub(r"^<\?xml[^>]*>\s*", "", figure.svg)
+    svg = svg.replace('id="panel', f'id="f{number}-panel').replace("url(#panel", f"url(#f{number}-panel")
     return svg.replace("<svg ", '<svg style="max-width:100%;height:auto" ', 1)
 
 
@@ -40,6 +42,7 @@ def report_html(report: Report, language: str = "en") -> str:
         out.append(f"<h2>{escape(report.absent_heading)}</h2>\n<ul>")
         out += [f"<li>{escape(a)}</li>" for a in report.absent]
         out.append("</ul>")
+    figures = 0
     for number, section in enumerate(report.sections, start=1):
         out.append(f"<h2>{number}. {escape(section.title)}</h2>")
         for block in section.blocks:
@@ -54,9 +57,9 @@ def report_html(report: Report, language: str = "en") -> str:
                 ]
                 out.append("</table>")
             else:
-                out.append(
-                    f"<figure>\n{_svg(block)}<figcaption>{escape(block.caption)}</figcaption>\n</figure>"
-                )
+                figures += 1
+                caption = f"<figcaption>{escape(block.caption)}</figcaption>"
+                out.append(f"<figure>\n{_svg(block, figures)}{caption}\n</figure>")
     out.append("</body>\n</html>\n")
     return "\n".join(out)
 
