@@ -12,6 +12,7 @@ from gyrosoft.ui.gui_gc import collect_on_gui_thread
 from gyrosoft.ui.icons import app_icon
 from gyrosoft.ui.main_window import MainWindow
 from gyrosoft.ui.platform_check import xcb_problem
+from gyrosoft.ui.report_pdf import write_report_pdf
 
 
 def make_application(argv: list[str] | None = None) -> QApplication:
@@ -51,3 +52,13 @@ def run_gui(device_spec: str | None = None) -> int:
     window = MainWindow(device_spec=device_spec)
     window.show()
     return app.exec()
+
+
+def report_pdf(report, path) -> None:
+    """``gyrosoft report --out x.pdf``: paint *report* with Qt's PDF writer, starting a
+    windowless Qt (the offscreen platform, unless the user chose one) when none runs yet. It is
+    a QApplication, as the window's would be, so that a window may still open in this process."""
+    if QApplication.instance() is None:
+        os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+        make_application()
+    write_report_pdf(report, path)
