@@ -142,6 +142,11 @@ def test_next_position_names_recordings_from_their_angles(qtbot, window):
         rec = window.sessions.session.recording(s.id)
         assert s.name == f"h 0°, δ {head_angles(rec.events)[1]:g}°"
     assert window.browser.table.item(1, 3).text() == "180"  # δ in the browser
+    table = window.browser.table  # the names whole, on one line, however narrow the dock
+    window.browser.resize(200, 400)
+    for row in range(table.rowCount()):
+        text = table.item(row, 0).text()
+        assert table.columnWidth(0) >= table.fontMetrics().horizontalAdvance(text), text
 
 
 def test_next_position_on_a_real_head_asks_the_operator(qtbot, window, monkeypatch):

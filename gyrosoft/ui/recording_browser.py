@@ -79,10 +79,13 @@ class RecordingBrowser(QWidget):
             | QAbstractItemView.EditTrigger.EditKeyPressed
             | QAbstractItemView.EditTrigger.SelectedClicked
         )
+        # Every column as wide as its contents, names on one line, and a scroll bar when the dock
+        # is narrower: a name squeezed to "h 45°…" no longer says which position it is.
         header = self.table.horizontalHeader()
-        header.setSectionResizeMode(0, QHeaderView.ResizeMode.Stretch)
-        for column in range(1, len(COLUMNS)):
+        for column in range(len(COLUMNS)):
             header.setSectionResizeMode(column, QHeaderView.ResizeMode.ResizeToContents)
+        header.setStretchLastSection(True)
+        self.table.setWordWrap(False)
         self.table.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAsNeeded)
         self.means: dict[tuple[int, int], str] = {}  # (id, samples) -> the means' text
         self._mean_jobs: set[int] = set()
