@@ -74,22 +74,22 @@ class ChannelSpec:
         problems = []
         if not self.name.strip() or len(self.name) > MAX_NAME:
             problems.append(
-                QT_TRANSLATE_NOOP(CONTEXT, "The name must be 1 to {0} characters.").format(MAX_NAME)
+                QT_TRANSLATE_NOOP("Channels", "The name must be 1 to {0} characters.").format(MAX_NAME)
             )
         if len(self.unit) > MAX_UNIT:
             problems.append(
-                QT_TRANSLATE_NOOP(CONTEXT, "The unit must be at most {0} characters.").format(MAX_UNIT)
+                QT_TRANSLATE_NOOP("Channels", "The unit must be at most {0} characters.").format(MAX_UNIT)
             )
         if not (math.isfinite(self.scale) and self.scale != 0.0 and 1e-12 <= abs(self.scale) <= 1e12):
             problems.append(
-                QT_TRANSLATE_NOOP(CONTEXT, "The scale must be a number from 1e-12 to 1e12, not 0.")
+                QT_TRANSLATE_NOOP("Channels", "The scale must be a number from 1e-12 to 1e12, not 0.")
             )
         if not (math.isfinite(self.offset) and abs(self.offset) <= 1e12):
-            problems.append(QT_TRANSLATE_NOOP(CONTEXT, "The offset must be a number within ±1e12."))
+            problems.append(QT_TRANSLATE_NOOP("Channels", "The offset must be a number within ±1e12."))
         if not self.y_auto and not (
             math.isfinite(self.y_min) and math.isfinite(self.y_max) and self.y_max > self.y_min
         ):
-            problems.append(QT_TRANSLATE_NOOP(CONTEXT, "The range's top must be above its bottom."))
+            problems.append(QT_TRANSLATE_NOOP("Channels", "The range's top must be above its bottom."))
         return problems
 
     def to_dict(self) -> dict[str, Any]:

@@ -99,14 +99,14 @@ class AcquisitionSettings:
         if not _finite(self.step_ms) or not 1.0 <= self.step_ms <= MAX_STEP_MS:
             bad(
                 "step_ms",
-                QT_TRANSLATE_NOOP(CONTEXT, "Step must be from 1 to {max:g} ms (got {value})."),
+                QT_TRANSLATE_NOOP("Settings", "Step must be from 1 to {max:g} ms (got {value})."),
                 max=MAX_STEP_MS,
                 value=self.step_ms,
             )
         if not isinstance(self.points, int) or not 1 <= self.points <= MAX_POINTS:
             bad(
                 "points",
-                QT_TRANSLATE_NOOP(CONTEXT, "Points must be a whole number from 1 to {max} (got {value})."),
+                QT_TRANSLATE_NOOP("Settings", "Points must be a whole number from 1 to {max} (got {value})."),
                 max=MAX_POINTS,
                 value=self.points,
             )
@@ -117,7 +117,7 @@ class AcquisitionSettings:
             bad(
                 "points",
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Settings",
                     "Step/Points gives a sample period of {period:.3g} µs; the shortest is "
                     "{min:g} µs ({rate:g} samples/s per channel).",
                 ),
@@ -128,14 +128,14 @@ class AcquisitionSettings:
         if not isinstance(self.channels, int) or not 1 <= self.channels <= MAX_CHANNELS:
             bad(
                 "channels",
-                QT_TRANSLATE_NOOP(CONTEXT, "Channels must be from 1 to {max} (got {value})."),
+                QT_TRANSLATE_NOOP("Settings", "Channels must be from 1 to {max} (got {value})."),
                 max=MAX_CHANNELS,
                 value=self.channels,
             )
         if not _finite(self.gain) or not MIN_GAIN <= self.gain <= MAX_GAIN:
             bad(
                 "gain",
-                QT_TRANSLATE_NOOP(CONTEXT, "Gain must be from {min:g} to {max:g} (got {value})."),
+                QT_TRANSLATE_NOOP("Settings", "Gain must be from {min:g} to {max:g} (got {value})."),
                 min=MIN_GAIN,
                 max=MAX_GAIN,
                 value=self.gain,
@@ -145,7 +145,9 @@ class AcquisitionSettings:
             if not _finite(value) or abs(value) > MAX_ABS_VOLTS:
                 bad(
                     name,
-                    QT_TRANSLATE_NOOP(CONTEXT, "Input range ends must be within ±{max:g} V (got {value})."),
+                    QT_TRANSLATE_NOOP(
+                        "Settings", "Input range ends must be within ±{max:g} V (got {value})."
+                    ),
                     max=MAX_ABS_VOLTS,
                     value=value,
                 )
@@ -153,7 +155,8 @@ class AcquisitionSettings:
             bad(
                 "vmax",
                 QT_TRANSLATE_NOOP(
-                    CONTEXT, "The input range's upper end ({vmax} V) must be above its lower end ({vmin} V)."
+                    "Settings",
+                    "The input range's upper end ({vmax} V) must be above its lower end ({vmin} V).",
                 ),
                 vmin=self.vmin,
                 vmax=self.vmax,
@@ -162,7 +165,7 @@ class AcquisitionSettings:
             bad(
                 "vmax",
                 QT_TRANSLATE_NOOP(
-                    CONTEXT, "The input range ({vmin} V to {vmax} V) must be at least {min:g} V wide."
+                    "Settings", "The input range ({vmin} V to {vmax} V) must be at least {min:g} V wide."
                 ),
                 vmin=self.vmin,
                 vmax=self.vmax,
@@ -172,7 +175,7 @@ class AcquisitionSettings:
             bad(
                 "length_s",
                 QT_TRANSLATE_NOOP(
-                    CONTEXT, "Recording length must be from 0 (until Stop) to {max:g} s (got {value})."
+                    "Settings", "Recording length must be from 0 (until Stop) to {max:g} s (got {value})."
                 ),
                 max=MAX_LENGTH_S,
                 value=self.length_s,
@@ -181,7 +184,8 @@ class AcquisitionSettings:
             bad(
                 "length_s",
                 QT_TRANSLATE_NOOP(
-                    CONTEXT, "Recording length {value:g} s is shorter than one sample period ({period:g} s)."
+                    "Settings",
+                    "Recording length {value:g} s is shorter than one sample period ({period:g} s).",
                 ),
                 value=self.length_s,
                 period=self.sample_period_s,

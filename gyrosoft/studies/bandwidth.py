@@ -29,7 +29,7 @@ from gyrosoft.analysis.calibration.bandwidth import (
     bandwidth,
     fit_sine,
 )
-from gyrosoft.analysis.calibration.common import CONTEXT, CalibrationError, note
+from gyrosoft.analysis.calibration.common import CalibrationError, note
 from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 from gyrosoft.studies.progress import Cancel, Progress, check
 from gyrosoft.studies.still_spans import row_at
@@ -130,7 +130,7 @@ def inputs_from_session(
             notes.append(
                 note(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT,
+                        "Calibration",
                         "Recording {name!r} does not say its generator frequency (no generator event, "
                         "no f_Hz=… in its notes, its name not “50 Hz”): left out.",
                     ),
@@ -143,7 +143,7 @@ def inputs_from_session(
             except CalibrationError as exc:
                 notes.append(
                     note(
-                        QT_TRANSLATE_NOOP(CONTEXT, "Recording {name!r}: {reason} Left out."),
+                        QT_TRANSLATE_NOOP("Calibration", "Recording {name!r}: {reason} Left out."),
                         name=summary.name,
                         reason=exc.message,  # a Message: the window translates it too
                     )
@@ -164,13 +164,13 @@ def inputs_from_csv(path: Path) -> tuple[BandwidthInput, ...]:
     except (OSError, UnicodeDecodeError) as exc:
         raise CalibrationError(
             note(
-                QT_TRANSLATE_NOOP(CONTEXT, "It cannot be read ({reason})."),
+                QT_TRANSLATE_NOOP("Calibration", "It cannot be read ({reason})."),
                 reason=getattr(exc, "strerror", exc),
             )
         ) from None
     lines = [line for line in text.splitlines() if line.strip()]
     if not lines:
-        raise CalibrationError(note(QT_TRANSLATE_NOOP(CONTEXT, "The file is empty.")))
+        raise CalibrationError(note(QT_TRANSLATE_NOOP("Calibration", "The file is empty.")))
     delimiter = max(",;\t", key=lambda d: lines[0].count(d))
     rows = list(csv.reader(io.StringIO("\n".join(lines)), delimiter=delimiter))
     header = [h.strip() for h in rows[0]]
@@ -179,7 +179,7 @@ def inputs_from_csv(path: Path) -> tuple[BandwidthInput, ...]:
             raise CalibrationError(
                 note(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT,
+                        "Calibration",
                         "The header has no column {column} (the frequency table needs f_Hz, amplitude_V).",
                     ),
                     column=column,
@@ -196,7 +196,8 @@ def inputs_from_csv(path: Path) -> tuple[BandwidthInput, ...]:
         if not (math.isfinite(f) and math.isfinite(a)):
             raise CalibrationError(
                 note(
-                    QT_TRANSLATE_NOOP(CONTEXT, "Row {row}: f_Hz and amplitude_V must be numbers."), row=number
+                    QT_TRANSLATE_NOOP("Calibration", "Row {row}: f_Hz and amplitude_V must be numbers."),
+                    row=number,
                 )
             )
         out.append(BandwidthInput(f, a, source=f"{Path(path).name}, row {number}"))

@@ -14,7 +14,6 @@ from dataclasses import asdict, dataclass
 from typing import Any
 
 from gyrosoft.analysis.calibration.common import (
-    CONTEXT,
     LAB_GRAVITY_MPS2,
     CalibrationError,
     angle_key,
@@ -108,13 +107,16 @@ def _position_notes(positions: Sequence[Position], used: Sequence[int]) -> list[
             reason = (
                 note(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT, "Position {number} (h = {h:g}°, δ = {delta:g}°): codes clipped, left out."
+                        "Calibration",
+                        "Position {number} (h = {h:g}°, δ = {delta:g}°): codes clipped, left out.",
                     ),
                     **where,
                 )
                 if p.clipped_samples
                 else note(
-                    QT_TRANSLATE_NOOP(CONTEXT, "Position {number} (h = {h:g}°, δ = {delta:g}°): left out."),
+                    QT_TRANSLATE_NOOP(
+                        "Calibration", "Position {number} (h = {h:g}°, δ = {delta:g}°): left out."
+                    ),
                     **where,
                 )
             )
@@ -126,7 +128,8 @@ def _position_notes(positions: Sequence[Position], used: Sequence[int]) -> list[
             notes.append(
                 note(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT, "Position {number} (h = {h:g}°, δ = {delta:g}°): {lost} samples were lost."
+                        "Calibration",
+                        "Position {number} (h = {h:g}°, δ = {delta:g}°): {lost} samples were lost.",
                     ),
                     lost=p.lost_samples,
                     **where,
@@ -136,7 +139,7 @@ def _position_notes(positions: Sequence[Position], used: Sequence[int]) -> list[
             notes.append(
                 note(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT,
+                        "Calibration",
                         "Position {number} (h = {h:g}°, δ = {delta:g}°): its spread is far above the "
                         "others'; measure it again.",
                     ),
@@ -150,7 +153,7 @@ def _need(used: Sequence[int], minimum: int) -> None:
     if len(used) < minimum:
         raise CalibrationError(
             note(
-                QT_TRANSLATE_NOOP(CONTEXT, "Too few positions: {n} usable, at least {needed} needed."),
+                QT_TRANSLATE_NOOP("Calibration", "Too few positions: {n} usable, at least {needed} needed."),
                 n=len(used),
                 needed=minimum,
             )
@@ -188,7 +191,7 @@ def run(
             raise CalibrationError(
                 note(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT,
+                        "Calibration",
                         "The factory method needs positions 1–4 (h = 0°; δ = 0°, 180°, 90°, 270°); "
                         "missing: {missing}.",
                     ),
@@ -207,7 +210,11 @@ def run(
         tilts = {k[0] for k in readings}
         if len(tilts) > 1:
             raise CalibrationError(
-                note(QT_TRANSLATE_NOOP(CONTEXT, "The Fourier reduction needs every position at one tilt h."))
+                note(
+                    QT_TRANSLATE_NOOP(
+                        "Calibration", "The Fourier reduction needs every position at one tilt h."
+                    )
+                )
             )
         keys = list(readings)
         result = fourier_reduction(
@@ -232,7 +239,8 @@ def run(
                 raise CalibrationError(
                     note(
                         QT_TRANSLATE_NOOP(
-                            CONTEXT, "All positions are at the same angles: there is nothing to calibrate by."
+                            "Calibration",
+                            "All positions are at the same angles: there is nothing to calibrate by.",
                         )
                     )
                 )

@@ -22,7 +22,7 @@ from gyrosoft.analysis.noise import fitting
 from gyrosoft.analysis.noise.allan import DEFAULT_CONFIDENCE, AllanDeviation, allan_deviation
 from gyrosoft.analysis.noise.correlation import Autocorrelation, autocorrelation
 from gyrosoft.analysis.noise.models import MODEL_NAMES
-from gyrosoft.analysis.noise.problems import CONTEXT, NoiseError, Problem
+from gyrosoft.analysis.noise.problems import NoiseError, Problem
 from gyrosoft.analysis.noise.shaping import ShapingFilter, shaping_filter, simulate
 from gyrosoft.analysis.noise.spectrum import Spectrum, default_segment, periodogram, welch
 from gyrosoft.analysis.noise.stats import Statistics, Units, mean_of, statistics
@@ -269,7 +269,7 @@ def run(
             notes.append(
                 Problem(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT, "the Allan deviation used {used} of {total} samples (runs too short for 2τ0)"
+                        "Noise", "the Allan deviation used {used} of {total} samples (runs too short for 2τ0)"
                     ),
                     {"used": result.allan.n_samples_used, "total": read.n_rows},
                 )
@@ -312,7 +312,7 @@ def spectra(
     longest = max(r.size for r in runs)
     if longest < 4:
         raise NoiseError(
-            QT_TRANSLATE_NOOP(CONTEXT, "too few samples for spectra: the longest gap-free run has {n}"),
+            QT_TRANSLATE_NOOP("Noise", "too few samples for spectra: the longest gap-free run has {n}"),
             n=longest,
         )
     segment = default_segment(runs) if p.welch_segment is None else p.welch_segment
@@ -325,7 +325,7 @@ def spectra(
         notes.append(
             Problem(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Noise",
                     "Welch's estimate used {used} of {total} samples (stretches shorter than a frame)",
                 ),
                 {"used": spec.n_samples_used, "total": total},
@@ -339,7 +339,7 @@ def spectra(
         notes.append(
             Problem(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT, "the periodogram is left out: {n} samples are more than {limit} (Welch's stands)"
+                    "Noise", "the periodogram is left out: {n} samples are more than {limit} (Welch's stands)"
                 ),
                 {"n": total, "limit": p.periodogram_max_samples},
             )
@@ -373,7 +373,7 @@ def simulated_component(
 ) -> SimulatedComponent:
     """Simulate the result's shaping filter for as many samples as the longest measured run."""
     if result.shaping is None or not result.shaping.valid or result.acf is None or result.welch is None:
-        raise NoiseError(QT_TRANSLATE_NOOP(CONTEXT, "no valid shaping filter to simulate"))
+        raise NoiseError(QT_TRANSLATE_NOOP("Noise", "no valid shaping filter to simulate"))
     fs = result.data.sample_rate_hz
     n = result.data.longest_segment if n_samples is None else n_samples
     volts = simulate(result.shaping, n, fs, np.random.default_rng(seed))

@@ -14,7 +14,7 @@ import math
 import re
 from pathlib import Path
 
-from gyrosoft.analysis.calibration.common import CONTEXT, CalibrationError, angle_key, note
+from gyrosoft.analysis.calibration.common import CalibrationError, angle_key, note
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
 
 Plan = list[tuple[float, float]]
@@ -25,12 +25,12 @@ _SEPARATORS = re.compile(r"[;\s]+")
 def _angles(h: float, delta: float, line: int) -> tuple[float, float]:
     if not (math.isfinite(h) and math.isfinite(delta)):
         raise CalibrationError(
-            note(QT_TRANSLATE_NOOP(CONTEXT, "Line {line}: an angle is not a number."), line=line)
+            note(QT_TRANSLATE_NOOP("Calibration", "Line {line}: an angle is not a number."), line=line)
         )
     if not 0.0 <= h <= 90.0:
         raise CalibrationError(
             note(
-                QT_TRANSLATE_NOOP(CONTEXT, "Line {line}: the tilt h must be 0…90° (got {h:g}°)."),
+                QT_TRANSLATE_NOOP("Calibration", "Line {line}: the tilt h must be 0…90° (got {h:g}°)."),
                 line=line,
                 h=h,
             )
@@ -55,14 +55,16 @@ def parse_plan(text: str) -> Plan:
         if len(values) != 2:
             raise CalibrationError(
                 note(
-                    QT_TRANSLATE_NOOP(CONTEXT, "Line {line}: expected two numbers, h and δ (got {text!r})."),
+                    QT_TRANSLATE_NOOP(
+                        "Calibration", "Line {line}: expected two numbers, h and δ (got {text!r})."
+                    ),
                     line=number,
                     text=line,
                 )
             )
         plan.append(_angles(values[0], values[1], number))
     if not plan:
-        raise CalibrationError(note(QT_TRANSLATE_NOOP(CONTEXT, "The plan has no positions.")))
+        raise CalibrationError(note(QT_TRANSLATE_NOOP("Calibration", "The plan has no positions.")))
     return plan
 
 
@@ -72,12 +74,17 @@ def read_plan_csv(path: Path) -> Plan:
     try:
         if path.stat().st_size > MAX_PLAN_BYTES:
             raise CalibrationError(
-                note(QT_TRANSLATE_NOOP(CONTEXT, "The file is larger than {mb} MB."), mb=MAX_PLAN_BYTES >> 20)
+                note(
+                    QT_TRANSLATE_NOOP("Calibration", "The file is larger than {mb} MB."),
+                    mb=MAX_PLAN_BYTES >> 20,
+                )
             )
         raw = path.read_bytes()
     except OSError as exc:
         raise CalibrationError(
-            note(QT_TRANSLATE_NOOP(CONTEXT, "It cannot be read ({reason})."), reason=exc.strerror or exc)
+            note(
+                QT_TRANSLATE_NOOP("Calibration", "It cannot be read ({reason})."), reason=exc.strerror or exc
+            )
         ) from None
     try:
         text = raw.decode("utf-8-sig")
@@ -86,7 +93,7 @@ def read_plan_csv(path: Path) -> Plan:
     lines = text.splitlines()
     first = next((i for i, line in enumerate(lines) if line.strip()), None)
     if first is None:
-        raise CalibrationError(note(QT_TRANSLATE_NOOP(CONTEXT, "The file is empty.")))
+        raise CalibrationError(note(QT_TRANSLATE_NOOP("Calibration", "The file is empty.")))
     delimiter = max(",;\t", key=lambda d: lines[first].count(d))
     rows = list(csv.reader(io.StringIO("\n".join(lines[first:])), delimiter=delimiter))
     header = [h.strip() for h in rows[0]]
@@ -95,7 +102,7 @@ def read_plan_csv(path: Path) -> Plan:
             raise CalibrationError(
                 note(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT, "The header has no column {column} (a plan needs h_deg and delta_deg)."
+                        "Calibration", "The header has no column {column} (a plan needs h_deg and delta_deg)."
                     ),
                     column=column,
                 )
@@ -111,7 +118,7 @@ def read_plan_csv(path: Path) -> Plan:
         except (ValueError, IndexError):
             raise CalibrationError(
                 note(
-                    QT_TRANSLATE_NOOP(CONTEXT, "Line {line}: h_deg and delta_deg must be numbers."),
+                    QT_TRANSLATE_NOOP("Calibration", "Line {line}: h_deg and delta_deg must be numbers."),
                     line=number,
                 )
             ) from None
@@ -119,5 +126,5 @@ def read_plan_csv(path: Path) -> Plan:
         if not plan or angle_key(*plan[-1]) != angle_key(*angles):
             plan.append(angles)
     if not plan:
-        raise CalibrationError(note(QT_TRANSLATE_NOOP(CONTEXT, "The plan has no positions.")))
+        raise CalibrationError(note(QT_TRANSLATE_NOOP("Calibration", "The plan has no positions.")))
     return plan

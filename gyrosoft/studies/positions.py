@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from gyrosoft.acquisition.recording import RecordingView
-from gyrosoft.analysis.calibration.common import CONTEXT, angle_key, mean_and_sem, note
+from gyrosoft.analysis.calibration.common import angle_key, mean_and_sem, note
 from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 from gyrosoft.studies.progress import Cancel, Progress, check
 from gyrosoft.studies.still_spans import DEFAULT_SETTLE_S, Span, recording_spans, row_at
@@ -245,7 +245,7 @@ def positions_from_session(
         if channel >= rec.channels:
             notes.append(
                 note(
-                    QT_TRANSLATE_NOOP(CONTEXT, "Recording {name!r} has no channel {channel}."),
+                    QT_TRANSLATE_NOOP("Calibration", "Recording {name!r} has no channel {channel}."),
                     name=summary.name,
                     channel=channel,
                 )
@@ -256,7 +256,7 @@ def positions_from_session(
             notes.append(
                 note(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT,
+                        "Calibration",
                         "Recording {name!r} says nothing of the head's angles (no head events, no "
                         "h_deg=…, delta_deg=… in its name or notes): left out.",
                     ),
@@ -269,7 +269,7 @@ def positions_from_session(
             notes.append(
                 note(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT, "Recording {name!r} is shorter than one measurement: left out."
+                        "Calibration", "Recording {name!r} is shorter than one measurement: left out."
                     ),
                     name=summary.name,
                 )

@@ -13,7 +13,7 @@ import io
 import math
 from pathlib import Path
 
-from gyrosoft.analysis.calibration.common import CONTEXT, CalibrationError, angle_key, note
+from gyrosoft.analysis.calibration.common import CalibrationError, angle_key, note
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.studies.positions import Measurement, Position, flag_spread, number_visits
 
@@ -34,12 +34,17 @@ def read_positions_csv(path: Path) -> tuple[Position, ...]:
     try:
         if path.stat().st_size > MAX_CSV_BYTES:
             raise CalibrationError(
-                note(QT_TRANSLATE_NOOP(CONTEXT, "The file is larger than {mb} MB."), mb=MAX_CSV_BYTES >> 20)
+                note(
+                    QT_TRANSLATE_NOOP("Calibration", "The file is larger than {mb} MB."),
+                    mb=MAX_CSV_BYTES >> 20,
+                )
             )
         raw = path.read_bytes()
     except OSError as exc:
         raise CalibrationError(
-            note(QT_TRANSLATE_NOOP(CONTEXT, "It cannot be read ({reason})."), reason=exc.strerror or exc)
+            note(
+                QT_TRANSLATE_NOOP("Calibration", "It cannot be read ({reason})."), reason=exc.strerror or exc
+            )
         ) from None
     try:
         text = raw.decode("utf-8-sig")
@@ -48,7 +53,7 @@ def read_positions_csv(path: Path) -> tuple[Position, ...]:
     lines = text.splitlines()
     first = next((i for i, line in enumerate(lines) if line.strip()), None)
     if first is None:
-        raise CalibrationError(note(QT_TRANSLATE_NOOP(CONTEXT, "The file is empty.")))
+        raise CalibrationError(note(QT_TRANSLATE_NOOP("Calibration", "The file is empty.")))
     delimiter = max(",;\t", key=lambda d: lines[first].count(d))
     rows = list(csv.reader(io.StringIO("\n".join(lines[first:])), delimiter=delimiter))
     header = [h.strip() for h in rows[0]]
@@ -57,7 +62,7 @@ def read_positions_csv(path: Path) -> tuple[Position, ...]:
         raise CalibrationError(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "The header has no column {column} (a positions CSV needs h_deg, delta_deg, U_V).",
                 ),
                 column=missing[0],
@@ -79,7 +84,7 @@ def read_positions_csv(path: Path) -> tuple[Position, ...]:
             if not math.isfinite(x):
                 raise CalibrationError(
                     note(
-                        QT_TRANSLATE_NOOP(CONTEXT, "Row {row}: {column} is not a number ({text!r})."),
+                        QT_TRANSLATE_NOOP("Calibration", "Row {row}: {column} is not a number ({text!r})."),
                         row=number,
                         column=name,
                         text=cell.strip(),
@@ -88,7 +93,7 @@ def read_positions_csv(path: Path) -> tuple[Position, ...]:
             parsed.append(x)
         values.append((number, *parsed))
     if not values:
-        raise CalibrationError(note(QT_TRANSLATE_NOOP(CONTEXT, "The file has a header but no rows.")))
+        raise CalibrationError(note(QT_TRANSLATE_NOOP("Calibration", "The file has a header but no rows.")))
     positions: list[Position] = []
     group: list[tuple[int, float, float, float]] = []
     for row in [*values, None]:

@@ -15,7 +15,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 from gyrosoft.acquisition.recording import RecordingView
-from gyrosoft.analysis.calibration.common import CONTEXT, CalibrationError, angle_key, note
+from gyrosoft.analysis.calibration.common import CalibrationError, angle_key, note
 from gyrosoft.analysis.still import still_segments
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.storage.spans import first_row_at
@@ -120,7 +120,7 @@ def still_spans(
         raise CalibrationError(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "Found {found} still segments in the recording, but {given} positions' angles given.",
                 ),
                 found=len(segments),

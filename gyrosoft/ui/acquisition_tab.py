@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from PySide6.QtCore import Qt, QTimer, Signal
+from PySide6.QtCore import QCoreApplication, Qt, QTimer, Signal
 from PySide6.QtWidgets import QHeaderView, QSplitter, QTableView, QVBoxLayout, QWidget
 
 from gyrosoft.acquisition.adc import Scale
@@ -156,7 +156,7 @@ class AcquisitionTab(QWidget):
             self.plots.set_markers([])
             return
         snap = rec.snapshot()
-        self.plots.set_markers(markers_of(snap.events, snap.gaps, rec.sample_rate_hz, self.tr))
+        self.plots.set_markers(markers_of(snap.events, snap.gaps, rec.sample_rate_hz))
 
     # --- the readout --------------------------------------------------------------------------
     def readout_span(self) -> tuple[float, float] | None:
@@ -227,7 +227,7 @@ class AcquisitionTab(QWidget):
         return codes[0] if codes.shape[0] else None
 
 
-def markers_of(events, gaps, rate: float, tr) -> list[Marker]:
+def markers_of(events, gaps, rate: float) -> list[Marker]:
     """Head turns (with their angles), gaps and restarts as plot markers, in time order."""
     markers = []
     for e in events:
@@ -238,7 +238,15 @@ def markers_of(events, gaps, rate: float, tr) -> list[Marker]:
                 continue
             markers.append(Marker(e.index / rate, "head", label))
         elif e.kind == "segment":
-            markers.append(Marker(e.index / rate, "restart", tr("restart")))
+            markers.append(
+                Marker(e.index / rate, "restart", QCoreApplication.translate("AcquisitionTab", "restart"))
+            )
     for g in gaps:
-        markers.append(Marker(g.index / rate, "gap", tr("gap: {0} lost").format(f"{g.count:,}")))
+        markers.append(
+            Marker(
+                g.index / rate,
+                "gap",
+                QCoreApplication.translate("AcquisitionTab", "gap: {0} lost").format(f"{g.count:,}"),
+            )
+        )
     return sorted(markers, key=lambda m: m.time_s)

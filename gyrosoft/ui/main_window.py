@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pyqtgraph.exporters as pg_exporters
 from PySide6.QtCore import QByteArray, QCoreApplication, Qt, QTimer, QUrl
-from PySide6.QtGui import QAction, QCloseEvent, QDesktopServices, QGuiApplication, QKeySequence
+from PySide6.QtGui import QAction, QActionGroup, QCloseEvent, QDesktopServices, QGuiApplication, QKeySequence
 from PySide6.QtWidgets import (
     QDialog,
     QDockWidget,
@@ -42,8 +42,10 @@ from gyrosoft.ui.export_flow import ExportDialog, ExportRequest, export_work
 from gyrosoft.ui.head_panel import HeadPanel, PositionDialog, next_position
 from gyrosoft.ui.icons import standard
 from gyrosoft.ui.jobs import JobRunner
+from gyrosoft.ui.language import LANGUAGES, TRANSLATIONS, chosen_language
 from gyrosoft.ui.plots import AxesConfig
 from gyrosoft.ui.recording_browser import RecordingBrowser
+from gyrosoft.ui.retranslate import switch
 from gyrosoft.ui.session_manager import IMPORT_SUFFIXES, SessionManager
 from gyrosoft.ui.settings_dialog import SettingsDialog
 from gyrosoft.ui.status_bar import StatusFields
@@ -64,6 +66,8 @@ class MainWindow(QMainWindow):
         sections, warning = self.settings_file.read()
         self.settings, settings_warning = self.settings_file.load_acquisition()
         self.prefs: dict = sections.get("ui", {}) if isinstance(sections.get("ui"), dict) else {}
+        # Before any widget exists: every text below is made in this language.
+        TRANSLATIONS.install(chosen_language(self.prefs.get("language")))
         self.device_spec, spec_warning = self._initial_device(device_spec)
         self.workspace = Workspace(self)
         self.jobs = JobRunner(self)
@@ -117,9 +121,7 @@ class MainWindow(QMainWindow):
             action.setIcon(standard(icon))
         if shortcut is not None:
             action.setShortcut(QKeySequence(shortcut))
-            action.setToolTip(
-                f"{text} ({QKeySequence(shortcut).toString(QKeySequence.SequenceFormat.NativeText)})"
-            )
+            _tip_with_shortcut(action)
         action.triggered.connect(slot)
         return action
 
@@ -297,6 +299,17 @@ class MainWindow(QMainWindow):
                 self.browser_dock.toggleViewAction(),
             ]
         )
+        view_menu.addSeparator()
+        self.language_menu = view_menu.addMenu(self.tr("Language"))
+        self.language_menu.setObjectName("menu_language")
+        group = QActionGroup(self)
+        for code, name in LANGUAGES:  # each name in its own language, so anyone finds theirs
+            action = self.language_menu.addAction(name)
+            action.setObjectName(f"action_language_{code}")
+            action.setCheckable(True)
+            action.setChecked(code == TRANSLATIONS.language)
+            action.setActionGroup(group)
+            action.triggered.connect(lambda _checked=False, code=code: self.set_language(code))
         help_menu = menu.addMenu(self.tr("&Help"))
         help_menu.addAction(self.action_about)
         toolbar = self.addToolBar(self.tr("Main"))
@@ -309,6 +322,32 @@ class MainWindow(QMainWindow):
         )
         toolbar.addSeparator()
         toolbar.addActions([self.action_save_picture, self.action_export_excel, self.action_export_text])
+
+    # --- language -------------------------------------------------------------------------------
+    def set_language(self, code: str) -> None:
+        """Switch the whole window to *code* in place and remember it: the session, the recording
+        shown and a running acquisition go on as they were."""
+        switch(self, lambda: TRANSLATIONS.install(code))
+        self._save_pref("language", code)
+        self.findChild(QAction, f"action_language_{TRANSLATIONS.language}").setChecked(True)
+        self.retranslate()
+
+    def retranslate(self) -> None:
+        """Write again the texts filled in with values, which the switch cannot match."""
+        for action in self.findChildren(QAction):
+            if not action.shortcut().isEmpty():
+                _tip_with_shortcut(action)
+        self._update_title()
+        if self.workspace.live:
+            self._update_status()
+        elif self.recording is not None:
+            self._show_recording_status(self.recording)
+        else:
+            self._show_idle_status()
+        for tab in (self.acq_tab, self.calibration_tab, self.noise_tab):
+            retranslate = getattr(tab, "retranslate", None)
+            if callable(retranslate):
+                retranslate()
 
     # --- geometry ---------------------------------------------------------------------------
     def _restore_geometry(self) -> None:
@@ -864,6 +903,10 @@ class MainWindow(QMainWindow):
         angles = head_angles(rec.events)
         if angles is not None:
             self.head_panel.show_angles(*angles)
+        self._show_recording_status(rec)
+        self._update_actions()
+
+    def _show_recording_status(self, rec: RecordingView) -> None:
         snap = rec.snapshot()
         self.status.show(
             Status(
@@ -879,7 +922,6 @@ class MainWindow(QMainWindow):
             list(snap.clipped),
             rec.info.device.description,
         )
-        self._update_actions()
 
     def _fill_recent(self) -> None:
         self.recent_menu.clear()
@@ -906,6 +948,11 @@ class MainWindow(QMainWindow):
             return []
         paths = [Path(u.toLocalFile()) for u in event.mimeData().urls() if u.isLocalFile()]
         return [p for p in paths if p.suffix.lower() in (*IMPORT_SUFFIXES, ".gyro")]
+
+
+def _tip_with_shortcut(action: QAction) -> None:
+    keys = action.shortcut().toString(QKeySequence.SequenceFormat.NativeText)
+    action.setToolTip(f"{action.text()} ({keys})")
 
 
 def _angles(value) -> tuple[float, float]:

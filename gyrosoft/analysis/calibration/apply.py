@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from gyrosoft.analysis.calibration.common import CONTEXT, CalibrationError, note
+from gyrosoft.analysis.calibration.common import CalibrationError, note
 from gyrosoft.analysis.calibration.factory import FactoryResult
 from gyrosoft.analysis.calibration.fourier import FourierResult
 from gyrosoft.analysis.calibration.least_squares import LeastSquaresResult
@@ -66,7 +66,7 @@ def channel_scale(result: CalibrationResult) -> ChannelScale:
             raise CalibrationError(
                 note(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT,
+                        "Calibration",
                         "This calibration leaves the bias Δa undetermined, so it gives no offset to apply; "
                         "calibrate with positions at two tilts h.",
                     )
@@ -74,5 +74,7 @@ def channel_scale(result: CalibrationResult) -> ChannelScale:
             )
         scale, offset, method = k.value, k.value * da.value, "least_squares"
     if not (math.isfinite(scale) and scale != 0 and math.isfinite(offset)):
-        raise CalibrationError(note(QT_TRANSLATE_NOOP(CONTEXT, "The scale factor is zero or not a number.")))
+        raise CalibrationError(
+            note(QT_TRANSLATE_NOOP("Calibration", "The scale factor is zero or not a number."))
+        )
     return ChannelScale(float(scale), float(offset), result.local_g_mps2, method)

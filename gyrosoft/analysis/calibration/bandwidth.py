@@ -19,7 +19,6 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from gyrosoft.analysis.calibration.common import (
-    CONTEXT,
     FAIL,
     INCONCLUSIVE,
     PASS,
@@ -65,7 +64,7 @@ def fit_sine(
         raise CalibrationError(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "{f:g} Hz cannot be measured at {rate:g} samples/s: the frequency must be below half "
                     "the sample rate.",
                 ),
@@ -78,7 +77,7 @@ def fit_sine(
         raise CalibrationError(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT, "The recording at {f:g} Hz holds fewer than {cycles} cycles of the sine."
+                    "Calibration", "The recording at {f:g} Hz holds fewer than {cycles} cycles of the sine."
                 ),
                 f=freq_hz,
                 cycles=MIN_CYCLES,
@@ -168,18 +167,23 @@ def bandwidth(
         raise CalibrationError(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT, "The frequency check needs amplitudes at two frequencies at least (got {n})."
+                    "Calibration",
+                    "The frequency check needs amplitudes at two frequencies at least (got {n}).",
                 ),
                 n=int(f.size),
             )
         )
     if np.unique(f).size != f.size:
         raise CalibrationError(
-            note(QT_TRANSLATE_NOOP(CONTEXT, "Two recordings are at the same frequency; keep one of them."))
+            note(
+                QT_TRANSLATE_NOOP(
+                    "Calibration", "Two recordings are at the same frequency; keep one of them."
+                )
+            )
         )
     if not (np.all(np.isfinite(amp)) and np.all(amp > 0) and np.all(f > 0)):
         raise CalibrationError(
-            note(QT_TRANSLATE_NOOP(CONTEXT, "Frequencies and amplitudes must be positive numbers."))
+            note(QT_TRANSLATE_NOOP("Calibration", "Frequencies and amplitudes must be positive numbers."))
         )
     order = np.argsort(f)
     f, amp = f[order], amp[order]
@@ -192,7 +196,8 @@ def bandwidth(
         notes.append(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT, "No amplitude at {ref:g} Hz: ratios are to the lowest frequency, {low:g} Hz."
+                    "Calibration",
+                    "No amplitude at {ref:g} Hz: ratios are to the lowest frequency, {low:g} Hz.",
                 ),
                 ref=reference_hz,
                 low=float(f[0]),
@@ -213,7 +218,7 @@ def bandwidth(
         notes.append(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "The amplitude did not fall by 3 dB up to {high:g} Hz: the −3 dB frequency is higher.",
                 ),
                 high=float(f[-1]),

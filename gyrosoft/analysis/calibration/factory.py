@@ -17,7 +17,6 @@ from typing import Any
 import numpy as np
 
 from gyrosoft.analysis.calibration.common import (
-    CONTEXT,
     LAB_GRAVITY_MPS2,
     CalibrationError,
     Estimate,
@@ -125,16 +124,18 @@ def factory_method(
     for i, g in enumerate(groups, start=1):
         if len(g) == 0:
             raise CalibrationError(
-                note(QT_TRANSLATE_NOOP(CONTEXT, "Position {number} has no readings."), number=i)
+                note(QT_TRANSLATE_NOOP("Calibration", "Position {number} has no readings."), number=i)
             )
     stats = [mean_and_sem(g) for g in groups]
     u = np.array([m for m, _ in stats])
     su = np.array([s for _, s in stats])
     if not np.all(np.isfinite(u)):
-        raise CalibrationError(note(QT_TRANSLATE_NOOP(CONTEXT, "A reading is not a finite number.")))
+        raise CalibrationError(note(QT_TRANSLATE_NOOP("Calibration", "A reading is not a finite number.")))
     if u[0] == u[1]:
         raise CalibrationError(
-            note(QT_TRANSLATE_NOOP(CONTEXT, "Positions 1 and 2 read the same: the scale factor is zero."))
+            note(
+                QT_TRANSLATE_NOOP("Calibration", "Positions 1 and 2 read the same: the scale factor is zero.")
+            )
         )
     notes: list[Message] = []
     single = [i for i, g in enumerate(groups, start=1) if len(g) < 2]
@@ -142,7 +143,7 @@ def factory_method(
         notes.append(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "Positions {positions} have a single reading: no spread, so no uncertainties.",
                 ),
                 positions=", ".join(map(str, single)),
@@ -152,7 +153,7 @@ def factory_method(
         notes.append(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "U1 is below U2: the sensor reads −g with its axis up (mounted or wired the other "
                     "way round); Ku is negative.",
                 )

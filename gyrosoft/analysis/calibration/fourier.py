@@ -22,7 +22,6 @@ from typing import Any
 import numpy as np
 
 from gyrosoft.analysis.calibration.common import (
-    CONTEXT,
     LAB_GRAVITY_MPS2,
     CalibrationError,
     Estimate,
@@ -85,7 +84,7 @@ def _equal_steps(delta_deg: np.ndarray) -> np.ndarray:
         raise CalibrationError(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "The Fourier reduction needs a full turn in equal steps: {n} positions should be "
                     "{step:g}° apart.",
                 ),
@@ -106,7 +105,7 @@ def fourier_reduction(
         raise CalibrationError(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "The Fourier reduction needs at least {needed} positions of a full turn (got {n}).",
                 ),
                 needed=MIN_STEPS,
@@ -117,7 +116,7 @@ def fourier_reduction(
     c = math.cos(math.radians(h_deg))
     if c < 1e-6:
         raise CalibrationError(
-            note(QT_TRANSLATE_NOOP(CONTEXT, "At h = 90° turning the table does not change the input."))
+            note(QT_TRANSLATE_NOOP("Calibration", "At h = 90° turning the table does not change the input."))
         )
     n = u.size
     x = np.column_stack(
@@ -156,13 +155,13 @@ def fourier_reduction(
 
     if abs(k1) < 1e-12:
         raise CalibrationError(
-            note(QT_TRANSLATE_NOOP(CONTEXT, "The output does not follow the turn: K1 is zero."))
+            note(QT_TRANSLATE_NOOP("Calibration", "The output does not follow the turn: K1 is zero."))
         )
     if h_deg != 0:
         notes.append(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "At h = {h:g}° the constant input sin h on the y axis adds its own terms to the "
                     "DC coefficient (and Kzy·sin h to the first harmonic).",
                 ),
@@ -172,7 +171,7 @@ def fourier_reduction(
     notes.append(
         note(
             QT_TRANSLATE_NOOP(
-                CONTEXT, "One turn gives K0 + (K2 + Kxx)·c²/2 and K2 − Kxx, not K0, K2 and Kxx apart."
+                "Calibration", "One turn gives K0 + (K2 + Kxx)·c²/2 and K2 − Kxx, not K0, K2 and Kxx apart."
             )
         )
     )

@@ -18,7 +18,6 @@ import numpy as np
 from scipy import stats
 
 from gyrosoft.analysis.calibration.common import (
-    CONTEXT,
     LAB_GRAVITY_MPS2,
     CalibrationError,
     Estimate,
@@ -177,20 +176,24 @@ def least_squares(
     u = np.atleast_1d(np.asarray(u_v, float))
     if not (h.shape == d.shape == u.shape) or u.size == 0:
         raise CalibrationError(
-            note(QT_TRANSLATE_NOOP(CONTEXT, "Least squares needs positions, each with h, δ and a reading."))
+            note(
+                QT_TRANSLATE_NOOP(
+                    "Calibration", "Least squares needs positions, each with h, δ and a reading."
+                )
+            )
         )
     if not np.all(np.isfinite(u)):
-        raise CalibrationError(note(QT_TRANSLATE_NOOP(CONTEXT, "A reading is not a finite number.")))
+        raise CalibrationError(note(QT_TRANSLATE_NOOP("Calibration", "A reading is not a finite number.")))
     if nominal_k_v_per_g is not None and not (math.isfinite(nominal_k_v_per_g) and nominal_k_v_per_g != 0):
         raise CalibrationError(
-            note(QT_TRANSLATE_NOOP(CONTEXT, "The nominal scale factor must be a non-zero number."))
+            note(QT_TRANSLATE_NOOP("Calibration", "The nominal scale factor must be a non-zero number."))
         )
     plan = check_plan(h, d, terms, nominal_k_v_per_g)
     if not plan.estimable["K"]:
         raise CalibrationError(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "These positions do not determine the scale factor K (cos δ cos h does not vary "
                     "independently of the other columns); no parameter can be given.",
                 )
@@ -219,7 +222,7 @@ def least_squares(
             notes.append(
                 note(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT,
+                        "Calibration",
                         "The residuals scatter {ratio:.1f} times more than the readings do: the model "
                         "misses something (angle errors, terms not modelled, a disturbed position).",
                     ),
@@ -231,7 +234,7 @@ def least_squares(
         notes.append(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT, "Uncertainties come from the readings' spread, as no position is to spare."
+                    "Calibration", "Uncertainties come from the readings' spread, as no position is to spare."
                 )
             )
         )
@@ -292,7 +295,7 @@ def least_squares(
         notes.append(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "Positions at (h, δ) = {positions} stand out from the fit (externally studentized "
                     "residual beyond the 5 % Bonferroni limit): measure them again.",
                 ),

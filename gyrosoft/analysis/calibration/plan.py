@@ -22,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from gyrosoft.analysis.calibration.common import CONTEXT, CalibrationError, finite_or_none, input_axes, note
+from gyrosoft.analysis.calibration.common import CalibrationError, finite_or_none, input_axes, note
 from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 
 RANK_RTOL = 1e-8  # singular values below this fraction of the largest count as zero
@@ -51,7 +51,7 @@ def _check_terms(terms: Sequence[str]) -> tuple[str, ...]:
     if unknown:
         raise CalibrationError(
             note(
-                QT_TRANSLATE_NOOP(CONTEXT, "Unknown model term {term} (known: {known})."),
+                QT_TRANSLATE_NOOP("Calibration", "Unknown model term {term} (known: {known})."),
                 term=unknown[0],
                 known=", ".join(TERMS),
             )
@@ -208,7 +208,7 @@ def _notes(h: np.ndarray, n_rows: int, groups, silent: set[str], nominal: bool, 
     notes = [
         note(
             QT_TRANSLATE_NOOP(
-                CONTEXT,
+                "Calibration",
                 "The manual's first two columns are identical (cos δ cos h): Kz and Kz·δM enter only as "
                 "K = Kz(1 + δM); no plan can determine them apart, only K.",
             )
@@ -217,14 +217,17 @@ def _notes(h: np.ndarray, n_rows: int, groups, silent: set[str], nominal: bool, 
     if nominal:
         notes.append(
             note(
-                QT_TRANSLATE_NOOP(CONTEXT, "δM is given against the nominal scale factor: δM = K/Kz_nom − 1.")
+                QT_TRANSLATE_NOOP(
+                    "Calibration", "δM is given against the nominal scale factor: δM = K/Kz_nom − 1."
+                )
             )
         )
     else:
         notes.append(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT, "δM needs a nominal (passport) scale factor to compare K with; none was given."
+                    "Calibration",
+                    "δM needs a nominal (passport) scale factor to compare K with; none was given.",
                 )
             )
         )
@@ -235,7 +238,7 @@ def _notes(h: np.ndarray, n_rows: int, groups, silent: set[str], nominal: bool, 
             notes.append(
                 note(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT,
+                        "Calibration",
                         "All positions are at h = 0°, where the −sin h column is zero: μ34 does not "
                         "affect any reading and stays undetermined (Δa is determined). Add positions at "
                         "a second tilt h.",
@@ -246,7 +249,7 @@ def _notes(h: np.ndarray, n_rows: int, groups, silent: set[str], nominal: bool, 
             notes.append(
                 note(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT,
+                        "Calibration",
                         "All positions are at one tilt h = {h:g}°: the constant and −sin h columns are "
                         "proportional, so Δa and μ34 are confounded (only Δa − μ34·sin h is determined). "
                         "Add positions at a second tilt h.",
@@ -257,7 +260,9 @@ def _notes(h: np.ndarray, n_rows: int, groups, silent: set[str], nominal: bool, 
         elif len(group) == 1 and group[0] in silent:
             notes.append(
                 note(
-                    QT_TRANSLATE_NOOP(CONTEXT, "{parameter} does not affect any reading at these positions."),
+                    QT_TRANSLATE_NOOP(
+                        "Calibration", "{parameter} does not affect any reading at these positions."
+                    ),
                     parameter=symbols,
                 )
             )
@@ -265,7 +270,7 @@ def _notes(h: np.ndarray, n_rows: int, groups, silent: set[str], nominal: bool, 
             notes.append(
                 note(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT,
+                        "Calibration",
                         "{parameters} cannot be told apart by these positions: they enter only together.",
                     ),
                     parameters=symbols,
@@ -275,7 +280,7 @@ def _notes(h: np.ndarray, n_rows: int, groups, silent: set[str], nominal: bool, 
         notes.append(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "K is not determined, so neither are Δa, μ33, μ34 and the other terms, which are "
                     "ratios to it.",
                 )
@@ -285,7 +290,7 @@ def _notes(h: np.ndarray, n_rows: int, groups, silent: set[str], nominal: bool, 
         notes.append(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "No position to spare (positions {n} ≤ rank {rank}): the fit passes through every "
                     "reading and cannot check itself; add positions.",
                 ),
@@ -304,7 +309,7 @@ def check_plan(
     d = np.atleast_1d(np.asarray(delta_deg, float))
     if h.shape != d.shape or h.size == 0:
         raise CalibrationError(
-            note(QT_TRANSLATE_NOOP(CONTEXT, "A plan needs positions, each with its h and δ."))
+            note(QT_TRANSLATE_NOOP("Calibration", "A plan needs positions, each with its h and δ."))
         )
     terms = _check_terms(terms)
     nominal = nominal_k_v_per_g is not None
@@ -316,7 +321,7 @@ def check_plan(
         notes.append(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "a_z² + a_x² + a_y² = 1 at every position: K2, Kxx, Kyy and Δa can never all be "
                     "separated; leave one of the three terms out.",
                 )
@@ -327,7 +332,7 @@ def check_plan(
         notes.append(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "The plan is ill-conditioned (condition number {cond:.3g}): the positions barely "
                     "separate some parameters, whose uncertainties will be large.",
                 ),

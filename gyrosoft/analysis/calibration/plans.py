@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from gyrosoft.analysis.calibration.common import CONTEXT, CalibrationError, note
+from gyrosoft.analysis.calibration.common import CalibrationError, note
 from gyrosoft.analysis.calibration.factory import FACTORY_POSITIONS
 from gyrosoft.analysis.calibration.fourier import MIN_STEPS
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
@@ -21,7 +21,7 @@ def _step_divides(step_deg: float, span: float) -> int:
         raise CalibrationError(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT, "The step must divide {span:g}° into whole steps (got {step:g}°)."
+                    "Calibration", "The step must divide {span:g}° into whole steps (got {step:g}°)."
                 ),
                 span=span,
                 step=step_deg,
@@ -43,7 +43,7 @@ def full_turn_plan(n: int = 12, h_deg: float = 0.0) -> Plan:
     if n < MIN_STEPS:
         raise CalibrationError(
             note(
-                QT_TRANSLATE_NOOP(CONTEXT, "A full turn needs at least {needed} steps (got {n})."),
+                QT_TRANSLATE_NOOP("Calibration", "A full turn needs at least {needed} steps (got {n})."),
                 needed=MIN_STEPS,
                 n=n,
             )

@@ -21,7 +21,6 @@ from typing import Any
 import numpy as np
 
 from gyrosoft.analysis.calibration.common import (
-    CONTEXT,
     LAB_GRAVITY_MPS2,
     CalibrationError,
     Estimate,
@@ -160,7 +159,9 @@ def static_characteristic(
     if u.size < 3:
         raise CalibrationError(
             note(
-                QT_TRANSLATE_NOOP(CONTEXT, "The static characteristic needs at least 3 positions (got {n})."),
+                QT_TRANSLATE_NOOP(
+                    "Calibration", "The static characteristic needs at least 3 positions (got {n})."
+                ),
                 n=int(u.size),
             )
         )
@@ -171,7 +172,8 @@ def static_characteristic(
         raise CalibrationError(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT, "All positions give the same input ({input:g} g): no characteristic to fit."
+                    "Calibration",
+                    "All positions give the same input ({input:g} g): no characteristic to fit.",
                 ),
                 input=float(a[0]),
             )
@@ -191,7 +193,7 @@ def static_characteristic(
         notes.append(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "Only {distinct} distinct inputs: the line's residuals say little about nonlinearity.",
                 ),
                 distinct=distinct,
@@ -212,7 +214,7 @@ def static_characteristic(
         notes.append(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "K2 needs at least {needed} distinct inputs and 4 positions; this plan has {distinct} "
                     "and {n}.",
                 ),
@@ -225,7 +227,7 @@ def static_characteristic(
         notes.append(
             note(
                 QT_TRANSLATE_NOOP(
-                    CONTEXT,
+                    "Calibration",
                     "Misalignment is not in this model: its share of each reading (−μ33·sin δ cos h − "
                     "μ34·sin h) shows in the residuals, the nonlinearity and K2; the least-squares "
                     "calibration separates it.",

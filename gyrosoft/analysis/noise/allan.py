@@ -30,7 +30,7 @@ from scipy.stats import chi2
 
 from gyrosoft.analysis.noise.allan_sums import COARSE_M, allan_sums
 from gyrosoft.analysis.noise.jsonable import array, ints, num, nums, unnum
-from gyrosoft.analysis.noise.problems import CONTEXT, NoiseError
+from gyrosoft.analysis.noise.problems import NoiseError
 from gyrosoft.analysis.noise.stats import Units, check_samples
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
 
@@ -351,7 +351,7 @@ def allan_deviation(
     """
     if not 0 < confidence < 1:
         raise NoiseError(
-            QT_TRANSLATE_NOOP(CONTEXT, "the confidence must be between 0 and 1, got {confidence}"),
+            QT_TRANSLATE_NOOP("Noise", "the confidence must be between 0 and 1, got {confidence}"),
             confidence=confidence,
         )
     check_samples(runs, 3)
@@ -372,7 +372,7 @@ def allan_deviation(
     if ms.size == 0:
         raise NoiseError(
             QT_TRANSLATE_NOOP(
-                CONTEXT, "too few samples for an Allan deviation: the longest gap-free run has {n}"
+                "Noise", "too few samples for an Allan deviation: the longest gap-free run has {n}"
             ),
             n=longest,
         )

@@ -37,7 +37,7 @@ from scipy.optimize import least_squares
 from gyrosoft.analysis.noise import models
 from gyrosoft.analysis.noise.correlation import Autocorrelation
 from gyrosoft.analysis.noise.jsonable import num, num_dict, unnum, unnum_dict
-from gyrosoft.analysis.noise.problems import CONTEXT, Problem
+from gyrosoft.analysis.noise.problems import Problem
 from gyrosoft.analysis.noise.spectrum import Spectrum, window_values
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
 
@@ -455,7 +455,7 @@ def fit_psd(
             name,
             "psd",
             data.size,
-            QT_TRANSLATE_NOOP(CONTEXT, "too few spectral bins ({bins}) to fit {params} parameters"),
+            QT_TRANSLATE_NOOP("Noise", "too few spectral bins ({bins}) to fit {params} parameters"),
             bins=data.size,
             params=n_theta,
         )
@@ -482,7 +482,7 @@ def fit_psd(
         starts = [_theta(spec, p, floor, floor_ref, fs) for p, floor in _starts(name, hints, seeds)]
         res = _solve(residuals, starts, spec)
         if res is None:
-            return _failed(name, "psd", data.size, QT_TRANSLATE_NOOP(CONTEXT, "the fit did not converge"))
+            return _failed(name, "psd", data.size, QT_TRANSLATE_NOOP("Noise", "the fit did not converge"))
         res_x, cost = res.x, float(res.cost)
     e = expected(res_x)
     # Fisher information ω·Σ (∂E/∂θ)(∂E/∂θ)ᵀ/E², from central differences of E.
@@ -587,7 +587,7 @@ def fit_acf(
             name,
             "acf",
             data.size,
-            QT_TRANSLATE_NOOP(CONTEXT, "too few lags ({lags}) to fit {params} parameters"),
+            QT_TRANSLATE_NOOP("Noise", "too few lags ({lags}) to fit {params} parameters"),
             lags=data.size,
             params=n_theta,
         )
@@ -605,7 +605,7 @@ def fit_acf(
     starts = [_theta(spec, p, floor, floor_ref, fs) for p, floor in _starts(name, hints, seeds)]
     res = _solve(residuals, starts, spec)
     if res is None:
-        return _failed(name, "acf", data.size, QT_TRANSLATE_NOOP(CONTEXT, "the fit did not converge"))
+        return _failed(name, "acf", data.size, QT_TRANSLATE_NOOP("Noise", "the fit did not converge"))
     x = res.x
     fitted = model_values(x)
     jac = np.zeros((lags.size, x.size))

@@ -33,7 +33,7 @@ from scipy.signal import lfilter
 
 from gyrosoft.analysis.noise import models
 from gyrosoft.analysis.noise.jsonable import num, num_dict, unnum, unnum_dict
-from gyrosoft.analysis.noise.problems import CONTEXT, Problem
+from gyrosoft.analysis.noise.problems import Problem
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
 
 
@@ -119,7 +119,7 @@ def shaping_filter(model: str, params: Mapping[str, float], floor_a: float = 0.0
             model,
             p,
             floor_a,
-            QT_TRANSLATE_NOOP(CONTEXT, "no shaping filter: σ and μ must be positive (σ = {sigma}, μ = {mu})"),
+            QT_TRANSLATE_NOOP("Noise", "no shaping filter: σ and μ must be positive (σ = {sigma}, μ = {mu})"),
             sigma=sigma,
             mu=mu,
         )
@@ -135,7 +135,7 @@ def shaping_filter(model: str, params: Mapping[str, float], floor_a: float = 0.0
             p,
             floor_a,
             QT_TRANSLATE_NOOP(
-                CONTEXT,
+                "Noise",
                 "not a valid correlation function: |c|·ω0 = {cw0:.4g} exceeds b·μ = {bmu:.4g} (its spectral "
                 "density would be negative), so no shaping filter exists",
             ),

@@ -24,7 +24,7 @@ import scipy.fft as sfft
 from scipy.signal import get_window
 
 from gyrosoft.analysis.noise.jsonable import array, num, nums, unnum
-from gyrosoft.analysis.noise.problems import CONTEXT, NoiseError
+from gyrosoft.analysis.noise.problems import NoiseError
 from gyrosoft.analysis.noise.stats import check_samples, mean_of
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
 
@@ -122,7 +122,7 @@ def window_values(window: str, length: int) -> np.ndarray:
     try:
         return np.asarray(get_window(window, length, fftbins=True), dtype=np.float64)
     except (ValueError, TypeError):
-        raise NoiseError(QT_TRANSLATE_NOOP(CONTEXT, "unknown window {window!r}"), window=window) from None
+        raise NoiseError(QT_TRANSLATE_NOOP("Noise", "unknown window {window!r}"), window=window) from None
 
 
 def welch_dof(w: np.ndarray, hop: int, frames_per_segment: Sequence[int]) -> float:
@@ -160,17 +160,17 @@ def welch(
     check_samples(segments, 2)
     length = default_segment(segments) if segment is None else int(segment)
     if length < 2:
-        raise NoiseError(QT_TRANSLATE_NOOP(CONTEXT, "the Welch segment must be at least 2 samples"))
+        raise NoiseError(QT_TRANSLATE_NOOP("Noise", "the Welch segment must be at least 2 samples"))
     if not 0.0 <= overlap < 1.0:
         raise NoiseError(
-            QT_TRANSLATE_NOOP(CONTEXT, "the overlap must be from 0 up to (not including) 1, got {overlap}"),
+            QT_TRANSLATE_NOOP("Noise", "the overlap must be from 0 up to (not including) 1, got {overlap}"),
             overlap=overlap,
         )
     usable = [s for s in segments if s.size >= length]
     if not usable:
         raise NoiseError(
             QT_TRANSLATE_NOOP(
-                CONTEXT,
+                "Noise",
                 "no gap-free stretch is as long as one Welch segment ({length} samples; the longest "
                 "has {longest})",
             ),

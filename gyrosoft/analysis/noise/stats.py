@@ -16,7 +16,7 @@ import numpy as np
 from scipy import stats as sstats
 
 from gyrosoft.analysis.noise.jsonable import array, ints, num, nums, unnum
-from gyrosoft.analysis.noise.problems import CONTEXT, NoiseError
+from gyrosoft.analysis.noise.problems import NoiseError
 from gyrosoft.bench import KYIV_HEIGHT_M, KYIV_LATITUDE_DEG, normal_gravity
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
 
@@ -176,17 +176,17 @@ def check_samples(segments: Sequence[np.ndarray], minimum: int) -> int:
     n = sum(int(s.size) for s in segments)
     if n < minimum:
         raise NoiseError(
-            QT_TRANSLATE_NOOP(CONTEXT, "too few samples: {n} (at least {minimum} are needed)"),
+            QT_TRANSLATE_NOOP("Noise", "too few samples: {n} (at least {minimum} are needed)"),
             n=n,
             minimum=minimum,
         )
     if not all(np.isfinite(s).all() for s in segments):
-        raise NoiseError(QT_TRANSLATE_NOOP(CONTEXT, "the signal holds values that are not finite numbers"))
+        raise NoiseError(QT_TRANSLATE_NOOP("Noise", "the signal holds values that are not finite numbers"))
     lo = min(float(s.min()) for s in segments if s.size)
     hi = max(float(s.max()) for s in segments if s.size)
     if hi == lo:
         raise NoiseError(
-            QT_TRANSLATE_NOOP(CONTEXT, "the signal is constant ({value} V): it has no random component"),
+            QT_TRANSLATE_NOOP("Noise", "the signal is constant ({value} V): it has no random component"),
             value=lo,
         )
     return n

@@ -50,7 +50,7 @@ def uncertainty(value: float | None, std: float | None) -> str:
 def pm(value: float | None, std: float | None, unit: str = "") -> str:
     """``value ± std unit``."""
     if value is None or not math.isfinite(value):
-        return QCoreApplication.translate(CONTEXT, "not determined")
+        return QCoreApplication.translate("CalibrationTab", "not determined")
     unit = f" {unit}" if unit else ""
     spread = uncertainty(value, std)
     return f"{number(value, std)} ± {spread}{unit}" if spread else f"{number(value, std)}{unit}"
@@ -58,12 +58,12 @@ def pm(value: float | None, std: float | None, unit: str = "") -> str:
 
 def verdict(word: str | None) -> str:
     words = {
-        "pass": QCoreApplication.translate(CONTEXT, "pass"),
-        "fail": QCoreApplication.translate(CONTEXT, "fail"),
-        "inconclusive": QCoreApplication.translate(CONTEXT, "inconclusive"),
+        "pass": QCoreApplication.translate("CalibrationTab", "pass"),
+        "fail": QCoreApplication.translate("CalibrationTab", "fail"),
+        "inconclusive": QCoreApplication.translate("CalibrationTab", "inconclusive"),
     }
     return words.get(word or "", word or "")
 
 
 def angles(h_deg: float, delta_deg: float) -> str:
-    return QCoreApplication.translate(CONTEXT, "h = {0:g}°, δ = {1:g}°").format(h_deg, delta_deg)
+    return QCoreApplication.translate("CalibrationTab", "h = {0:g}°, δ = {1:g}°").format(h_deg, delta_deg)

@@ -1,0 +1,107 @@
+"""The interface's language: English (the source), Ukrainian and Russian.
+
+:class:`Translations` installs Gyrosoft's compiled translations (``gyrosoft_uk.qm`` …, built
+from ``resources/translations/*.ts`` by the build, see setup.py) and Qt's own (the standard
+buttons of message boxes and file dialogs), and makes the language's :class:`QLocale` the
+default, so numbers the window formats follow it (:func:`localized`). The language is chosen
+from the system locale unless the user picked one (View → Language), which the window keeps in
+its settings file.
+"""
+
+from __future__ import annotations
+
+import importlib.resources
+import string
+from typing import Any
+
+from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QTranslator
+
+import gyrosoft.resources
+
+#: The languages offered: code, and the name in that language (the menu shows it untranslated).
+LANGUAGES: tuple[tuple[str, str], ...] = (("en", "English"), ("uk", "Українська"), ("ru", "Русский"))
+CODES = tuple(code for code, _ in LANGUAGES)
+LOCALES = {"en": QLocale.Language.English, "uk": QLocale.Language.Ukrainian, "ru": QLocale.Language.Russian}
+COUNTRIES = {"en": QLocale.Country.UnitedStates, "uk": QLocale.Country.Ukraine, "ru": QLocale.Country.Russia}
+
+
+def system_language(locale: QLocale | None = None) -> str:
+    """The first of the system's preferred UI languages that Gyrosoft speaks, else English."""
+    for name in (locale or QLocale.system()).uiLanguages():
+        code = name.replace("_", "-").split("-")[0].lower()
+        if code in CODES:
+            return code
+    return "en"
+
+
+def chosen_language(stored: Any) -> str:
+    """The language stored in the settings if it is one Gyrosoft speaks, else the system's."""
+    return stored if isinstance(stored, str) and stored in CODES else system_language()
+
+
+def translations_folder():
+    return importlib.resources.files(gyrosoft.resources) / "translations"
+
+
+class Translations:
+    """The translators installed on the application for one language at a time."""
+
+    def __init__(self) -> None:
+        self.language = "en"
+        self._installed: list[QTranslator] = []
+
+    def install(self, code: str) -> bool:
+        """Switch the application to *code*; False when its compiled translation is missing
+        (then the interface stays in English). Qt sends every widget a LanguageChange event."""
+        app = QCoreApplication.instance()
+        for translator in self._installed:
+            app.removeTranslator(translator)
+        self._installed = []
+        found = True
+        if code != "en":
+            own = QTranslator()
+            with importlib.resources.as_file(translations_folder() / f"gyrosoft_{code}.qm") as path:
+                found = own.load(str(path))
+            if found:
+                self._installed.append(own)
+            qt = QTranslator()
+            if qt.load(f"qtbase_{code}", QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)):
+                self._installed.append(qt)
+        for translator in self._installed:
+            app.installTranslator(translator)
+        self.language = code if found else "en"
+        QLocale.setDefault(QLocale(LOCALES[self.language], COUNTRIES[self.language]))
+        return found
+
+
+#: The application's one set of translators (windows come and go, the application stays).
+TRANSLATIONS = Translations()
+
+
+def localized(text: str) -> str:
+    """A number formatted by Python (``.`` decimal point, ``,`` grouping) in the default
+    locale's marks: ``3.25`` is ``3,25`` in Ukrainian and Russian."""
+    locale = QLocale()
+    point, group = locale.decimalPoint(), locale.groupSeparator()
+    if point == "." and group == ",":
+        return text
+    return text.translate(str.maketrans({".": point, ",": group}))
+
+
+class LocaleFormatter(string.Formatter):
+    """``str.format`` whose numeric fields (``{0:g}``, ``{n}`` of a float …) come out in the
+    default locale's decimal mark; text fields are left alone."""
+
+    def format_field(self, value: Any, format_spec: str) -> str:
+        text = super().format_field(value, format_spec)
+        if isinstance(value, float) or (isinstance(value, int) and not isinstance(value, bool)):
+            return localized(text)
+        return text
+
+
+_FORMATTER = LocaleFormatter()
+
+
+def fill(template: str, *args: Any, **kwargs: Any) -> str:
+    """*template* (a translated text) filled in, numbers in the locale's marks."""
+    return _FORMATTER.format(template, *args, **kwargs)
