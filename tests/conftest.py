@@ -21,6 +21,7 @@ def config_dir(tmp_path, monkeypatch):
     folder = tmp_path / "config"
     monkeypatch.setenv("GYROSOFT_CONFIG_DIR", str(folder))
     monkeypatch.setenv("GYROSOFT_DATA_DIR", str(tmp_path / "data"))
+    monkeypatch.setenv("GYROSOFT_LANGUAGE", "en")  # the tests read English, whatever the machine's locale
     return folder
 
 

@@ -10,6 +10,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "packaging" / "linux" / "install-desktop-entry.sh"
+QM_MAGIC = bytes.fromhex("3cb86418caef9c95cd211cbf60a1bddd")  # the first bytes of every Qt .qm file
 
 
 def test_desktop_entry_installs_with_the_programs_path(tmp_path):
@@ -35,7 +36,8 @@ def test_desktop_entry_refuses_a_missing_program(tmp_path):
 
 def test_the_wheel_holds_every_module_and_the_package_data(tmp_path):
     """Built as a user's pip builds it: every module of gyrosoft/ and the resources folder
-    (icons, firmware) as gyrosoft.resources, found there by importlib.resources."""
+    (icons, firmware, translations with their compiled .qm) as gyrosoft.resources, found there
+    by importlib.resources."""
     subprocess.run(
         [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(ROOT)],
         check=True,
@@ -48,6 +50,10 @@ def test_the_wheel_holds_every_module_and_the_package_data(tmp_path):
     assert not missing, f"not in the wheel (add their packages to pyproject's packages): {missing}"
     for data in ("icons/gyrosoft.svg", "firmware/main.py", "firmware/gyrolink.py", "firmware/README.md"):
         assert f"gyrosoft/resources/{data}" in names
+    for lang in ("uk", "ru"):  # compiled by the build (setup.py), beside the sources they came from
+        assert f"gyrosoft/resources/translations/gyrosoft_{lang}.ts" in names
+        qm = zipfile.ZipFile(wheel).read(f"gyrosoft/resources/translations/gyrosoft_{lang}.qm")
+        assert qm[:16] == QM_MAGIC and len(qm) > 50_000
     site = tmp_path / "site"
     zipfile.ZipFile(wheel).extractall(site)
     code = (

@@ -19,6 +19,7 @@ from gyrosoft.acquisition.ring import RingBuffer
 from gyrosoft.analysis.levels import CodeStats, StatsAccumulator, code_stats
 from gyrosoft.storage.spans import codes_in, rows_of_indices
 from gyrosoft.ui.jobs import JobCancelled, JobRunner
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.plots import LivePlots, Marker
 from gyrosoft.ui.readout import Readout
 from gyrosoft.ui.row_header import RowIndexHeader
@@ -210,7 +211,7 @@ class AcquisitionTab(QWidget):
             elif not cancelled and not error and rec is self.recording:
                 self.readout.show_stats(self.workspace.channels, rec.conversion, result, span, cursors, at)
 
-        self.readout.span_label.setText(self.tr("Summing {0} samples…").format(f"{r1 - r0:,}"))
+        self.readout.span_label.setText(fill(self.tr("Summing {0} samples…"), f"{r1 - r0:,}"))
         self._stats_job = self.jobs.run(work, done)
 
     def _sample_at(self, t: float) -> np.ndarray | None:
@@ -246,7 +247,7 @@ def markers_of(events, gaps, rate: float) -> list[Marker]:
             Marker(
                 g.index / rate,
                 "gap",
-                QCoreApplication.translate("AcquisitionTab", "gap: {0} lost").format(f"{g.count:,}"),
+                fill(QCoreApplication.translate("AcquisitionTab", "gap: {0} lost"), f"{g.count:,}"),
             )
         )
     return sorted(markers, key=lambda m: m.time_s)

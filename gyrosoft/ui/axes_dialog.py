@@ -19,6 +19,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.plots import AxesConfig
 from gyrosoft.ui.settings_dialog import ERROR_STYLE
 
@@ -99,7 +100,7 @@ class AxesDialog(QDialog):
                 raise ValueError
             return value
         except ValueError:
-            problems.append(self.tr("{0}: “{1}” is not a number.").format(what, edit.text()))
+            problems.append(fill(self.tr("{0}: “{1}” is not a number."), what, edit.text()))
             return math.nan
 
     def _revalidate(self) -> None:

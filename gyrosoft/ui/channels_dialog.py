@@ -25,6 +25,7 @@ from PySide6.QtWidgets import (
 )
 
 from gyrosoft.channels import CONTEXT, DEFAULT_LOAD_OHM, ChannelSpec, in_celsius, in_g, in_volts
+from gyrosoft.ui.language import fill
 
 COLUMNS = ("shown", "name", "unit", "scale", "offset", "colour", "auto", "min", "max")
 CHECKABLE = {"shown", "auto"}
@@ -181,7 +182,7 @@ class ChannelsDialog(QDialog):
             spec = self._row_spec(row)
             for text in spec.validate():
                 problems.append(
-                    self.tr("Channel {0}: {1}").format(row, QCoreApplication.translate(CONTEXT, text))
+                    fill(self.tr("Channel {0}: {1}"), row, QCoreApplication.translate(CONTEXT, text))
                 )
         self.errors.setText("\n".join(problems))
         self.buttons.button(QDialogButtonBox.StandardButton.Ok).setEnabled(not problems)

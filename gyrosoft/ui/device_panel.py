@@ -32,6 +32,7 @@ from PySide6.QtWidgets import (
 
 from gyrosoft.acquisition.serial_device import SerialOptions, list_ports
 from gyrosoft.devices import KINDS, DeviceSpecError, open_device, serial_options, serial_spec
+from gyrosoft.ui.language import fill
 
 BAUD_RATES = (9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600, 1000000, 2000000)
 MIN_BAUD, MAX_BAUD = 50, 100_000_000  # as SerialOptions.validate accepts
@@ -286,8 +287,8 @@ class DevicePanel(QWidget):
             if not name:
                 found["replay_file"] = self.tr("Choose the file to replay.")
             elif not Path(name).expanduser().is_file():
-                found["replay_file"] = self.tr("There is no file “{0}”: choose the file to replay.").format(
-                    name
+                found["replay_file"] = fill(
+                    self.tr("There is no file “{0}”: choose the file to replay."), name
                 )
         if kind == "serial":
             if not self.port_url():
@@ -300,21 +301,26 @@ class DevicePanel(QWidget):
                     )
                 )
             if self._baud() is None:
-                found["baud"] = self.tr(
-                    "“{0}” is not a baud rate: choose one from the list, or type a whole number "
-                    "from {1} to {2}."
-                ).format(self.baud.currentText(), MIN_BAUD, MAX_BAUD)
+                found["baud"] = fill(
+                    self.tr(
+                        "“{0}” is not a baud rate: choose one from the list, or type a whole number "
+                        "from {1} to {2}."
+                    ),
+                    self.baud.currentText(),
+                    MIN_BAUD,
+                    MAX_BAUD,
+                )
         if found:
             return found
         try:
             open_device(self.spec())
         except DeviceSpecError as exc:
             if kind == "sim":
-                found["sim_options"] = self.tr("These simulator options cannot be used: {0}.").format(
-                    exc.detail
+                found["sim_options"] = fill(
+                    self.tr("These simulator options cannot be used: {0}."), exc.detail
                 )
             else:
-                found["device"] = self.tr("These port options cannot be used: {0}.").format(exc.detail)
+                found["device"] = fill(self.tr("These port options cannot be used: {0}."), exc.detail)
         return found
 
     def problem(self) -> str:

@@ -31,6 +31,7 @@ from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.storage.export import ExportCancelled, ExportError, ExportOptions, export_recording
 from gyrosoft.storage.session_workbook import write_session_workbook
 from gyrosoft.ui.jobs import Cancelled, JobCancelled, JobError, Progress
+from gyrosoft.ui.language import fill
 
 
 @dataclass(frozen=True)
@@ -89,14 +90,15 @@ class ExportDialog(QDialog):
         self.only_span = QCheckBox(objectName="export_span")
         if view_span is not None:
             self.only_span.setText(
-                self.tr("Only the span shown in the plot: {0:.6g} … {1:.6g} s").format(*view_span)
+                fill(self.tr("Only the span shown in the plot: {0:.6g} … {1:.6g} s"), *view_span)
             )
         self.only_span.setVisible(view_span is not None)
         self.what = QComboBox(objectName="export_what")
         self.what.addItem(self.tr("This recording"), False)
         self.what.addItem(
-            self.tr("The whole session: {0} recordings, a sheet each, and a summary").format(
-                recordings_in_session
+            fill(
+                self.tr("The whole session: {0} recordings, a sheet each, and a summary"),
+                recordings_in_session,
             ),
             True,
         )

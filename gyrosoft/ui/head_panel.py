@@ -21,6 +21,8 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from gyrosoft.ui.language import fill
+
 #: The factory method's four positions, in order: (label, δ in degrees) with h = 0.
 POSITIONS = (("1: +1 g", 0.0), ("2: −1 g", 180.0), ("3: 0 g", 90.0), ("4: 0 g", 270.0))
 
@@ -53,8 +55,8 @@ class HeadPanel(QWidget):
         form.addRow(self.tr("Rotation δ:"), self.delta)
         grid = QGridLayout()
         for i, (label, delta) in enumerate(POSITIONS):
-            button = QPushButton(self.tr("Position {0}").format(label), objectName=f"head_position_{i + 1}")
-            button.setToolTip(self.tr("h = 0°, δ = {0:g}°").format(delta))
+            button = QPushButton(fill(self.tr("Position {0}"), label), objectName=f"head_position_{i + 1}")
+            button.setToolTip(fill(self.tr("h = 0°, δ = {0:g}°"), delta))
             button.clicked.connect(lambda _=False, d=delta: self.set_angles(0.0, d))
             grid.addWidget(button, i // 2, i % 2)
         layout = QVBoxLayout(self)
@@ -118,7 +120,7 @@ class PositionDialog(QDialog):
         super().__init__(parent)
         self.setObjectName("position_dialog")
         self.setWindowTitle(self.tr("Next position"))
-        big = QLabel(self.tr("Turn the dividing head to\nh = {0:g}°,  δ = {1:g}°").format(h_deg, delta_deg))
+        big = QLabel(fill(self.tr("Turn the dividing head to\nh = {0:g}°,  δ = {1:g}°"), h_deg, delta_deg))
         font = big.font()
         font.setPointSizeF(font.pointSizeF() * 1.8)
         font.setBold(True)

@@ -11,6 +11,7 @@ its settings file.
 from __future__ import annotations
 
 import importlib.resources
+import os
 import string
 from typing import Any
 
@@ -35,8 +36,12 @@ def system_language(locale: QLocale | None = None) -> str:
 
 
 def chosen_language(stored: Any) -> str:
-    """The language stored in the settings if it is one Gyrosoft speaks, else the system's."""
-    return stored if isinstance(stored, str) and stored in CODES else system_language()
+    """The language stored in the settings if it is one Gyrosoft speaks, else
+    ``$GYROSOFT_LANGUAGE`` (scripts, screenshots and tests fix it so), else the system's."""
+    for wanted in (stored, os.environ.get("GYROSOFT_LANGUAGE")):
+        if isinstance(wanted, str) and wanted in CODES:
+            return wanted
+    return system_language()
 
 
 def translations_folder():

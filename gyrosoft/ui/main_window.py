@@ -42,7 +42,7 @@ from gyrosoft.ui.export_flow import ExportDialog, ExportRequest, export_work
 from gyrosoft.ui.head_panel import HeadPanel, PositionDialog, next_position
 from gyrosoft.ui.icons import standard
 from gyrosoft.ui.jobs import JobRunner
-from gyrosoft.ui.language import LANGUAGES, TRANSLATIONS, chosen_language
+from gyrosoft.ui.language import LANGUAGES, TRANSLATIONS, chosen_language, fill
 from gyrosoft.ui.plots import AxesConfig
 from gyrosoft.ui.recording_browser import RecordingBrowser
 from gyrosoft.ui.retranslate import switch
@@ -111,7 +111,7 @@ class MainWindow(QMainWindow):
         try:
             open_device(stored)
         except DeviceSpecError as exc:
-            return "sim", self.tr("Stored device unusable ({0}); using the simulator.").format(exc)
+            return "sim", fill(self.tr("Stored device unusable ({0}); using the simulator."), exc)
         return stored, None
 
     def _action(self, name: str, text: str, slot, icon: str | None = None, shortcut=None) -> QAction:
@@ -537,10 +537,10 @@ class MainWindow(QMainWindow):
             shown = QCoreApplication.translate("Engine", message)  # the engine's reasons are marked
             if state is State.FAILED or message == MEMORY_FULL:
                 self._next_after_stop = False
-                self.statusBar().showMessage(self.tr("Stopped: {0}").format(shown))
+                self.statusBar().showMessage(fill(self.tr("Stopped: {0}"), shown))
                 self._warn(self.tr("Acquisition stopped"), self._failure_text(shown))
             else:
-                self.statusBar().showMessage(self.tr("Stopped: {0}").format(shown), 10000)
+                self.statusBar().showMessage(fill(self.tr("Stopped: {0}"), shown), 10000)
             if self._next_after_stop:
                 self._next_after_stop = False
                 QTimer.singleShot(0, self.next_position)
@@ -550,7 +550,7 @@ class MainWindow(QMainWindow):
         if message.startswith(self.tr("write error")):  # it says itself what the file kept
             return message
         n = self.recording.n_samples if self.recording is not None else 0
-        return self.tr("{0}\n\nThe {1} samples recorded before this are kept.").format(message, f"{n:,}")
+        return fill(self.tr("{0}\n\nThe {1} samples recorded before this are kept."), message, f"{n:,}")
 
     def tick(self) -> None:
         """One display update: plot, table, readout and status bar, from what has arrived."""
@@ -614,7 +614,7 @@ class MainWindow(QMainWindow):
         elif self.sessions.is_scratch:
             self.setWindowTitle(self.tr("Scratch session — Gyrosoft"))
         else:
-            self.setWindowTitle(self.tr("{0} — Gyrosoft").format(session.path.stem))
+            self.setWindowTitle(fill(self.tr("{0} — Gyrosoft"), session.path.stem))
         self.setWindowFilePath(str(session.path) if session is not None else "")
 
     # --- settings, axes, head --------------------------------------------------------------------
@@ -689,7 +689,7 @@ class MainWindow(QMainWindow):
             self.acquisition.note(HEAD_EVENT, {"h_deg": h_deg, "delta_deg": delta_deg, "source": "operator"})
         self._save_pref("head", [h_deg, delta_deg])
         self.statusBar().showMessage(
-            self.tr("Dividing head: h = {0:g}°, δ = {1:g}°").format(h_deg, delta_deg), 5000
+            fill(self.tr("Dividing head: h = {0:g}°, δ = {1:g}°"), h_deg, delta_deg), 5000
         )
 
     def _head_controllable(self) -> bool:
@@ -733,7 +733,7 @@ class MainWindow(QMainWindow):
         except OSError as exc:
             self._warn(self.tr("Save picture"), f"{path}: {exc.strerror or exc}")
             return
-        self.statusBar().showMessage(self.tr("Saved the picture as {0}").format(path), 10000)
+        self.statusBar().showMessage(fill(self.tr("Saved the picture as {0}"), path), 10000)
 
     def _render_svg(self, path: Path) -> None:
         size = self.plots.size()
@@ -770,7 +770,7 @@ class MainWindow(QMainWindow):
         if request.span_s is not None and rec is not None:
             request = replace(request, rows=rows_between(rec, *request.span_s))
         if request.path.exists() and not self._confirm(
-            self.tr("Replace file?"), self.tr("{0} exists. Replace it?").format(request.path)
+            self.tr("Replace file?"), fill(self.tr("{0} exists. Replace it?"), request.path)
         ):
             return
         self.prefs["export_legacy"] = (
@@ -801,7 +801,7 @@ class MainWindow(QMainWindow):
         job = self.jobs.run(
             work,
             lambda path, error, cancelled: self._on_export_done(request, rows, path, error, cancelled),
-            self.tr("Writing {0}…").format(request.path.name),
+            fill(self.tr("Writing {0}…"), request.path.name),
             dialog_parent=self,
         )
         self.export_job = job
@@ -812,7 +812,7 @@ class MainWindow(QMainWindow):
         self.export_job = None
         if path:
             self.statusBar().showMessage(
-                self.tr("Exported {0} samples to {1}").format(f"{rows:,}", path), 15000
+                fill(self.tr("Exported {0} samples to {1}"), f"{rows:,}", path), 15000
             )
             if request.open_after:
                 QDesktopServices.openUrl(QUrl.fromLocalFile(path))
@@ -838,10 +838,13 @@ class MainWindow(QMainWindow):
         QMessageBox.about(
             self,
             self.tr("About Gyrosoft"),
-            self.tr(
-                "Gyrosoft {0}\n\nThe lab program for the AT-1104 accelerometer on an optical dividing "
-                "head: acquisition, statistics and export today, calibration and noise analysis next."
-            ).format(__version__),
+            fill(
+                self.tr(
+                    "Gyrosoft {0}\n\nThe lab program for the AT-1104 accelerometer on an optical dividing "
+                    "head: acquisition, statistics and export today, calibration and noise analysis next."
+                ),
+                __version__,
+            ),
         )
 
     def closeEvent(self, event: QCloseEvent) -> None:

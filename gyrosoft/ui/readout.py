@@ -27,6 +27,7 @@ from PySide6.QtWidgets import (
 from gyrosoft.acquisition.adc import Scale
 from gyrosoft.analysis.levels import CodeStats
 from gyrosoft.channels import ChannelSpec
+from gyrosoft.ui.language import fill, localized
 
 COLUMNS = ("channel", "mean", "std", "min", "max", "p2p", "n", "t1", "t2", "code", "mean_c", "std_c", "p2p_c")
 
@@ -41,7 +42,7 @@ def decimals_for(step: float | None) -> int:
 def format_value(value: float, step: float | None) -> str:
     if value is None or not math.isfinite(value):
         return "—"
-    return f"{value:.{decimals_for(step)}f}"
+    return localized(f"{value:.{decimals_for(step)}f}")
 
 
 class Readout(QWidget):
@@ -103,10 +104,15 @@ class Readout(QWidget):
         else:
             t0, t1 = span_s
             what = self.tr("Between the cursors") if cursors else self.tr("In view")
-            count = f"{stats.n:,}" if stats is not None else "0"
+            count = localized(f"{stats.n:,}") if stats is not None else "0"
             self.span_label.setText(
-                self.tr("{0}: T1 = {1:.4f} s, T2 = {2:.4f} s, ΔT = {3:.4f} s, {4} samples").format(
-                    what, t0, t1, t1 - t0, count
+                fill(
+                    self.tr("{0}: T1 = {1:.4f} s, T2 = {2:.4f} s, ΔT = {3:.4f} s, {4} samples"),
+                    what,
+                    t0,
+                    t1,
+                    t1 - t0,
+                    count,
                 )
             )
         count = len(stats.mean) if stats is not None else len(specs)
@@ -132,10 +138,10 @@ class Readout(QWidget):
                 p2p = hi - lo
                 cells["p2p"] = format_value(p2p, step)
                 if codes:
-                    cells["mean_c"] = f"{stats.mean[c]:.2f}"
-                    cells["std_c"] = f"{stats.std[c]:.2f}"
+                    cells["mean_c"] = localized(f"{stats.mean[c]:.2f}")
+                    cells["std_c"] = localized(f"{stats.std[c]:.2f}")
                     cells["p2p_c"] = f"{stats.max[c] - stats.min[c]:.0f}"
-                cells["n"] = f"{stats.n:,}"
+                cells["n"] = localized(f"{stats.n:,}")
                 self.values["mean"].append(mean)
                 self.values["std"].append(std)
                 self.values["min"].append(lo)

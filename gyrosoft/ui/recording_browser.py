@@ -33,6 +33,7 @@ from gyrosoft.analysis.levels import StatsAccumulator
 from gyrosoft.channels import ChannelSpec
 from gyrosoft.storage.session import RecordingSummary, Session, SessionError
 from gyrosoft.ui.jobs import JobCancelled
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.readout import format_value
 
 COLUMNS = ("name", "length", "h", "delta", "mean", "state")
@@ -160,12 +161,17 @@ class RecordingBrowser(QWidget):
             "recovered": self.tr("recovered after a crash"),
         }.get(s.state, s.state)
         if s.samples_lost:
-            state += self.tr(", {0} lost").format(f"{s.samples_lost:,}")
-        tip = self.tr("Started {0} · {1} channels at {2:g} S/s · {3} samples\n{4}").format(
-            started, s.channels, s.sample_rate_hz, f"{s.n_samples:,}", s.device
+            state += fill(self.tr(", {0} lost"), f"{s.samples_lost:,}")
+        tip = fill(
+            self.tr("Started {0} · {1} channels at {2:g} S/s · {3} samples\n{4}"),
+            started,
+            s.channels,
+            s.sample_rate_hz,
+            f"{s.n_samples:,}",
+            s.device,
         )
         if s.source:
-            tip += "\n" + self.tr("Imported from {0}").format(s.source)
+            tip += "\n" + fill(self.tr("Imported from {0}"), s.source)
         angles = self._angles(s.id)
         h, delta = (f"{angles[0]:g}", f"{angles[1]:g}") if angles is not None else ("", "")
         means = self.means.get((s.id, s.n_samples), "")
@@ -290,7 +296,7 @@ class RecordingBrowser(QWidget):
         name = self.table.item(self._ids.index(rid), 0).text()
         if not self.confirm(
             self.tr("Delete recording?"),
-            self.tr("Delete “{0}” and all its samples from the session? This cannot be undone.").format(name),
+            fill(self.tr("Delete “{0}” and all its samples from the session? This cannot be undone."), name),
         ):
             return
         try:

@@ -73,10 +73,12 @@ def switch(window: QWidget, install: Callable[[], object]) -> object:
     result = install()
 
     def new(text: str) -> str | None:
-        pair = old.get(text)
+        bold = text.startswith("<b>") and text.endswith("</b>")  # figure titles are set in bold
+        pair = old.get(text[3:-4] if bold else text)
         if pair is None:
             return None
         again = QCoreApplication.translate(*pair)
+        again = f"<b>{again}</b>" if bold else again
         return again if again != text else None
 
     for obj in [window, *window.findChildren(QObject)]:

@@ -19,6 +19,7 @@ from gyrosoft.storage.importing import import_table
 from gyrosoft.storage.reading import FileFormatError
 from gyrosoft.storage.session import Session, SessionError
 from gyrosoft.storage.table_recording import table_info
+from gyrosoft.ui.language import fill
 
 SCRATCH_NAME = "Scratch session.gyro"
 RECENT_KEPT = 8
@@ -54,9 +55,9 @@ class SessionManager(QObject):
                 self._use(Session.open(last))
                 return None
             except SessionError as exc:
-                warning = self.tr(
-                    "Could not reopen the last session ({0}); working in the scratch session."
-                ).format(exc)
+                warning = fill(
+                    self.tr("Could not reopen the last session ({0}); working in the scratch session."), exc
+                )
                 self._use(Session.create(self.scratch_path()))
                 return warning
         self._use(Session.create(self.scratch_path()))
@@ -76,11 +77,15 @@ class SessionManager(QObject):
             QMessageBox.information(
                 self.window,
                 self.tr("Recordings recovered"),
-                self.tr(
-                    "{0} recording(s) in {1} were left unfinished when Gyrosoft ended unexpectedly. "
-                    "Everything written up to the last second before that is kept; they are marked "
-                    "“recovered after a crash”."
-                ).format(len(session.recovered), session.path.name),
+                fill(
+                    self.tr(
+                        "{0} recording(s) in {1} were left unfinished when Gyrosoft ended unexpectedly. "
+                        "Everything written up to the last second before that is kept; they are marked "
+                        "“recovered after a crash”."
+                    ),
+                    len(session.recovered),
+                    session.path.name,
+                ),
             )
         self.session_changed.emit(session)
 
@@ -157,9 +162,10 @@ class SessionManager(QObject):
                 asked, ok = QInputDialog.getDouble(
                     self.window,
                     self.tr("Sample rate"),
-                    self.tr(
-                        "{0} does not say how fast it was sampled.\nSamples per second per channel:"
-                    ).format(path.name),
+                    fill(
+                        self.tr("{0} does not say how fast it was sampled.\nSamples per second per channel:"),
+                        path.name,
+                    ),
                     default_rate,
                     1e-6,
                     1e7,

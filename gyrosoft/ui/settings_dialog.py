@@ -28,6 +28,7 @@ from PySide6.QtWidgets import (
 
 from gyrosoft.settings import CONTEXT, MAX_CHANNELS, RANGE_PRESETS, AcquisitionSettings, SettingError
 from gyrosoft.ui.device_panel import ERROR_STYLE, DevicePanel, error_label, with_error
+from gyrosoft.ui.language import fill, localized
 
 __all__ = ["ERROR_STYLE", "FIELD_ERROR_STYLE", "SettingsDialog", "format_period", "format_rate", "translated"]
 
@@ -36,18 +37,18 @@ FIELD_ERROR_STYLE = "border: 1px solid #b00020;"
 
 def translated(error: SettingError) -> str:
     """A validation message in the user's language."""
-    return QCoreApplication.translate(CONTEXT, error.text).format(**error.params)
+    return fill(QCoreApplication.translate(CONTEXT, error.text), **error.params)
 
 
 def format_rate(rate_hz: float) -> str:
-    return f"{rate_hz:,.6g}".replace(",", " ")
+    return localized(f"{rate_hz:,.6g}".replace(",", " "))
 
 
 def format_period(period_s: float) -> str:
     for unit, scale in (("s", 1.0), ("ms", 1e-3), ("µs", 1e-6)):
         if period_s >= scale:
-            return f"{period_s / scale:.6g} {unit}"
-    return f"{period_s / 1e-6:.3g} µs"
+            return f"{localized(f'{period_s / scale:.6g}')} {unit}"
+    return f"{localized(f'{period_s / 1e-6:.3g}')} µs"
 
 
 class SettingsDialog(QDialog):
@@ -69,7 +70,7 @@ class SettingsDialog(QDialog):
         self.gain = self._line("gain", f"{settings.gain:g}")
         self.range = QComboBox(objectName="range")
         for vmin, vmax in RANGE_PRESETS:
-            self.range.addItem(self.tr("{0:g} … {1:g} V").format(vmin, vmax), (vmin, vmax))
+            self.range.addItem(fill(self.tr("{0:g} … {1:g} V"), vmin, vmax), (vmin, vmax))
         self.range.addItem(self.tr("Custom"), None)
         self.vmin = self._line("vmin", f"{settings.vmin:g}")
         self.vmax = self._line("vmax", f"{settings.vmax:g}")
@@ -196,9 +197,9 @@ class SettingsDialog(QDialog):
                 values[name] = -1 if kind is int else float("nan")
                 whole = self.tr("a whole number") if kind is int else self.tr("a number")
                 messages.setdefault(name, []).append(
-                    self.tr("“{0}” is not {1}.").format(edit.text(), whole)
+                    fill(self.tr("“{0}” is not {1}."), edit.text(), whole)
                     if text
-                    else self.tr("Enter {0}.").format(whole)
+                    else fill(self.tr("Enter {0}."), whole)
                 )
         unreadable = set(messages)
         settings = AcquisitionSettings(**values)  # type: ignore[arg-type]
@@ -225,7 +226,8 @@ class SettingsDialog(QDialog):
         elif not messages:
             self._result = settings
             self.derived.setText(
-                self.tr("{0} samples/s per channel, one every {1}; {2} samples/s in all").format(
+                fill(
+                    self.tr("{0} samples/s per channel, one every {1}; {2} samples/s in all"),
                     format_rate(settings.sample_rate_hz),
                     format_period(settings.sample_period_s),
                     format_rate(settings.sample_rate_hz * settings.channels),

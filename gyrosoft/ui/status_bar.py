@@ -10,6 +10,7 @@ from PySide6.QtCore import QObject
 from PySide6.QtWidgets import QLabel, QStatusBar
 
 from gyrosoft.acquisition.engine import Status
+from gyrosoft.ui.language import fill, localized
 from gyrosoft.ui.settings_dialog import format_rate
 
 ALERT_STYLE = "color: #b00020; font-weight: bold;"
@@ -32,15 +33,15 @@ class StatusFields(QObject):
     def show(self, st: Status, clipped: list[int], device: str) -> None:
         labels = self.labels
         labels["device"].setText(device)
-        labels["rate"].setText(
-            self.tr("{0} S/s × {1} ch").format(format_rate(st.sample_rate_hz), st.channels)
-        )
-        labels["recorded"].setText(self.tr("Recorded: {0}").format(f"{st.samples_recorded:,}"))
-        labels["lost"].setText(self.tr("Lost: {0}").format(f"{st.samples_lost:,}"))
+        labels["rate"].setText(fill(self.tr("{0} S/s × {1} ch"), format_rate(st.sample_rate_hz), st.channels))
+        labels["recorded"].setText(fill(self.tr("Recorded: {0}"), localized(f"{st.samples_recorded:,}")))
+        labels["lost"].setText(fill(self.tr("Lost: {0}"), localized(f"{st.samples_lost:,}")))
         labels["lost"].setStyleSheet(ALERT_STYLE if st.samples_lost else "")
         if any(clipped):
-            text = ", ".join(self.tr("ch {0}: {1}").format(c, f"{n:,}") for c, n in enumerate(clipped) if n)
-            labels["clipped"].setText(self.tr("Clipped: {0}").format(text))
+            text = ", ".join(
+                fill(self.tr("ch {0}: {1}"), c, localized(f"{n:,}")) for c, n in enumerate(clipped) if n
+            )
+            labels["clipped"].setText(fill(self.tr("Clipped: {0}"), text))
             labels["clipped"].setStyleSheet(WARNING_STYLE)
             labels["clipped"].setToolTip(
                 self.tr("Codes at the ends of the ADC range: lower the gain or widen the range.")
@@ -53,19 +54,22 @@ class StatusFields(QObject):
             labels["link"].setStyleSheet(ALERT_STYLE)
         elif link:
             troubles = link["crc_failures"] + link["bytes_discarded"] + link["lines_skipped"]
-            text = self.tr("Frames {0} · CRC errors {1} · bytes dropped {2} · lines skipped {3}").format(
-                f"{link['frames_accepted']:,}",
-                f"{link['crc_failures']:,}",
-                f"{link['bytes_discarded']:,}",
-                f"{link['lines_skipped']:,}",
+            text = fill(
+                self.tr("Frames {0} · CRC errors {1} · bytes dropped {2} · lines skipped {3}"),
+                localized(f"{link['frames_accepted']:,}"),
+                localized(f"{link['crc_failures']:,}"),
+                localized(f"{link['bytes_discarded']:,}"),
+                localized(f"{link['lines_skipped']:,}"),
             )
             if link.get("values_off_grid"):
-                text += self.tr(" · values between codes {0}").format(f"{link['values_off_grid']:,}")
+                text += fill(
+                    self.tr(" · values between codes {0}"), localized(f"{link['values_off_grid']:,}")
+                )
             labels["link"].setText(text)
             labels["link"].setStyleSheet(WARNING_STYLE if troubles else "")
         else:
             labels["link"].setText("")
         seconds = st.elapsed_s
         labels["elapsed"].setText(
-            f"{int(seconds // 3600):02d}:{int(seconds % 3600 // 60):02d}:{seconds % 60:04.1f}"
+            localized(f"{int(seconds // 3600):02d}:{int(seconds % 3600 // 60):02d}:{seconds % 60:04.1f}")
         )

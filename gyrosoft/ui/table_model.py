@@ -16,6 +16,7 @@ from PySide6.QtCore import QAbstractTableModel, QModelIndex, QPersistentModelInd
 
 from gyrosoft.acquisition.recording import RecordingView
 from gyrosoft.channels import ChannelSpec
+from gyrosoft.ui.language import fill
 
 PAGE_ROWS = 512
 PAGES_KEPT = 16
@@ -141,7 +142,7 @@ class SamplesTableModel(QAbstractTableModel):
         if orientation == Qt.Orientation.Horizontal:
             if section == 0:
                 if self._truncated:
-                    return self.tr("Time, s (first {0} samples)").format(f"{MAX_ROWS:,}")
+                    return fill(self.tr("Time, s (first {0} samples)"), f"{MAX_ROWS:,}")
                 return self.tr("Time, s")
             return self.spec(section - 1).label()
         if 0 <= section < self._rows:

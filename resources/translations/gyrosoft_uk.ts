@@ -2,25 +2,22 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="uk_UA">
 <context>
-    <name></name>
-    <message>
-        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="241"/>
-        <source>restart</source>
-        <translation>перезапуск</translation>
-    </message>
-    <message>
-        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="243"/>
-        <source>gap: {0} lost</source>
-        <translation>пропуск: втрачено {0}</translation>
-    </message>
-</context>
-<context>
     <name>AcquisitionTab</name>
     <message>
         <location filename="../../gyrosoft/ui/acquisition_tab.py" line="213"/>
         <source>Summing {0} samples…</source>
         <extracomment>The span the readout describes changed (seconds; None: nothing shown).</extracomment>
         <translation>Підсумовування {0} відліків…</translation>
+    </message>
+    <message>
+        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="242"/>
+        <source>restart</source>
+        <translation>перезапуск</translation>
+    </message>
+    <message>
+        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="249"/>
+        <source>gap: {0} lost</source>
+        <translation>пропуск: втрачено {0}</translation>
     </message>
 </context>
 <context>
@@ -1685,204 +1682,209 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="110"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="114"/>
         <source>Stored device unusable ({0}); using the simulator.</source>
         <translation>Збережений пристрій непридатний ({0}); використовується симулятор.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="129"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="131"/>
         <source>Start</source>
         <translation>Пуск</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="132"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="134"/>
         <source>Stop</source>
         <translation>Стоп</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="136"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="138"/>
         <source>Next position</source>
         <translation>Наступне положення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="143"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="145"/>
         <source>Settings…</source>
         <translation>Параметри…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="150"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="152"/>
         <source>Channels…</source>
         <translation>Канали…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="157"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="159"/>
         <source>Axes…</source>
         <translation>Осі…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="162"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="164"/>
         <source>Follow the latest data</source>
         <translation>Стежити за останніми даними</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="165"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="167"/>
         <source>Cursors</source>
         <translation>Курсори</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="169"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="171"/>
         <source>All channels in one plot</source>
         <translation>Усі канали на одному графіку</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="172"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="174"/>
         <source>Table of values</source>
         <translation>Таблиця значень</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="174"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="176"/>
         <source>Statistics</source>
         <translation>Статистика</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="178"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="180"/>
         <source>Save picture…</source>
         <translation>Зберегти зображення…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="185"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="187"/>
         <source>Export to Excel…</source>
         <translation>Експорт в Excel…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="192"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="194"/>
         <source>Export to text…</source>
         <translation>Експорт у текст…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="198"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="200"/>
         <source>New session</source>
         <translation>Новий сеанс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="205"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="207"/>
         <source>Open session…</source>
         <translation>Відкрити сеанс…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="212"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="214"/>
         <source>Save session as…</source>
         <translation>Зберегти сеанс як…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="219"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="221"/>
         <source>Import a table…</source>
         <translation>Імпортувати таблицю…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="226"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="228"/>
         <source>Quit</source>
         <translation>Вийти</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="228"/>
-        <location filename="../../gyrosoft/ui/main_window.py" line="801"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="230"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="840"/>
         <source>About Gyrosoft</source>
         <translation>Про Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="234"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="236"/>
         <source>Acquisition</source>
         <translation>Збирання даних</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="236"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="238"/>
         <source>Calibration</source>
         <translation>Калібровка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="238"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="240"/>
         <source>Spectra &amp;&amp; noise</source>
         <translation>Спектри та шум</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="258"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="260"/>
         <source>Dividing head</source>
         <translation>Ділильна головка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="267"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="269"/>
         <source>Recordings</source>
         <translation>Записи</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="273"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="275"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="275"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="277"/>
         <source>Open recent</source>
         <translation>Нещодавні</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="285"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="287"/>
         <source>&amp;Acquisition</source>
         <translation>&amp;Збирання</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="289"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="291"/>
         <source>&amp;View</source>
         <translation>&amp;Вигляд</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="300"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="303"/>
+        <source>Language</source>
+        <translation>Мова</translation>
+    </message>
+    <message>
+        <location filename="../../gyrosoft/ui/main_window.py" line="313"/>
         <source>&amp;Help</source>
         <translation>&amp;Довідка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="302"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="315"/>
         <source>Main</source>
         <translation>Основна</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="400"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="439"/>
         <source>Cannot start</source>
         <translation>Не вдається почати</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="419"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="458"/>
         <source>Starting…</source>
         <translation>Запуск…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="446"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="485"/>
         <source>Stopping…</source>
         <translation>Зупинка…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="486"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="525"/>
         <source>Recording</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="501"/>
-        <location filename="../../gyrosoft/ui/main_window.py" line="504"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="540"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="543"/>
         <source>Stopped: {0}</source>
         <translation>Зупинено: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="502"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="541"/>
         <source>Acquisition stopped</source>
         <translation>Збирання даних зупинено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="511"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="550"/>
         <source>write error</source>
         <translation>помилка запису</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="514"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="553"/>
         <source>{0}
 
 The {1} samples recorded before this are kept.</source>
@@ -1891,78 +1893,78 @@ The {1} samples recorded before this are kept.</source>
 {1} відліків, записаних до цього, збережено.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="541"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="580"/>
         <source>Simulator</source>
         <translation>Симулятор</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="574"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="613"/>
         <source>Gyrosoft</source>
         <translation>Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="576"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="615"/>
         <source>Scratch session — Gyrosoft</source>
         <translation>Чернетковий сеанс — Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="578"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="617"/>
         <source>{0} — Gyrosoft</source>
         <translation>{0} — Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="653"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="692"/>
         <source>Dividing head: h = {0:g}°, δ = {1:g}°</source>
         <translation>Ділильна головка: h = {0:g}°, δ = {1:g}°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="673"/>
-        <location filename="../../gyrosoft/ui/main_window.py" line="695"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="712"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="734"/>
         <source>Save picture</source>
         <translation>Зберегти зображення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="675"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="714"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="697"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="736"/>
         <source>Saved the picture as {0}</source>
         <translation>Зображення збережено як {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="734"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="773"/>
         <source>Replace file?</source>
         <translation>Замінити файл?</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="734"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="773"/>
         <source>{0} exists. Replace it?</source>
         <translation>{0} існує. Замінити його?</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="765"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="804"/>
         <source>Writing {0}…</source>
         <translation>Запис {0}…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="776"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="815"/>
         <source>Exported {0} samples to {1}</source>
         <translation>Експортовано {0} відліків у {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="781"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="820"/>
         <source>Export cancelled; no file was written.</source>
         <translation>Експорт скасовано; файл не записано.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="783"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="822"/>
         <source>Export failed</source>
         <translation>Експорт не вдався</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="803"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="842"/>
         <source>Gyrosoft {0}
 
 The lab program for the AT-1104 accelerometer on an optical dividing head: acquisition, statistics and export today, calibration and noise analysis next.</source>
@@ -1971,12 +1973,12 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 Лабораторна програма для акселерометра AT-1104 на оптичній ділильній головці: збирання даних, статистика й експорт, калібровка й аналіз шуму.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="852"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="891"/>
         <source>Imported as a new recording of the session</source>
         <translation>Імпортовано як новий запис сеансу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="890"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="932"/>
         <source>(none yet)</source>
         <translation>(поки немає)</translation>
     </message>

@@ -35,6 +35,7 @@ from gyrosoft.studies.bandwidth import BandwidthRun, inputs_from_csv, inputs_fro
 from gyrosoft.studies.store import BANDWIDTH, restore_bandwidth, save_bandwidth
 from gyrosoft.ui.acquisition import Acquisition
 from gyrosoft.ui.jobs import JobRunner
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.calibration import tables
 from gyrosoft.ui.tabs.calibration.host import Host
 from gyrosoft.ui.tabs.calibration.prompt import PromptPanel
@@ -229,14 +230,14 @@ class BandwidthPage(QWidget):
 
     def update_rate_note(self) -> None:
         rate = self.host.settings.sample_rate_hz
-        text = self.tr("Sample rate {0:g} S/s (Settings: Step and Points).").format(rate)
+        text = fill(self.tr("Sample rate {0:g} S/s (Settings: Step and Points)."), rate)
         try:
             highest = max(self.parse_frequencies())
         except ValueError:
             highest = 0.0
         if highest >= rate / 2:
-            text += " " + self.tr("It cannot show {0:g} Hz: raise it above {1:g} S/s.").format(
-                highest, 4 * highest
+            text += " " + fill(
+                self.tr("It cannot show {0:g} Hz: raise it above {1:g} S/s."), highest, 4 * highest
             )
         self.rate_note.setText(text)
 
@@ -281,16 +282,16 @@ class BandwidthPage(QWidget):
 
     def _on_waiting(self, step: int) -> None:
         f = self.frequencies[step]
-        title = self.tr("Frequency {0} of {1}").format(step + 1, len(self.frequencies))
+        title = fill(self.tr("Frequency {0} of {1}"), step + 1, len(self.frequencies))
         state = (
             self.tr("Set the generator to this frequency, then press Enter.")
             if self._by_hand
             else self.tr("The simulator's generator is set by the program.")
         )
-        self.prompt.ask(title, self.tr("f = {0:g} Hz").format(f), state, self._by_hand)
+        self.prompt.ask(title, fill(self.tr("f = {0:g} Hz"), f), state, self._by_hand)
 
     def _on_recording(self, step: int) -> None:
-        self.prompt.busy(self.tr("Recording {0:g} s…").format(self.seconds.value()))
+        self.prompt.busy(fill(self.tr("Recording {0:g} s…"), self.seconds.value()))
 
     def _on_recorded(self, step: int, rid: int) -> None:
         self.recorded.append(rid)
@@ -311,7 +312,7 @@ class BandwidthPage(QWidget):
             self.prompt.idle(self.tr("Every frequency is recorded."), self.tr("Done"))
             self.fit_recordings(self.recorded, keep=True)
         else:
-            self.prompt.idle(self.tr("Check stopped ({0}).").format(reason or self.tr("stopped")))
+            self.prompt.idle(fill(self.tr("Check stopped ({0})."), reason or self.tr("stopped")))
 
     # --- from what exists ------------------------------------------------------------------------
     def fit_recordings(self, ids: list[int], keep: bool = False) -> None:
@@ -363,12 +364,18 @@ class BandwidthPage(QWidget):
             return
         r = check.result
         if r.f3db_hz is not None:
-            head = self.tr("−3 dB at {0:.1f} Hz: {1} (required ≥ {2:g} Hz)").format(
-                r.f3db_hz, verdict(r.verdict), r.required_hz
+            head = fill(
+                self.tr("−3 dB at {0:.1f} Hz: {1} (required ≥ {2:g} Hz)"),
+                r.f3db_hz,
+                verdict(r.verdict),
+                r.required_hz,
             )
         else:
-            head = self.tr("Above {0:g} Hz, the highest measured: {1} (required ≥ {2:g} Hz)").format(
-                max(p.freq_hz for p in r.points), verdict(r.verdict), r.required_hz
+            head = fill(
+                self.tr("Above {0:g} Hz, the highest measured: {1} (required ≥ {2:g} Hz)"),
+                max(p.freq_hz for p in r.points),
+                verdict(r.verdict),
+                r.required_hz,
             )
         self.verdict.setText(head)
         self.notes.setText("\n".join(f"• {translated(m)}" for m in (*check.notes, *r.notes)))
@@ -405,9 +412,9 @@ class BandwidthPage(QWidget):
         session = self.workspace.session
         if session is None:
             return
-        name = self.tr("Frequency check — {0:%Y-%m-%d %H:%M}").format(datetime.now())
+        name = fill(self.tr("Frequency check — {0:%Y-%m-%d %H:%M}"), datetime.now())
         aid = save_bandwidth(session, check, name)
-        self.tell(self.tr("Kept in the session as “{0}”.").format(name))
+        self.tell(fill(self.tr("Kept in the session as “{0}”."), name))
         self.reload_stored(select=aid)
 
     def reload_stored(self, select: int | None = None) -> None:

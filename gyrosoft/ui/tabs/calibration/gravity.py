@@ -7,6 +7,7 @@ from PySide6.QtCore import Signal
 from PySide6.QtWidgets import QButtonGroup, QDoubleSpinBox, QGridLayout, QLabel, QRadioButton, QWidget
 
 from gyrosoft.bench import KYIV_HEIGHT_M, KYIV_LATITUDE_DEG, normal_gravity
+from gyrosoft.ui.language import fill
 
 
 def _box(name: str, low: float, high: float, decimals: int, value: float, suffix: str) -> QDoubleSpinBox:
@@ -70,5 +71,5 @@ class LocalGravity(QWidget):
         self.latitude.setEnabled(self.place.isChecked())
         self.height.setEnabled(self.place.isChecked())
         g = self.value_mps2()
-        self.shown.setText(self.tr("Local g: {0:.5f} m/s²").format(g))
+        self.shown.setText(fill(self.tr("Local g: {0:.5f} m/s²"), g))
         self.changed.emit(g)

@@ -25,6 +25,7 @@ from PySide6.QtWidgets import (
 from gyrosoft.analysis.calibration.common import CalibrationError
 from gyrosoft.analysis.calibration.plans import factory_plan, full_turn_plan, least_squares_plan, static_plan
 from gyrosoft.studies.plan_text import Plan, parse_plan, read_plan_csv
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.calibration.tables import Pages
 from gyrosoft.ui.tabs.calibration.texts import translated
 
@@ -187,7 +188,7 @@ class PlanBox(QWidget):
         except ValueError as exc:
             self.summary.setText(str(exc))
         else:
-            self.summary.setText(self.tr("{0} positions").format(len(plan)))
+            self.summary.setText(fill(self.tr("{0} positions"), len(plan)))
         self.changed.emit()
 
     def _load_csv(self) -> None:

@@ -10,6 +10,7 @@ from PySide6.QtCore import QAbstractTableModel, QModelIndex, QObject, Qt, Signal
 from PySide6.QtGui import QBrush, QColor
 
 from gyrosoft.studies.positions import Position
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.calibration.texts import number
 
 FLAGGED = QColor("#fde2e1")
@@ -54,8 +55,8 @@ class PositionsModel(QAbstractTableModel):
 
     def flag_words(self, p: Position) -> str:
         words = {
-            "clipped": self.tr("clipped ({0} codes at the range's end)").format(p.clipped_samples),
-            "lost_samples": self.tr("{0} samples lost").format(p.lost_samples),
+            "clipped": fill(self.tr("clipped ({0} codes at the range's end)"), p.clipped_samples),
+            "lost_samples": fill(self.tr("{0} samples lost"), p.lost_samples),
             "high_spread": self.tr("spread far above the others'"),
         }
         return "; ".join(words[f] for f in p.flags)
@@ -91,7 +92,7 @@ class PositionsModel(QAbstractTableModel):
             if p.flags:
                 return QBrush(FLAGGED)
         if role == Qt.ItemDataRole.ToolTipRole and p.flags:
-            return self.tr("Flagged: {0}. Select the row and measure it again.").format(self.flag_words(p))
+            return fill(self.tr("Flagged: {0}. Select the row and measure it again."), self.flag_words(p))
         if role == Qt.ItemDataRole.TextAlignmentRole and 0 < column < 8:
             return int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
         return None

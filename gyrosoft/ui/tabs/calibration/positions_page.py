@@ -50,6 +50,7 @@ from gyrosoft.studies.still_spans import head_spans, still_spans
 from gyrosoft.studies.store import StoredCalibration, save_calibration, stored_calibrations
 from gyrosoft.ui.acquisition import Acquisition
 from gyrosoft.ui.jobs import JobRunner
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.calibration import tables
 from gyrosoft.ui.tabs.calibration.host import Host
 from gyrosoft.ui.tabs.calibration.method_box import MethodBox
@@ -343,7 +344,7 @@ class PositionsPage(QWidget):
             return
         if self.workspace.session is None:
             return
-        self.plan_name = self.tr("{0}, {1} positions").format(self.plan_box.kind.currentText(), len(plan))
+        self.plan_name = fill(self.tr("{0}, {1} positions"), self.plan_box.kind.currentText(), len(plan))
         self.todo, self._save_as = [Todo(h, d) for h, d in plan], None
         self.set_positions([])
         self.stored_box.setCurrentIndex(-1)
@@ -382,9 +383,9 @@ class PositionsPage(QWidget):
     def _title(self, step: int) -> str:
         todo = self.todo[step]
         if todo.replaces is not None:
-            return self.tr("Measuring position {0} again").format(todo.replaces + 1)
+            return fill(self.tr("Measuring position {0} again"), todo.replaces + 1)
         planned = sum(1 for t in self.todo if t.replaces is None)
-        return self.tr("Position {0} of {1}").format(step + 1, planned)
+        return fill(self.tr("Position {0} of {1}"), step + 1, planned)
 
     def _on_waiting(self, step: int) -> None:
         todo = self.todo[step]
@@ -399,11 +400,11 @@ class PositionsPage(QWidget):
         self.prompt.ask(self._title(step), angles(todo.h_deg, todo.delta_deg), state, self.by_hand())
 
     def _on_settling(self, step: int, seconds: float) -> None:
-        self.prompt.busy(self.tr("Settling for {0:g} s…").format(seconds))
+        self.prompt.busy(fill(self.tr("Settling for {0:g} s…"), seconds))
 
     def _on_recording(self, step: int) -> None:
         seconds = self.measurements * self.host.settings.step_ms / 1000.0
-        self.prompt.busy(self.tr("Recording {0} measurements ({1:g} s)…").format(self.measurements, seconds))
+        self.prompt.busy(fill(self.tr("Recording {0} measurements ({1:g} s)…"), self.measurements, seconds))
 
     def _on_recorded(self, step: int, rid: int) -> None:
         session = self.workspace.session
@@ -427,8 +428,9 @@ class PositionsPage(QWidget):
         if error or not found:
             self.tell(
                 error
-                or self.tr("The recording at {0} is shorter than one measurement.").format(
-                    angles(self.todo[step].h_deg, self.todo[step].delta_deg)
+                or fill(
+                    self.tr("The recording at {0} is shorter than one measurement."),
+                    angles(self.todo[step].h_deg, self.todo[step].delta_deg),
                 )
             )
             return
@@ -451,8 +453,10 @@ class PositionsPage(QWidget):
         else:
             words = reason or self.tr("stopped")
             self.prompt.idle(
-                self.tr("Plan paused ({0}); {1} positions to go. Continue when ready.").format(
-                    words, len(self.sequencer.queue)
+                fill(
+                    self.tr("Plan paused ({0}); {1} positions to go. Continue when ready."),
+                    words,
+                    len(self.sequencer.queue),
                 )
             )
         self._update_buttons()
@@ -461,7 +465,7 @@ class PositionsPage(QWidget):
     def _load(self, work, what: str) -> None:
         def done(positions, error, cancelled):
             if error:
-                self.tell(self.tr("{0}: {1}").format(what, error))
+                self.tell(fill(self.tr("{0}: {1}"), what, error))
             elif positions is not None:
                 loaded, notes = positions
                 self.todo, self.plan_name, self._save_as = [], what, None
@@ -470,7 +474,7 @@ class PositionsPage(QWidget):
                 self.tell(
                     " ".join(
                         [
-                            self.tr("{0} positions from {1}.").format(len(loaded), what),
+                            fill(self.tr("{0} positions from {1}."), len(loaded), what),
                             *map(translated, notes),
                         ]
                     )
@@ -589,9 +593,9 @@ class PositionsPage(QWidget):
         try:
             aid = save_calibration(session, self.run, name)
         except (OSError, ValueError) as exc:
-            self.tell(self.tr("Could not keep it: {0}").format(exc))
+            self.tell(fill(self.tr("Could not keep it: {0}"), exc))
             return None
-        self.tell(self.tr("Kept in the session as “{0}”.").format(name))
+        self.tell(fill(self.tr("Kept in the session as “{0}”."), name))
         self.reload_stored(select=aid)
         return aid
 
@@ -672,7 +676,7 @@ class PositionsPage(QWidget):
         c = self.apply_channel.value()
         specs = list(self.workspace.channels)
         if c >= len(specs):
-            self.tell(self.tr("There is no channel {0} in the channel table.").format(c))
+            self.tell(fill(self.tr("There is no channel {0} in the channel table."), c))
             return
         per_unit = scale.local_g_mps2 if self.apply_unit.currentIndex() == 1 else 1.0
         unit = self.apply_unit.currentText()
@@ -690,8 +694,12 @@ class PositionsPage(QWidget):
             self.tell(str(exc))
             return
         self.tell(
-            self.tr("Channel {0} now shows {1}: (U − {2:.6g} V) / {3:.6g} V/g.").format(
-                c, unit, scale.offset_v, scale.scale_v_per_g
+            fill(
+                self.tr("Channel {0} now shows {1}: (U − {2:.6g} V) / {3:.6g} V/g."),
+                c,
+                unit,
+                scale.offset_v,
+                scale.scale_v_per_g,
             )
         )
 

@@ -17,6 +17,7 @@ from gyrosoft.analysis.calibration.least_squares import LeastSquaresResult
 from gyrosoft.analysis.calibration.plan import SYMBOLS, PlanCheck
 from gyrosoft.analysis.calibration.static_fit import StaticResult
 from gyrosoft.studies.calibration import CalibrationRun
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.calibration.texts import number, pm, translated, uncertainty, verdict
 
 
@@ -101,7 +102,7 @@ class ResultText(QObject):
         g = r.local_g_mps2
         if isinstance(r, FactoryResult):
             out = [
-                self._row(self.tr("U{0} (δ = {1:g}°)").format(i + 1, d), e, "V")
+                self._row(fill(self.tr("U{0} (δ = {1:g}°)"), i + 1, d), e, "V")
                 for i, (e, d) in enumerate(zip(r.u_v, (0, 180, 90, 270), strict=True))
             ]
             out.append(self._row("Ku", r.ku_v_per_g, "V/g"))
@@ -149,12 +150,12 @@ class ResultText(QObject):
             if not p.estimable:
                 out.append(Row(name, self.tr("not determined"), "", p.unit, status=self.tr("not estimable")))
                 continue
-            status = self.tr("95 %: ± {0}").format(uncertainty(p.value, p.ci95)) if p.ci95 is not None else ""
+            status = fill(self.tr("95 %: ± {0}"), uncertainty(p.value, p.ci95)) if p.ci95 is not None else ""
             out.append(
                 self._row(name, Estimate(p.value, p.std), p.unit, g if p.unit == "g" else None, status)
             )
         for c in r.combinations:
-            label = self.tr("Δa − μ34·sin h (h = {0:g}°)").format(c.h_deg)
+            label = fill(self.tr("Δa − μ34·sin h (h = {0:g}°)"), c.h_deg)
             out.append(self._row(label, Estimate(c.value, c.std), c.unit, g if c.unit == "g" else None))
         return out
 
@@ -162,9 +163,8 @@ class ResultText(QObject):
         r = run.result
         n = len(run.used)
         if isinstance(r, FactoryResult):
-            return self.tr(
-                "Factory method on positions 1–4: Ku = {0}; A0 = {1} ({2}); H = {3} ({4})."
-            ).format(
+            return fill(
+                self.tr("Factory method on positions 1–4: Ku = {0}; A0 = {1} ({2}); H = {3} ({4})."),
                 pm(r.ku_v_per_g.value, r.ku_v_per_g.std, "V/g"),
                 pm(r.a0_g.value * 1e3, (r.a0_g.std or 0) * 1e3 or None, "mg"),
                 verdict(r.bias_verdict),
@@ -172,17 +172,19 @@ class ResultText(QObject):
                 verdict(r.nonlinearity_verdict),
             )
         if isinstance(r, StaticResult):
-            return self.tr(
-                "Static characteristic, {0} positions: K1 = {1}; bias = {2}; "
-                "nonlinearity {3} % of full scale."
-            ).format(
+            return fill(
+                self.tr(
+                    "Static characteristic, {0} positions: K1 = {1}; bias = {2}; "
+                    "nonlinearity {3} % of full scale."
+                ),
                 n,
                 pm(r.k1_v_per_g.value, r.k1_v_per_g.std, "V/g"),
                 pm(r.bias_g.value * 1e3, (r.bias_g.std or 0) * 1e3 or None, "mg"),
                 number(r.nonlinearity_percent, None),
             )
         if isinstance(r, FourierResult):
-            return self.tr("Full turn, {0} positions at h = {1:g}°: K1 = {2}; μ33 = {3}.").format(
+            return fill(
+                self.tr("Full turn, {0} positions at h = {1:g}°: K1 = {2}; μ33 = {3}."),
                 n,
                 r.h_deg,
                 pm(r.k1_v_per_g.value, r.k1_v_per_g.std, "V/g"),
@@ -194,10 +196,11 @@ class ResultText(QObject):
             "residuals": self.tr("from the residuals"),
             "readings": self.tr("from the readings' spread"),
         }.get(r.sigma_source or "", self.tr("unknown"))
-        return self.tr(
-            "Least squares, {0} positions: rank {1} of {2} columns, condition number {3}; "
-            "residual rms {4} mV; σ {5}."
-        ).format(
+        return fill(
+            self.tr(
+                "Least squares, {0} positions: rank {1} of {2} columns, condition number {3}; "
+                "residual rms {4} mV; σ {5}."
+            ),
             n,
             r.plan.rank,
             r.plan.n_columns,
@@ -213,18 +216,21 @@ class ResultText(QObject):
         unknown = [names.get(k, k) for k, ok in check.estimable.items() if not ok]
         cond = "—" if check.condition_number is None else number(check.condition_number, None)
         lines = [
-            self.tr("{0} positions: rank {1} of {2} columns, condition number {3}, {4} to spare.").format(
-                check.n_positions, check.rank, check.n_columns, cond, max(0, check.residual_dof)
+            fill(
+                self.tr("{0} positions: rank {1} of {2} columns, condition number {3}, {4} to spare."),
+                check.n_positions,
+                check.rank,
+                check.n_columns,
+                cond,
+                max(0, check.residual_dof),
             ),
-            self.tr("Determined: {0}.").format(", ".join(known) or self.tr("nothing")),
+            fill(self.tr("Determined: {0}."), ", ".join(known) or self.tr("nothing")),
         ]
         if unknown:
-            lines.append(self.tr("Not determined: {0}.").format(", ".join(unknown)))
+            lines.append(fill(self.tr("Not determined: {0}."), ", ".join(unknown)))
         lines += [f"• {translated(m)}" for m in check.notes]
         if check.identifiable_terms:
-            lines.append(
-                self.tr("The plan also identifies: {0}.").format(", ".join(check.identifiable_terms))
-            )
+            lines.append(fill(self.tr("The plan also identifies: {0}."), ", ".join(check.identifiable_terms)))
         return "\n".join(lines)
 
     def notes(self, run: CalibrationRun) -> list[str]:

@@ -8,6 +8,7 @@ import math
 from PySide6.QtCore import QCoreApplication
 
 from gyrosoft.i18n import Message
+from gyrosoft.ui.language import fill, localized
 
 CONTEXT = "CalibrationTab"
 
@@ -15,7 +16,7 @@ CONTEXT = "CalibrationTab"
 def translated(message: Message) -> str:
     """A message of the core in the user's language (a parameter that is a message first)."""
     params = {k: translated(v) if isinstance(v, Message) else v for k, v in message.params.items()}
-    return QCoreApplication.translate(message.context, message.text).format(**params)
+    return fill(QCoreApplication.translate(message.context, message.text), **params)
 
 
 def decimals_for(value: float | None, std: float | None) -> int | None:
@@ -35,8 +36,8 @@ def number(value: float | None, std: float | None = None) -> str:
         return "—"
     decimals = decimals_for(value, std)
     if decimals is None:
-        return f"{value:.6g}"
-    return f"{round(value, decimals) + 0.0:.{decimals}f}"
+        return localized(f"{value:.6g}")
+    return localized(f"{round(value, decimals) + 0.0:.{decimals}f}")
 
 
 def uncertainty(value: float | None, std: float | None) -> str:
@@ -44,7 +45,7 @@ def uncertainty(value: float | None, std: float | None) -> str:
     decimals = decimals_for(value, std)
     if value is None or decimals is None or std is None:
         return ""
-    return f"{std:.{decimals}f}"
+    return localized(f"{std:.{decimals}f}")
 
 
 def pm(value: float | None, std: float | None, unit: str = "") -> str:
@@ -66,4 +67,4 @@ def verdict(word: str | None) -> str:
 
 
 def angles(h_deg: float, delta_deg: float) -> str:
-    return QCoreApplication.translate("CalibrationTab", "h = {0:g}°, δ = {1:g}°").format(h_deg, delta_deg)
+    return fill(QCoreApplication.translate("CalibrationTab", "h = {0:g}°, δ = {1:g}°"), h_deg, delta_deg)

@@ -13,6 +13,7 @@ from PySide6.QtWidgets import QSplitter, QVBoxLayout, QWidget
 
 from gyrosoft.analysis.noise.allan import BI_FACTOR, AllanDeviation, NoiseTerm
 from gyrosoft.studies.noise import NoiseResult
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.noise.figure import ExportPlace, PlotPanel
 from gyrosoft.ui.tabs.noise.tables import TablePanel
 from gyrosoft.ui.tabs.noise.text import DASH, count, fmt
@@ -100,18 +101,19 @@ class AllanView(QWidget):
         tau = a.tau_s
         self.plot.set_curve("adev", tau, a.adev_v)
         self.plot.set_curve(
-            "low", tau, a.adev_low_v, self.tr("{0} % confidence interval").format(fmt(100 * a.confidence, 3))
+            "low", tau, a.adev_low_v, fill(self.tr("{0} % confidence interval"), fmt(100 * a.confidence, 3))
         )
         self.plot.set_curve("high", tau, a.adev_high_v)
         for term in a.terms:
             line = term_line(term, tau)
             self.plot.set_curve(term.key, *(line or (None, None)), self._term_name(term))
         self.plot.caption.setText(
-            self.tr(
-                "{0} of {1} samples in {2} gap-free run(s) (no difference spans a gap); {3} τ; "
-                "intervals from the equivalent degrees of freedom of NIST SP 1065 for the noise type "
-                "found at each τ."
-            ).format(
+            fill(
+                self.tr(
+                    "{0} of {1} samples in {2} gap-free run(s) (no difference spans a gap); {3} τ; "
+                    "intervals from the equivalent degrees of freedom of NIST SP 1065 for the noise type "
+                    "found at each τ."
+                ),
                 count(a.n_samples_used),
                 count(result.stats.n_samples),
                 count(a.n_runs_used),
@@ -139,7 +141,7 @@ class AllanView(QWidget):
     def _fill_terms(self, a: AllanDeviation) -> None:
         factors = a.units.factors() if a.units is not None else {}
         headers = [self.tr("Term"), self.tr("Value"), self.tr("Unit")]
-        headers += [self.tr("in {0}").format(UNIT_NAMES.get(u, u)) for u in factors]
+        headers += [fill(self.tr("in {0}"), UNIT_NAMES.get(u, u)) for u in factors]
         headers += [
             self.tr("Slope"),
             self.tr("Read at τ, s"),

@@ -19,6 +19,7 @@ from PySide6.QtWidgets import QFileDialog, QHBoxLayout, QLabel, QToolButton, QVB
 
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.svg_figure import Axis, Curve, Panel, figure_svg
+from gyrosoft.ui.language import fill
 
 SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
@@ -230,7 +231,7 @@ class PlotPanel(QWidget):
         try:
             self.save(path)
         except OSError as exc:
-            self.caption.setText(self.tr("Could not save {0}: {1}").format(path, exc.strerror or exc))
+            self.caption.setText(fill(self.tr("Could not save {0}: {1}"), path, exc.strerror or exc))
 
     def save(self, path: Path) -> None:
         """The plot as PNG (twice the size shown) or SVG, chosen by the extension."""

@@ -17,6 +17,7 @@ from gyrosoft.analysis.noise.spectrum import Spectrum, default_segment, welch
 from gyrosoft.studies.noise import NoiseParams
 from gyrosoft.studies.segments import channel_segments
 from gyrosoft.ui.jobs import JobCancelled, JobRunner
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.noise.text import count, error_text, fmt
 from gyrosoft.ui.workspace import Workspace
 
@@ -111,13 +112,14 @@ class LiveSpectrum(QObject):
         if not self.enabled or cancelled or rec is not self.workspace.recording:
             return
         if error:
-            self.updated.emit(None, self.tr("Live: {0}").format(error))
+            self.updated.emit(None, fill(self.tr("Live: {0}"), error))
             return
         spectrum, used, end_s = result
         self.redraws += 1
         self.updated.emit(
             spectrum,
-            self.tr("Live: the last {0} s up to {1} s — {2} samples, {3} frames of {4}.").format(
+            fill(
+                self.tr("Live: the last {0} s up to {1} s — {2} samples, {3} frames of {4}."),
                 fmt(request.seconds, 4),
                 fmt(end_s, 6),
                 count(used),

@@ -13,6 +13,7 @@ from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QVBoxLayout, QWidg
 from gyrosoft.analysis.noise import models
 from gyrosoft.analysis.noise.fitting import Fit
 from gyrosoft.studies.noise import NoiseResult
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.noise.figure import ExportPlace
 from gyrosoft.ui.tabs.noise.tables import TablePanel
 from gyrosoft.ui.tabs.noise.text import DASH, pm, problem_text
@@ -93,7 +94,7 @@ class ModelsView(QWidget):
             if f.ok:
                 self.chooser.addItem(f.model, f.model)
         self.best_label.setText(
-            self.tr("chosen by AIC: {0}").format(fits.best)
+            fill(self.tr("chosen by AIC: {0}"), fits.best)
             if fits.best
             else self.tr("no model could be fitted")
         )
@@ -132,7 +133,7 @@ class ModelsView(QWidget):
             self.formulas.setText("")
             return
         self.formulas.setText(
-            self.tr("{0}: {1};  one-sided {2}.").format(model, models.ACF_TEXT[model], models.PSD_TEXT[model])
+            fill(self.tr("{0}: {1};  one-sided {2}."), model, models.ACF_TEXT[model], models.PSD_TEXT[model])
         )
 
 

@@ -10,6 +10,7 @@ from PySide6.QtWidgets import QHBoxLayout, QLabel, QPushButton, QSplitter, QVBox
 
 from gyrosoft.analysis.noise.shaping import ShapingFilter
 from gyrosoft.studies.noise import NoiseResult, SimulatedComponent
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.noise import curves
 from gyrosoft.ui.tabs.noise.figure import ExportPlace, PlotPanel
 from gyrosoft.ui.tabs.noise.text import count, problem_text
@@ -85,13 +86,16 @@ class SimulationView(QWidget):
         order = {0: self.tr("no dynamics"), 1: self.tr("first order"), 2: self.tr("second order")}
         if not shaping.valid:
             reason = problem_text(shaping.problem) if shaping.problem else shaping.equation
-            self.equation.setText(self.tr("<b>Shaping filter of {0}: invalid.</b> {1}").format(model, reason))
+            self.equation.setText(fill(self.tr("<b>Shaping filter of {0}: invalid.</b> {1}"), model, reason))
         else:
             kind = order.get(shaping.order, self.tr("no finite-order filter"))
             self.equation.setText(
-                self.tr(
-                    "<b>Shaping filter of {0}</b> ({1}; w(t) white noise of unit intensity):<br>{2}"
-                ).format(model, kind, shaping.equation)
+                fill(
+                    self.tr("<b>Shaping filter of {0}</b> ({1}; w(t) white noise of unit intensity):<br>{2}"),
+                    model,
+                    kind,
+                    shaping.equation,
+                )
             )
         self.again.setEnabled(shaping.valid)
 
@@ -127,16 +131,23 @@ class SimulationView(QWidget):
         self.psd.set_curve("simulated", *curves.spectrum_curve(sim.welch, False))
         self.psd.set_curve("model", *(curves.model_spectrum(result, model, False) or (None, None)))
         self.status.setText(
-            self.tr(
-                "{0} samples simulated (seed {1}) by the exact discrete equivalent of the {2} filter; "
-                "ACF and Welch PSD computed as the measured ones (biased ACF; {3}-sample frames)."
-            ).format(count(sim.volts.size), seed, model, count(sim.welch.segment_samples))
+            fill(
+                self.tr(
+                    "{0} samples simulated (seed {1}) by the exact discrete equivalent of the {2} filter; "
+                    "ACF and Welch PSD computed as the measured ones (biased ACF; {3}-sample frames)."
+                ),
+                count(sim.volts.size),
+                seed,
+                model,
+                count(sim.welch.segment_samples),
+            )
         )
         self.time.caption.setText(
-            self.tr("The first {0} samples of each.").format(count(k))
+            fill(self.tr("The first {0} samples of each."), count(k))
             if have
-            else self.tr("The first {0} simulated samples (the measured recording is not available).").format(
-                count(k)
+            else fill(
+                self.tr("The first {0} simulated samples (the measured recording is not available)."),
+                count(k),
             )
         )
         for panel in self.panels():

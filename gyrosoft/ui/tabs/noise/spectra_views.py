@@ -9,6 +9,7 @@ from PySide6.QtWidgets import QCheckBox, QComboBox, QLabel, QVBoxLayout, QWidget
 
 from gyrosoft.analysis.noise.spectrum import Spectrum
 from gyrosoft.studies.noise import NoiseResult
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.noise import curves
 from gyrosoft.ui.tabs.noise.figure import ExportPlace, PlotPanel
 from gyrosoft.ui.tabs.noise.text import count, fmt
@@ -64,12 +65,13 @@ class CorrelationView(QWidget):
         if drawn is None:
             self.plot.set_curve("model", None, None)
         else:
-            self.plot.set_curve("model", *drawn, self.tr("{0}, fitted to the ACF").format(self.model))
+            self.plot.set_curve("model", *drawn, fill(self.tr("{0}, fitted to the ACF"), self.model))
         self.plot.caption.setText(
-            self.tr(
-                "Products within each of {0} gap-free segment(s), {1} samples, about their mean {2} V; "
-                "lags 0 … {3} s ({4} lags)."
-            ).format(
+            fill(
+                self.tr(
+                    "Products within each of {0} gap-free segment(s), {1} samples, about their mean {2} V; "
+                    "lags 0 … {3} s ({4} lags)."
+                ),
                 count(acf.n_segments),
                 count(acf.n_samples),
                 fmt(acf.mean_v, 6),
@@ -184,17 +186,18 @@ class SpectrumView(QWidget):
         self.plot.set_curve(
             "model",
             *(drawn or (None, None)),
-            self.tr("{0}, fitted (expected Welch estimate)").format(self.model),
+            fill(self.tr("{0}, fitted (expected Welch estimate)"), self.model),
         )
         self.plot.caption.setText(self._used(r))
         self.parseval.setText(self._parseval(r))
 
     def _used(self, r: NoiseResult) -> str:
         w, p = r.welch, r.periodogram
-        text = self.tr(
-            "Welch: {0} frames of {1} samples ({2} window, {3} % overlap) from {4} of {5} samples in {6} "
-            "gap-free segment(s); ν ≈ {7} degrees of freedom; resolution {8} Hz."
-        ).format(
+        text = fill(
+            self.tr(
+                "Welch: {0} frames of {1} samples ({2} window, {3} % overlap) from {4} of {5} samples in {6} "
+                "gap-free segment(s); ν ≈ {7} degrees of freedom; resolution {8} Hz."
+            ),
             count(w.frames),
             count(w.segment_samples),
             w.window,
@@ -210,8 +213,10 @@ class SpectrumView(QWidget):
         return (
             text
             + " "
-            + self.tr("Periodogram: {0} samples, pooled over {1} segment(s).").format(
-                count(p.n_samples_used), count(p.n_segments_used)
+            + fill(
+                self.tr("Periodogram: {0} samples, pooled over {1} segment(s)."),
+                count(p.n_samples_used),
+                count(p.n_segments_used),
             )
         )
 
@@ -220,8 +225,12 @@ class SpectrumView(QWidget):
         for label, s in ((self.tr("Welch"), r.welch), (self.tr("periodogram"), r.periodogram)):
             if s is not None:
                 parts.append(
-                    self.tr("{0}: area {1} V², variance {2} V², ratio {3}").format(
-                        label, fmt(s.area_v2, 5), fmt(s.variance_v2, 5), fmt(s.parseval_ratio, 5)
+                    fill(
+                        self.tr("{0}: area {1} V², variance {2} V², ratio {3}"),
+                        label,
+                        fmt(s.area_v2, 5),
+                        fmt(s.variance_v2, 5),
+                        fmt(s.parseval_ratio, 5),
                     )
                 )
         return self.tr("Parseval check (area = variance): ") + "; ".join(parts) + "."

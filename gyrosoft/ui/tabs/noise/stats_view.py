@@ -13,6 +13,7 @@ from PySide6.QtWidgets import QHBoxLayout, QLabel, QVBoxLayout, QWidget
 
 from gyrosoft.channels import ChannelSpec
 from gyrosoft.studies.noise import NoiseResult
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.noise.figure import ExportPlace, PlotPanel
 from gyrosoft.ui.tabs.noise.tables import TablePanel
 from gyrosoft.ui.tabs.noise.text import count, fmt, problem_text
@@ -92,22 +93,23 @@ class StatsView(QWidget):
             x = np.linspace(h.edges_v[0], h.edges_v[-1], 400)
             pdf = np.exp(-0.5 * (x / s.std_v) ** 2) / (s.std_v * np.sqrt(2 * np.pi))
             self.histogram.set_curve(
-                "normal", x, pdf, self.tr("normal, mean 0, σ = {0} V").format(fmt(s.std_v, 4))
+                "normal", x, pdf, fill(self.tr("normal, mean 0, σ = {0} V"), fmt(s.std_v, 4))
             )
         else:
             self.histogram.set_curve("normal", None, None)
         self.histogram.caption.setText(
-            self.tr("All {0} samples of the span, {1} bins.").format(count(s.n_samples), count(h.counts.size))
+            fill(self.tr("All {0} samples of the span, {1} bins."), count(s.n_samples), count(h.counts.size))
         )
         self.histogram.fit_view()
 
     def _details(self, result: NoiseResult, spec: ChannelSpec | None) -> str:
         d, s = result.data, result.stats
         lines = [
-            self.tr(
-                "{0} samples from {1} s to {2} s at {3} S/s; {4} lost in gaps; {5} gap-free segment(s), "
-                "the longest {6} samples."
-            ).format(
+            fill(
+                self.tr(
+                    "{0} samples from {1} s to {2} s at {3} S/s; {4} lost in gaps; {5} gap-free segment(s), "
+                    "the longest {6} samples."
+                ),
                 count(d.samples_in_span),
                 fmt(d.span_s[0], 6),
                 fmt(d.span_s[1], 6),
@@ -122,16 +124,17 @@ class StatsView(QWidget):
             lines.append(self.tr("Normality: not tested (fewer than 20 samples)."))
         else:
             verdict = (
-                self.tr("not rejected at the {0} % level").format(fmt(100 * n.level, 3))
+                fill(self.tr("not rejected at the {0} % level"), fmt(100 * n.level, 3))
                 if n.normal
-                else self.tr("rejected at the {0} % level").format(fmt(100 * n.level, 3))
+                else fill(self.tr("rejected at the {0} % level"), fmt(100 * n.level, 3))
             )
             lines.append(
-                self.tr(
-                    "Normality ({0}): statistic {1}, p = {2}: {3}; skewness {4}, excess kurtosis {5}. "
-                    "The test assumes independent samples: correlated noise and the ADC's steps make it "
-                    "reject more readily."
-                ).format(
+                fill(
+                    self.tr(
+                        "Normality ({0}): statistic {1}, p = {2}: {3}; skewness {4}, excess kurtosis {5}. "
+                        "The test assumes independent samples: correlated noise and the ADC's steps make it "
+                        "reject more readily."
+                    ),
                     n.test,
                     fmt(n.statistic, 4),
                     fmt(n.p_value, 3),
@@ -146,8 +149,10 @@ class StatsView(QWidget):
             )
         else:
             lines.append(
-                self.tr("In g with K = {0} V/g and local g = {1} m/s² (no bias removed).").format(
-                    fmt(s.units.scale_v_per_g, 6), fmt(s.units.local_g_m_s2, 6)
+                fill(
+                    self.tr("In g with K = {0} V/g and local g = {1} m/s² (no bias removed)."),
+                    fmt(s.units.scale_v_per_g, 6),
+                    fmt(s.units.local_g_m_s2, 6),
                 )
             )
         lines += [problem_text(p) for p in result.notes]

@@ -29,6 +29,7 @@ from gyrosoft.studies.noise_store import save_noise, stored_noise
 from gyrosoft.studies.segments import channel_segments
 from gyrosoft.ui.acquisition import Acquisition
 from gyrosoft.ui.jobs import JobCancelled, JobRunner
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.noise import curves
 from gyrosoft.ui.tabs.noise.allan_view import AllanView
 from gyrosoft.ui.tabs.noise.figure import ExportPlace, PlotPanel
@@ -155,7 +156,7 @@ class NoiseTab(QWidget):
         combo.clear()
         for c in range(self._channel_count()):
             spec = self.workspace.channel(c)
-            combo.addItem(spec.label() if spec is not None else self.tr("Channel {0}").format(c + 1), c)
+            combo.addItem(spec.label() if spec is not None else fill(self.tr("Channel {0}"), c + 1), c)
         combo.setCurrentIndex(min(current, combo.count() - 1))
         combo.blockSignals(False)
 
@@ -174,10 +175,10 @@ class NoiseTab(QWidget):
         if rec is None:
             self.form.span_label.setText(self.tr("No recording shown: choose one in Recordings, or record."))
         elif span is None:
-            self.form.span_label.setText(self.tr("“{0}”, all of it.").format(rec.name))
+            self.form.span_label.setText(fill(self.tr("“{0}”, all of it."), rec.name))
         else:
             self.form.span_label.setText(
-                self.tr("“{0}”, selected: {1} s … {2} s.").format(rec.name, fmt(span[0], 6), fmt(span[1], 6))
+                fill(self.tr("“{0}”, selected: {1} s … {2} s."), rec.name, fmt(span[0], 6), fmt(span[1], 6))
             )
 
     def _units(self, channel: int) -> Units | None:
@@ -223,7 +224,7 @@ class NoiseTab(QWidget):
             describe_error=error_text,
         )
         self._busy(True)
-        self._say(self.tr("Analysing “{0}”…").format(name))
+        self._say(fill(self.tr("Analysing “{0}”…"), name))
         return self.job
 
     def cancel(self) -> None:
@@ -247,7 +248,7 @@ class NoiseTab(QWidget):
             self._say(self.tr("Cancelled; nothing was kept."))
             return
         if error:
-            self._say(self.tr("Could not analyse: {0}").format(error))
+            self._say(fill(self.tr("Could not analyse: {0}"), error))
             return
         result, kept_id, problem = out
         self.source = rec
@@ -257,11 +258,11 @@ class NoiseTab(QWidget):
             self.form.stored.setCurrentIndex(self.form.stored.count() - 1)
             self.form.delete.setEnabled(True)
         self.show_result(result)
-        said = [self.tr("Analysed {0} samples.").format(count(result.stats.n_samples))]
+        said = [fill(self.tr("Analysed {0} samples."), count(result.stats.n_samples))]
         if kept_id is not None:
             said.append(self.tr("Kept in the session."))
         if problem:
-            said.append(self.tr("Not kept in the session: {0}").format(problem))
+            said.append(fill(self.tr("Not kept in the session: {0}"), problem))
         said += [problem_text(p) for p in result.notes]
         self._say(" ".join(said))
 
@@ -298,7 +299,8 @@ class NoiseTab(QWidget):
         d = self.result.data
         spec = self.workspace.channel(d.channel)
         self.title.setText(
-            self.tr("<b>{0}</b>, channel {1} ({2}): {3} s … {4} s, {5} samples at {6} S/s.").format(
+            fill(
+                self.tr("<b>{0}</b>, channel {1} ({2}): {3} s … {4} s, {5} samples at {6} S/s."),
                 d.recording,
                 d.channel + 1,
                 spec.name if spec is not None else "?",
@@ -355,7 +357,7 @@ class NoiseTab(QWidget):
                 measured = measured_excerpt(rec, r)
             return sim, measured, model_acf
 
-        self.sim_view.show_waiting(self.tr("Simulating {0} samples…").format(count(n)))
+        self.sim_view.show_waiting(fill(self.tr("Simulating {0} samples…"), count(n)))
         self._sim_job = self.jobs.run(
             work,
             lambda out, e, c: self._simulated(generation, r, model, seed, out, e),
@@ -368,7 +370,7 @@ class NoiseTab(QWidget):
             self.simulate(self.sim_seed)
             return
         if error or out is None:
-            self.sim_view.show_waiting(self.tr("Could not simulate: {0}").format(error) if error else "")
+            self.sim_view.show_waiting(fill(self.tr("Could not simulate: {0}"), error) if error else "")
             return
         sim, measured, model_acf = out
         self.sim_view.show_simulation(r, model, sim, measured, model_acf, seed)
@@ -393,14 +395,16 @@ class NoiseTab(QWidget):
         plan = self.form.task()
         self.form.task_record.setEnabled(False)
         self._say(
-            self.tr("Recording {0} s at {1} ms for the task; it is analysed when it ends.").format(
-                fmt(plan.length_s, 4), fmt(plan.period_ms, 4)
+            fill(
+                self.tr("Recording {0} s at {1} ms for the task; it is analysed when it ends."),
+                fmt(plan.length_s, 4),
+                fmt(plan.period_ms, 4),
             )
         )
 
     def _on_task_failed(self, text: str) -> None:
         self._busy(self.job is not None)
-        self._say(self.tr("The task's recording failed: {0}").format(text))
+        self._say(fill(self.tr("The task's recording failed: {0}"), text))
 
     def _on_task_recorded(self, rec) -> None:
         self._busy(False)
@@ -436,13 +440,13 @@ class NoiseTab(QWidget):
         if session is not self.workspace.session:
             return
         if error:
-            self._say(self.tr("The results kept in the session could not be read: {0}").format(error))
+            self._say(fill(self.tr("The results kept in the session could not be read: {0}"), error))
             return
         for item in items:
             self.kept[item.stored.id] = item.result
             label = f"{kept_time(item.stored.created_utc)} · {item.stored.name}"
             if item.result is None:
-                label = self.tr("{0} (unreadable)").format(label)
+                label = fill(self.tr("{0} (unreadable)"), label)
             self.form.stored.addItem(label, item.stored.id)
         self.form.delete.setEnabled(bool(items))
         if items and self.result is None:

@@ -26,6 +26,7 @@ from PySide6.QtWidgets import (
 )
 
 from gyrosoft.storage.atomic import atomic_output
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.noise.figure import ExportPlace
 from gyrosoft.ui.tabs.noise.text import fmt
 
@@ -114,7 +115,7 @@ class TablePanel(QWidget):
         try:
             self.export(path)
         except OSError as exc:
-            self.title.setToolTip(self.tr("Could not write {0}: {1}").format(path, exc.strerror or exc))
+            self.title.setToolTip(fill(self.tr("Could not write {0}: {1}"), path, exc.strerror or exc))
 
     def export(self, path: Path) -> None:
         """The table as CSV (UTF-8 with a BOM, so that spreadsheet programs read the units)."""

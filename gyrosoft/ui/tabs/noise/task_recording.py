@@ -18,6 +18,7 @@ from gyrosoft.acquisition.recording import RecordingView
 from gyrosoft.settings import CONTEXT as SETTINGS_CONTEXT
 from gyrosoft.settings import AcquisitionSettings
 from gyrosoft.ui.acquisition import Acquisition
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.noise.form import TaskPlan
 
 STEP_MS = 500.0  # the step a task recording aims at: as the old Gyrosoft's default
@@ -72,7 +73,7 @@ class TaskRecorder(QObject):
         errors = task.validate()
         if errors:
             e = errors[0]
-            return QCoreApplication.translate(SETTINGS_CONTEXT, e.text).format(**e.params)
+            return fill(QCoreApplication.translate(SETTINGS_CONTEXT, e.text), **e.params)
         self.saved = self.window.settings
         self.window.apply_settings(task)
         self.window.start()

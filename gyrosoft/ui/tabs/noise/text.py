@@ -13,6 +13,7 @@ from PySide6.QtCore import QCoreApplication
 
 from gyrosoft.analysis.noise.problems import CONTEXT, NoiseError, Problem
 from gyrosoft.ui.jobs import plain_message
+from gyrosoft.ui.language import fill, localized
 
 DASH = "—"
 
@@ -21,11 +22,11 @@ def fmt(value: float | int | None, digits: int = 5) -> str:
     if value is None:
         return DASH
     if isinstance(value, int):
-        return f"{value:,}".replace(",", " ")
+        return localized(f"{value:,}").replace(",", " ")
     v = float(value)
     if not math.isfinite(v):
         return DASH
-    return f"{v:.{digits}g}"
+    return localized(f"{v:.{digits}g}")
 
 
 def pm(value: float, stderr: float, digits: int = 4) -> str:
@@ -40,7 +41,7 @@ def count(n: int) -> str:
 
 
 def problem_text(problem: Problem) -> str:
-    return QCoreApplication.translate(CONTEXT, problem.text).format(**problem.params)
+    return fill(QCoreApplication.translate(CONTEXT, problem.text), **problem.params)
 
 
 def error_text(exc: BaseException) -> str:
