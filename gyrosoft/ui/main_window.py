@@ -338,6 +338,8 @@ class MainWindow(QMainWindow):
             if not action.shortcut().isEmpty():
                 _tip_with_shortcut(action)
         self._update_title()
+        if self.sessions.session is not None:
+            self.browser.refresh()
         if self.workspace.live:
             self._update_status()
         elif self.recording is not None:

@@ -28,6 +28,7 @@ from gyrosoft.acquisition.adc import Scale
 from gyrosoft.analysis.envelope import Run
 from gyrosoft.channels import PALETTE, ChannelSpec
 from gyrosoft.storage.svg_figure import Axis, Curve, Panel
+from gyrosoft.ui.language import localized
 
 LEFT_AXIS_PX = 64
 BOTTOM_AXIS_PX = 40
@@ -92,6 +93,13 @@ class Marker:
     label: str
 
 
+class LocalizedAxis(pg.AxisItem):
+    """An axis whose tick labels use the interface language's decimal mark (0,5 in Ukrainian)."""
+
+    def tickStrings(self, values, scale, spacing):
+        return [localized(text) for text in super().tickStrings(values, scale, spacing)]
+
+
 class ValueAxis(pg.AxisItem):
     """A value axis in one fixed unit: ticks as plain numbers, never rescaled by an SI prefix, and
     never closer than ``TICK_GAP_LINES`` text lines, so that eight plots on a small screen keep
@@ -126,7 +134,9 @@ class ValueAxis(pg.AxisItem):
             9,
         )
         return [
-            f"{v * scale:.{places}f}".replace("-", "−") if v * scale < 0 else f"{v * scale:.{places}f}"
+            localized(
+                f"{v * scale:.{places}f}".replace("-", "−") if v * scale < 0 else f"{v * scale:.{places}f}"
+            )
             for v in values
         ]
 
@@ -221,7 +231,7 @@ class LivePlots(pg.GraphicsLayoutWidget):
         for p in range(n_plots):
             # Time in seconds always (no switch to ms as one zooms), and no label re-laid out on
             # every frame: pyqtgraph's SI prefixes redo an axis title at each range change.
-            bottom = pg.AxisItem("bottom")
+            bottom = LocalizedAxis("bottom")
             bottom.enableAutoSIPrefix(False)
             plot = self.addPlot(row=p, col=0, axisItems={"left": ValueAxis("left"), "bottom": bottom})
             plot.showGrid(x=True, y=True, alpha=0.25)

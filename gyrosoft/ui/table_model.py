@@ -16,7 +16,7 @@ from PySide6.QtCore import QAbstractTableModel, QModelIndex, QPersistentModelInd
 
 from gyrosoft.acquisition.recording import RecordingView
 from gyrosoft.channels import ChannelSpec
-from gyrosoft.ui.language import fill
+from gyrosoft.ui.language import fill, localized
 
 PAGE_ROWS = 512
 PAGES_KEPT = 16
@@ -132,9 +132,15 @@ class SamplesTableModel(QAbstractTableModel):
         _, times, volts = self._page_of(index.row())
         r = index.row() % PAGE_ROWS
         if index.column() == 0:
-            return self._time_format.format(times[r])
+            return localized(self._time_format.format(times[r]))
         c = index.column() - 1
-        return self._formats[c].format(self.spec(c).value(volts[r, c]))
+        return localized(self._formats[c].format(self.spec(c).value(volts[r, c])))
+
+    def retranslate(self) -> None:
+        """The time column's header in the language just chosen (the values' marks too)."""
+        self.headerDataChanged.emit(Qt.Orientation.Horizontal, 0, max(0, self.columnCount() - 1))
+        if self.rowCount():
+            self.dataChanged.emit(self.index(0, 0), self.index(self.rowCount() - 1, self.columnCount() - 1))
 
     def headerData(self, section: int, orientation: Qt.Orientation, role: int = DISPLAY):
         if role != DISPLAY:

@@ -4,18 +4,18 @@
 <context>
     <name>AcquisitionTab</name>
     <message>
-        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="213"/>
+        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="214"/>
         <source>Summing {0} samples…</source>
         <extracomment>The span the readout describes changed (seconds; None: nothing shown).</extracomment>
         <translation>Суммирование {0} отсчётов…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="242"/>
+        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="243"/>
         <source>restart</source>
         <translation>перезапуск</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="249"/>
+        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="250"/>
         <source>gap: {0} lost</source>
         <translation>пропуск: потеряно {0}</translation>
     </message>
@@ -23,163 +23,163 @@
 <context>
     <name>AllanView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="58"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="59"/>
         <source>Allan deviation (overlapping)</source>
         <translation>Девиация Аллана (с перекрытием)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="59"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="183"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="60"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="185"/>
         <source>τ, s</source>
         <translation>τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="60"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="61"/>
         <source>σ(τ), V</source>
         <translation>σ(τ), В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="66"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="67"/>
         <source>confidence interval</source>
         <translation>доверительный интервал</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="72"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="73"/>
         <source>σ(τ)</source>
         <translation>σ(τ)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="75"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="76"/>
         <source>Noise terms read off (IEEE 952)</source>
         <translation>Составляющие шума (IEEE 952)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="76"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="77"/>
         <source>Allan deviation values</source>
         <translation>Значения девиации Аллана</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="98"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="99"/>
         <source>No Allan deviation in this result (it was not asked for).</source>
         <translation>В этом результате нет девиации Аллана (её не запрашивали).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="103"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="104"/>
         <source>{0} % confidence interval</source>
         <translation>Доверительный интервал {0} %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="111"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="113"/>
         <source>{0} of {1} samples in {2} gap-free run(s) (no difference spans a gap); {3} τ; intervals from the equivalent degrees of freedom of NIST SP 1065 for the noise type found at each τ.</source>
         <translation>{0} из {1} отсчётов в {2} участках без пропусков (ни одна разность не проходит через пропуск); {3} τ; интервалы — по эквивалентным степеням свободы NIST SP 1065 для типа шума, найденного при каждом τ.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="118"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="120"/>
         <source>octave</source>
         <translation>октавные</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="120"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="122"/>
         <source>dense</source>
         <translation>плотные</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="131"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="133"/>
         <source>quantisation Q</source>
         <translation>квантование Q</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="132"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="134"/>
         <source>velocity random walk N</source>
         <translation>случайное блуждание скорости N</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="133"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="135"/>
         <source>bias instability B</source>
         <translation>нестабильность смещения B</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="134"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="136"/>
         <source>acceleration random walk K</source>
         <translation>случайное блуждание ускорения K</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="141"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="143"/>
         <source>Term</source>
         <translation>Составляющая</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="141"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="143"/>
         <source>Value</source>
         <translation>Значение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="141"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="143"/>
         <source>Unit</source>
         <translation>Единица</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="142"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="144"/>
         <source>in {0}</source>
         <translation>в {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="144"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="146"/>
         <source>Slope</source>
         <translation>Наклон</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="145"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="147"/>
         <source>Read at τ, s</source>
         <translation>Снято при τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="146"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="148"/>
         <source>From τ, s</source>
         <translation>От τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="147"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="149"/>
         <source>To τ, s</source>
         <translation>До τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="148"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="150"/>
         <source>Points</source>
         <translation>Точек</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="184"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="186"/>
         <source>m</source>
         <translation>m</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="185"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="187"/>
         <source>σ, V</source>
         <translation>σ, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="186"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="188"/>
         <source>low, V</source>
         <translation>нижняя, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="187"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="189"/>
         <source>high, V</source>
         <translation>верхняя, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="188"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="190"/>
         <source>EDF</source>
         <translation>ЭЧСС</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="189"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="191"/>
         <source>noise α</source>
         <translation>шум α</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="190"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="192"/>
         <source>differences</source>
         <translation>разностей</translation>
     </message>
@@ -187,104 +187,104 @@
 <context>
     <name>AxesDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="34"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="35"/>
         <source>Axes</source>
         <translation>Оси</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="38"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="39"/>
         <source>All data</source>
         <translation>Все данные</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="39"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="40"/>
         <source>Follow the latest</source>
         <translation>Следить за последними</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="40"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="41"/>
         <source>Fixed, from</source>
         <translation>Фиксированная, от</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="47"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="48"/>
         <source>Scale automatically</source>
         <translation>Масштабировать автоматически</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="56"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="57"/>
         <source>Time axis</source>
         <translation>Ось времени</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="61"/>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="66"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="62"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="67"/>
         <source>s</source>
         <translation>с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="64"/>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="72"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="65"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="73"/>
         <source>to</source>
         <translation>до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="67"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="68"/>
         <source>Value axis</source>
         <translation>Ось значений</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="70"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="71"/>
         <source>From</source>
         <translation>От</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="74"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="75"/>
         <source>V</source>
         <translation>В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="102"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="103"/>
         <source>{0}: “{1}” is not a number.</source>
         <translation>{0}: «{1}» — не число.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="116"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="117"/>
         <source>Follow</source>
         <translation>Следить</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="118"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="119"/>
         <source>The time window must be longer than 0 s.</source>
         <translation>Окно времени должно быть длиннее 0 с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="120"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="121"/>
         <source>Time from</source>
         <translation>Время от</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="121"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="122"/>
         <source>Time to</source>
         <translation>Время до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="123"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="124"/>
         <source>The time axis must end after it begins.</source>
         <translation>Ось времени должна заканчиваться после начала.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="125"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="126"/>
         <source>Value from</source>
         <translation>Значение от</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="126"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="127"/>
         <source>Value to</source>
         <translation>Значение до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="128"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="129"/>
         <source>The value axis must end above where it begins.</source>
         <translation>Ось значений должна заканчиваться выше своего начала.</translation>
     </message>
@@ -315,253 +315,253 @@
 <context>
     <name>BandwidthPage</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="79"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="80"/>
         <source>Record at each generator frequency</source>
         <translation>Записать на каждой частоте генератора</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="80"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="81"/>
         <source>The session&apos;s recordings</source>
         <translation>Записи сеанса</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="81"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="82"/>
         <source>A CSV of f_Hz, amplitude_V</source>
         <translation>CSV с f_Hz, amplitude_V</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="86"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="87"/>
         <source>Generator frequencies in Hz, in the order they are set</source>
         <translation>Частоты генератора в Гц, в порядке установки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="88"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="89"/>
         <source>The simulator&apos;s generator; on the bench, set it on the generator</source>
         <translation>Генератор симулятора; на стенде установите частоту на генераторе</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="90"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="91"/>
         <source>Start</source>
         <translation>Пуск</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="94"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="95"/>
         <source>Frequencies (Hz):</source>
         <translation>Частоты (Гц):</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="95"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="96"/>
         <source>Amplitude:</source>
         <translation>Амплитуда:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="96"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="97"/>
         <source>Length at each frequency:</source>
         <translation>Длительность на каждой частоте:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="99"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="100"/>
         <source>Fit the sines</source>
         <translation>Аппроксимировать синусоиды</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="105"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="106"/>
         <source>Recordings that say their generator frequency: a generator event, f_Hz=… in the notes, or a name such as “50 Hz”.</source>
         <translation>Записи, в которых указана частота генератора: событие генератора, f_Hz=… в примечаниях или имя вида «50 Гц».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="114"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="115"/>
         <source>Open a CSV of f_Hz, amplitude_V…</source>
         <translation>Открыть CSV с f_Hz, amplitude_V…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="119"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="120"/>
         <source>Left out after the generator changes inside a recording</source>
         <translation>Отбрасывается после смены частоты генератора внутри записи</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="126"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="127"/>
         <source>Amplitudes</source>
         <translation>Амплитуды</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="128"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="129"/>
         <source>From:</source>
         <translation>Источник:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="130"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="131"/>
         <source>Channel:</source>
         <translation>Канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="131"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="132"/>
         <source>Settle after a change:</source>
         <translation>Установление после смены:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="132"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="133"/>
         <source>Reference:</source>
         <translation>Опорная:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="133"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="134"/>
         <source>Required −3 dB:</source>
         <translation>Требуемая −3 дБ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="146"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="147"/>
         <source>Nothing to set: start the check.</source>
         <translation>Нечего устанавливать: начните проверку.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="160"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="161"/>
         <source>Save picture…</source>
         <translation>Сохранить изображение…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="161"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="162"/>
         <source>Export table…</source>
         <translation>Экспортировать таблицу…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="163"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="164"/>
         <source>Kept:</source>
         <translation>Сохранено:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="207"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="447"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="208"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="459"/>
         <source>No frequency check yet.</source>
         <translation>Частотной проверки ещё нет.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="226"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="227"/>
         <source>Give at least two frequencies in Hz, separated by commas: “20, 50, 100”.</source>
         <translation>Задайте не менее двух частот в Гц через запятую: «20, 50, 100».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="232"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="233"/>
         <source>Sample rate {0:g} S/s (Settings: Step and Points).</source>
         <translation>Частота дискретизации {0:g} отсч./с (Параметры: Шаг и Точки).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="238"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="240"/>
         <source>It cannot show {0:g} Hz: raise it above {1:g} S/s.</source>
         <translation>Она не может показать {0:g} Гц: поднимите её выше {1:g} отсч./с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="264"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="265"/>
         <source>A recording is going on: stop it before starting the check.</source>
         <translation>Идёт запись: остановите её, прежде чем начать проверку.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="284"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="285"/>
         <source>Frequency {0} of {1}</source>
         <translation>Частота {0} из {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="286"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="287"/>
         <source>Set the generator to this frequency, then press Enter.</source>
         <translation>Установите генератор на эту частоту, затем нажмите Enter.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="288"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="289"/>
         <source>The simulator&apos;s generator is set by the program.</source>
         <translation>Генератор симулятора устанавливает программа.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="290"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="291"/>
         <source>f = {0:g} Hz</source>
         <translation>f = {0:g} Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="293"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="294"/>
         <source>Recording {0:g} s…</source>
         <translation>Запись {0:g} с…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="311"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="312"/>
         <source>Every frequency is recorded.</source>
         <translation>Все частоты записаны.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="311"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="312"/>
         <source>Done</source>
         <translation>Готово</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="314"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="315"/>
         <source>Check stopped ({0}).</source>
         <translation>Проверка остановлена ({0}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="314"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="315"/>
         <source>stopped</source>
         <translation>остановлено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="336"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="337"/>
         <source>Fitting the sines…</source>
         <translation>Аппроксимация синусоид…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="366"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="373"/>
         <source>−3 dB at {0:.1f} Hz: {1} (required ≥ {2:g} Hz)</source>
         <translation>−3 дБ на {0:.1f} Гц: {1} (требуется ≥ {2:g} Гц)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="370"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="380"/>
         <source>Above {0:g} Hz, the highest measured: {1} (required ≥ {2:g} Hz)</source>
         <translation>Выше {0:g} Гц, наибольшей измеренной: {1} (требуется ≥ {2:g} Гц)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="393"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="405"/>
         <source>f, Hz</source>
         <translation>f, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="394"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="406"/>
         <source>fitted f, Hz</source>
         <translation>аппроксимированная f, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="395"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="407"/>
         <source>amplitude, V</source>
         <translation>амплитуда, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="397"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="409"/>
         <source>ratio</source>
         <translation>отношение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="399"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="411"/>
         <source>phase, °</source>
         <translation>фаза, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="400"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="412"/>
         <source>source</source>
         <translation>источник</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="408"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="420"/>
         <source>Frequency check — {0:%Y-%m-%d %H:%M}</source>
         <translation>Частотная проверка — {0:%Y-%m-%d %H:%M}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="410"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="422"/>
         <source>Kept in the session as “{0}”.</source>
         <translation>Сохранено в сеансе как «{0}».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="466"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="478"/>
         <source>Save picture</source>
         <translation>Сохранить изображение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="475"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="487"/>
         <source>Export the table</source>
         <translation>Экспортировать таблицу</translation>
     </message>
@@ -1019,27 +1019,27 @@
         <translation>Изображение PNG (*.png);;Рисунок SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="53"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="54"/>
         <source>not determined</source>
         <translation>не определено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="61"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="62"/>
         <source>pass</source>
         <translation>соответствует</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="62"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="63"/>
         <source>fail</source>
         <translation>не соответствует</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="63"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="64"/>
         <source>inconclusive</source>
         <translation>неопределённо</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="69"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="70"/>
         <source>h = {0:g}°, δ = {1:g}°</source>
         <translation>h = {0:g}°, δ = {1:g}°</translation>
     </message>
@@ -1076,98 +1076,98 @@
 <context>
     <name>ChannelsDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="45"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="46"/>
         <source>Channels</source>
         <translation>Каналы</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="51"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="52"/>
         <source>Shown</source>
         <translation>Показан</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="52"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="53"/>
         <source>Name</source>
         <translation>Имя</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="53"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="54"/>
         <source>Unit</source>
         <translation>Единица</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="54"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="55"/>
         <source>Scale, unit/V</source>
         <translation>Масштаб, ед./В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="55"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="56"/>
         <source>Offset, unit</source>
         <translation>Смещение, ед.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="56"/>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="146"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="57"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="147"/>
         <source>Colour</source>
         <translation>Цвет</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="57"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="58"/>
         <source>Auto range</source>
         <translation>Автодиапазон</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="58"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="59"/>
         <source>Range from</source>
         <translation>Диапазон от</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="59"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="60"/>
         <source>Range to</source>
         <translation>Диапазон до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="78"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="79"/>
         <source>The load resistor that makes the AT-1104&apos;s current a voltage</source>
         <translation>Нагрузочный резистор, превращающий ток AT-1104 в напряжение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="79"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="80"/>
         <source>In g (1 mA/g over R)</source>
         <translation>В g (1 мА/g на R)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="81"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="82"/>
         <source>In °C (temperature output)</source>
         <translation>В °C (температурный выход)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="83"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="84"/>
         <source>In volts</source>
         <translation>В вольтах</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="86"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="87"/>
         <source>Selected channel:</source>
         <translation>Выбранный канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="88"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="89"/>
         <source>R =</source>
         <translation>R =</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="106"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="107"/>
         <source>value = scale × volts + offset. Codes and volts are always kept; the unit is how plots, statistics and exports show them.</source>
         <translation>значение = масштаб × вольты + смещение. Коды и вольты сохраняются всегда; единица — это то, как их показывают графики, статистика и экспорт.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="138"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="139"/>
         <source>Double-click to choose the colour</source>
         <translation>Дважды щёлкните, чтобы выбрать цвет</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="184"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="185"/>
         <source>Channel {0}: {1}</source>
         <translation>Канал {0}: {1}</translation>
     </message>
@@ -1175,52 +1175,52 @@
 <context>
     <name>CorrelationView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="29"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="30"/>
         <source>Autocorrelation (task 9)</source>
         <translation>Автокорреляция (задание 9)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="29"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="30"/>
         <source>lag, s</source>
         <translation>сдвиг, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="29"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="30"/>
         <source>K(τ), V²</source>
         <translation>K(τ), В²</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="32"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="33"/>
         <source>Biased: sums / N</source>
         <translation>Смещённая: суммы / N</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="33"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="34"/>
         <source>Unbiased: sums / (N − k)</source>
         <translation>Несмещённая: суммы / (N − k)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="36"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="37"/>
         <source>measured</source>
         <translation>измеренная</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="37"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="38"/>
         <source>model</source>
         <translation>модель</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="57"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="58"/>
         <source>No autocorrelation in this result (spectra were not asked for).</source>
         <translation>В этом результате нет автокорреляции (спектры не запрашивали).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="67"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="68"/>
         <source>{0}, fitted to the ACF</source>
         <translation>{0}, аппроксимированная по АКФ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="70"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="72"/>
         <source>Products within each of {0} gap-free segment(s), {1} samples, about their mean {2} V; lags 0 … {3} s ({4} lags).</source>
         <translation>Произведения внутри каждого из {0} участков без пропусков, {1} отсчётов, относительно их среднего {2} В; сдвиги 0 … {3} с ({4} сдвигов).</translation>
     </message>
@@ -1251,178 +1251,178 @@
 <context>
     <name>DevicePanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="72"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="73"/>
         <source>Simulator of the bench</source>
         <translation>Симулятор стенда</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="73"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="74"/>
         <source>Serial port (ADC board)</source>
         <translation>Последовательный порт (плата АЦП)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="74"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="75"/>
         <source>Replay a recorded file</source>
         <translation>Воспроизвести записанный файл</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="84"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="85"/>
         <source>e.g. seed=3, white_v=0.002 (empty: defaults)</source>
         <extracomment>Each field&apos;s message line, by field: &quot;sim_options&quot;, &quot;port&quot;, &quot;baud&quot;, &quot;replay_file&quot;, and &quot;device&quot; for what belongs to no field shown (an option kept from a typed spec).</extracomment>
         <translation>напр., seed=3, white_v=0.002 (пусто: по умолчанию)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="87"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="88"/>
         <source>Options:</source>
         <translation>Параметры:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="92"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="93"/>
         <source>A port, or any pyserial URL: socket://host:port, rfc2217://…, loop://</source>
         <translation>Порт или любой URL pyserial: socket://host:port, rfc2217://…, loop://</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="93"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="94"/>
         <source>Refresh</source>
         <translation>Обновить</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="105"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="106"/>
         <source>Binary frames (every lost sample detected)</source>
         <translation>Двоичные кадры (обнаруживается каждый потерянный отсчёт)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="106"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="107"/>
         <source>ASCII lines (cannot detect a lost line)</source>
         <translation>Строки ASCII (потерянную строку не обнаружить)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="108"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="109"/>
         <source>ADC codes</source>
         <translation>Коды АЦП</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="109"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="110"/>
         <source>Volts</source>
         <translation>Вольты</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="112"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="113"/>
         <source>Reconnect automatically</source>
         <translation>Переподключаться автоматически</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="113"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="114"/>
         <source>When the port vanishes, wait for it and resume as a new segment</source>
         <translation>Когда порт пропадает, ждать его и продолжить новым сегментом</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="116"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="117"/>
         <source>Port:</source>
         <translation>Порт:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="117"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="118"/>
         <source>Baud rate:</source>
         <translation>Скорость, бод:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="118"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="119"/>
         <source>DTR:</source>
         <translation>DTR:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="119"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="120"/>
         <source>RTS:</source>
         <translation>RTS:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="120"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="121"/>
         <source>Stream:</source>
         <translation>Поток:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="121"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="122"/>
         <source>ASCII values are:</source>
         <translation>Значения ASCII — это:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="122"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="123"/>
         <source>ADC resolution, bits:</source>
         <translation>Разрядность АЦП, бит:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="127"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="128"/>
         <source>Browse…</source>
         <translation>Обзор…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="134"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="135"/>
         <source>File:</source>
         <translation>Файл:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="171"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="172"/>
         <source>As the driver sets it</source>
         <translation>Как устанавливает драйвер</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="172"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="173"/>
         <source>On</source>
         <translation>Вкл.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="173"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="174"/>
         <source>Off</source>
         <translation>Выкл.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="239"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="240"/>
         <source>Replay a recording</source>
         <translation>Воспроизвести запись</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="241"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="242"/>
         <source>Recordings (*.txt *.tsv *.xlsx)</source>
         <translation>Записи (*.txt *.tsv *.xlsx)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="287"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="288"/>
         <source>Choose the file to replay.</source>
         <translation>Выберите файл для воспроизведения.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="289"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="291"/>
         <source>There is no file “{0}”: choose the file to replay.</source>
         <translation>Файла «{0}» нет: выберите файл для воспроизведения.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="295"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="296"/>
         <source>Choose the port the board is connected to.</source>
         <translation>Выберите порт, к которому подключена плата.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="298"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="299"/>
         <source>No serial port was found: connect the board and press Refresh, or type the port&apos;s name.</source>
         <translation>Последовательный порт не найден: подключите плату и нажмите «Обновить» или введите имя порта.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="304"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="306"/>
         <source>“{0}” is not a baud rate: choose one from the list, or type a whole number from {1} to {2}.</source>
         <translation>«{0}» — не скорость передачи: выберите из списка или введите целое число от {1} до {2}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="313"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="320"/>
         <source>These simulator options cannot be used: {0}.</source>
         <translation>Эти параметры симулятора нельзя использовать: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="317"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="323"/>
         <source>These port options cannot be used: {0}.</source>
         <translation>Эти параметры порта нельзя использовать: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="334"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="340"/>
         <source>Binary frames always carry ADC codes: this is for ASCII lines.</source>
         <translation>Двоичные кадры всегда несут коды АЦП: это для строк ASCII.</translation>
     </message>
@@ -1468,108 +1468,108 @@
 <context>
     <name>ExportDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="47"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="48"/>
         <source>Text, tab-separated (*.txt)</source>
         <translation>Текст, разделённый табуляцией (*.txt)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="48"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="49"/>
         <source>CSV, comma-separated (*.csv)</source>
         <translation>CSV, разделённый запятыми (*.csv)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="49"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="50"/>
         <source>MATLAB / Octave (*.mat)</source>
         <translation>MATLAB / Octave (*.mat)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="71"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="72"/>
         <source>Export to Excel</source>
         <translation>Экспорт в Excel</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="71"/>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="125"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="72"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="127"/>
         <source>Export</source>
         <translation>Экспорт</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="74"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="75"/>
         <source>Browse…</source>
         <translation>Обзор…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="85"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="86"/>
         <source>Time and one column per channel</source>
         <translation>Время и по столбцу на канал</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="86"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="87"/>
         <source>Old Gyrosoft: channels in rows (up to 16,383 samples)</source>
         <translation>Старый Gyrosoft: каналы в строках (до 16 383 отсчётов)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="92"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="93"/>
         <source>Only the span shown in the plot: {0:.6g} … {1:.6g} s</source>
         <translation>Только участок, показанный на графике: {0:.6g} … {1:.6g} с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="96"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="97"/>
         <source>This recording</source>
         <translation>Эта запись</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="98"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="100"/>
         <source>The whole session: {0} recordings, a sheet each, and a summary</source>
         <translation>Весь сеанс: {0} записей, по листу на каждую, и сводка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="105"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="107"/>
         <source>Point: 0.994 (English Excel, numpy, MATLAB)</source>
         <translation>Точка: 0.994 (английский Excel, numpy, MATLAB)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="106"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="108"/>
         <source>Comma: 0,994 (Ukrainian and Russian Excel)</source>
         <translation>Запятая: 0,994 (украинский и русский Excel)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="109"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="111"/>
         <source>Open the file when done</source>
         <translation>Открыть файл по завершении</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="112"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="114"/>
         <source>File:</source>
         <translation>Файл:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="115"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="117"/>
         <source>What:</source>
         <translation>Что:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="116"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="118"/>
         <source>Layout:</source>
         <translation>Компоновка:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="118"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="120"/>
         <source>Format:</source>
         <translation>Формат:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="119"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="121"/>
         <source>Decimal mark:</source>
         <translation>Десятичный знак:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="152"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="154"/>
         <source>Excel workbook (*.xlsx)</source>
         <translation>Книга Excel (*.xlsx)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="161"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="163"/>
         <source>Choose a file in an existing folder.</source>
         <translation>Выберите файл в существующей папке.</translation>
     </message>
@@ -1577,39 +1577,39 @@
 <context>
     <name>HeadPanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="45"/>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="85"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="47"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="87"/>
         <source>Set</source>
         <extracomment>The factory method&apos;s four positions, in order: (label, δ in degrees) with h = 0.</extracomment>
         <translation>Установить</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="52"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="54"/>
         <source>Tilt h:</source>
         <translation>Наклон h:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="53"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="55"/>
         <source>Rotation δ:</source>
         <translation>Поворот δ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="56"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="58"/>
         <source>Position {0}</source>
         <translation>Положение {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="57"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="59"/>
         <source>h = 0°, δ = {0:g}°</source>
         <translation>h = 0°, δ = {0:g}°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="85"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="87"/>
         <source>Record these angles</source>
         <translation>Записать эти углы</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="90"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="92"/>
         <source>Turn the dividing head by hand, then enter the angles it was set to: they are recorded with the data (nothing is moved).</source>
         <translation>Поверните делительную головку вручную, затем введите углы, на которые она установлена: они записываются вместе с данными (ничто не перемещается).</translation>
     </message>
@@ -1635,18 +1635,18 @@
 <context>
     <name>LiveSpectrum</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="92"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="93"/>
         <source>Live: waiting for a recording to start (Start, or Record and analyse).</source>
         <extracomment>A new live estimate (a Spectrum, or None to hide it) and the sentence saying what it used.</extracomment>
         <translation>В реальном времени: ожидание начала записи (Пуск или «Записать и анализировать»).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="114"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="115"/>
         <source>Live: {0}</source>
         <translation>В реальном времени: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="120"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="122"/>
         <source>Live: the last {0} s up to {1} s — {2} samples, {3} frames of {4}.</source>
         <translation>В реальном времени: последние {0} с до {1} с — {2} отсчётов, {3} кадров из {4}.</translation>
     </message>
@@ -1654,27 +1654,27 @@
 <context>
     <name>LocalGravity</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="26"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="27"/>
         <source>The lab&apos;s site (Kyiv, 50.45° N, 180 m)</source>
         <translation>Место лаборатории (Киев, 50,45° с. ш., 180 м)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="27"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="28"/>
         <source>g =</source>
         <translation>g =</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="28"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="29"/>
         <source>At latitude</source>
         <translation>На широте</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="44"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="45"/>
         <source>height</source>
         <translation>высота</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="73"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="74"/>
         <source>Local g: {0:.5f} m/s²</source>
         <translation>Местное g: {0:.5f} м/с²</translation>
     </message>
@@ -1783,7 +1783,7 @@
     </message>
     <message>
         <location filename="../../gyrosoft/ui/main_window.py" line="230"/>
-        <location filename="../../gyrosoft/ui/main_window.py" line="840"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="842"/>
         <source>About Gyrosoft</source>
         <translation>О программе Gyrosoft</translation>
     </message>
@@ -1848,43 +1848,43 @@
         <translation>Основная</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="439"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="441"/>
         <source>Cannot start</source>
         <translation>Не удаётся начать</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="458"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="460"/>
         <source>Starting…</source>
         <translation>Запуск…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="485"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="487"/>
         <source>Stopping…</source>
         <translation>Остановка…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="525"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="527"/>
         <source>Recording</source>
         <translation>Запись</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="540"/>
-        <location filename="../../gyrosoft/ui/main_window.py" line="543"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="542"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="545"/>
         <source>Stopped: {0}</source>
         <translation>Остановлено: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="541"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="543"/>
         <source>Acquisition stopped</source>
         <translation>Сбор данных остановлен</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="550"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="552"/>
         <source>write error</source>
         <translation>ошибка записи</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="553"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="555"/>
         <source>{0}
 
 The {1} samples recorded before this are kept.</source>
@@ -1893,78 +1893,78 @@ The {1} samples recorded before this are kept.</source>
 {1} отсчётов, записанных до этого, сохранены.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="580"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="582"/>
         <source>Simulator</source>
         <translation>Симулятор</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="613"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="615"/>
         <source>Gyrosoft</source>
         <translation>Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="615"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="617"/>
         <source>Scratch session — Gyrosoft</source>
         <translation>Черновой сеанс — Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="617"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="619"/>
         <source>{0} — Gyrosoft</source>
         <translation>{0} — Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="692"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="694"/>
         <source>Dividing head: h = {0:g}°, δ = {1:g}°</source>
         <translation>Делительная головка: h = {0:g}°, δ = {1:g}°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="712"/>
-        <location filename="../../gyrosoft/ui/main_window.py" line="734"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="714"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="736"/>
         <source>Save picture</source>
         <translation>Сохранить изображение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="714"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="716"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Изображение PNG (*.png);;Рисунок SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="736"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="738"/>
         <source>Saved the picture as {0}</source>
         <translation>Изображение сохранено как {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="773"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="775"/>
         <source>Replace file?</source>
         <translation>Заменить файл?</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="773"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="775"/>
         <source>{0} exists. Replace it?</source>
         <translation>{0} существует. Заменить его?</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="804"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="806"/>
         <source>Writing {0}…</source>
         <translation>Запись {0}…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="815"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="817"/>
         <source>Exported {0} samples to {1}</source>
         <translation>Экспортировано {0} отсчётов в {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="820"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="822"/>
         <source>Export cancelled; no file was written.</source>
         <translation>Экспорт отменён; файл не записан.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="822"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="824"/>
         <source>Export failed</source>
         <translation>Экспорт не удался</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="842"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="845"/>
         <source>Gyrosoft {0}
 
 The lab program for the AT-1104 accelerometer on an optical dividing head: acquisition, statistics and export today, calibration and noise analysis next.</source>
@@ -1973,12 +1973,12 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 Лабораторная программа для акселерометра AT-1104 на оптической делительной головке: сбор данных, статистика и экспорт, калибровка и анализ шума.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="891"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="896"/>
         <source>Imported as a new recording of the session</source>
         <translation>Импортировано как новая запись сеанса</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="932"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="937"/>
         <source>(none yet)</source>
         <translation>(пока нет)</translation>
     </message>
@@ -2044,88 +2044,88 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>ModelsView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="52"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="53"/>
         <source>Models fitted (tasks 11–12)</source>
         <extracomment>The user chose the model to draw (its name).</extracomment>
         <translation>Аппроксимированные модели (задания 11–12)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="56"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="57"/>
         <source>The PSD fits (Whittle likelihood on the Welch estimate, with a white floor) choose the model: the fewest parameters among those within 2 of the lowest AIC; a searched frequency counts 2·ln(bins). The ACF fits (least squares on the unbiased ACF) are the manual&apos;s task 11; their AIC compares them with one another only.</source>
         <translation>Аппроксимации СПМ (правдоподобие Уиттла по оценке Уэлча, с белым уровнем) выбирают модель: наименьшее число параметров среди тех, что в пределах 2 от наименьшего AIC; искомая частота считается как 2·ln(бинов). Аппроксимации АКФ (наименьшие квадраты по несмещённой АКФ) — это задание 11 методички; их AIC сравнивает их только между собой.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="65"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="66"/>
         <source>Model drawn:</source>
         <translation>Показанная модель:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="89"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="90"/>
         <source>No models in this result (spectra were not asked for).</source>
         <translation>В этом результате нет моделей (спектры не запрашивали).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="96"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="97"/>
         <source>chosen by AIC: {0}</source>
         <translation>выбрано по AIC: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="98"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="99"/>
         <source>no model could be fitted</source>
         <translation>ни одну модель не удалось аппроксимировать</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="108"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="109"/>
         <source>PSD</source>
         <translation>СПМ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="110"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="111"/>
         <source>ACF</source>
         <translation>АКФ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="113"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="114"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="114"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="115"/>
         <source>Fitted to</source>
         <translation>Аппроксимировано по</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="115"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="116"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="116"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="117"/>
         <source>ΔAIC</source>
         <translation>ΔAIC</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="117"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="118"/>
         <source>Residual RMS</source>
         <translation>СКЗ остатков</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="118"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="119"/>
         <source>unit</source>
         <translation>единица</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="119"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="120"/>
         <source>White floor a, V²/Hz</source>
         <translation>Белый уровень a, В²/Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="120"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="121"/>
         <source>Parameters ± standard errors</source>
         <translation>Параметры ± стандартные ошибки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="135"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="136"/>
         <source>{0}: {1};  one-sided {2}.</source>
         <translation>{0}: {1};  односторонний {2}.</translation>
     </message>
@@ -2377,148 +2377,148 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>NoiseTab</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="95"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="96"/>
         <source>Statistics</source>
         <extracomment>A result is shown (a NoiseResult): analysed, chosen from those kept, or restored. The simulated component (task 14) is drawn.</extracomment>
         <translation>Статистика</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="96"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="97"/>
         <source>Correlation</source>
         <translation>Корреляция</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="97"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="98"/>
         <source>Spectrum</source>
         <translation>Спектр</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="98"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="99"/>
         <source>Models</source>
         <translation>Модели</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="99"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="100"/>
         <source>Shaping &amp;&amp; simulation</source>
         <translation>Формирование и моделирование</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="100"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="101"/>
         <source>Allan deviation</source>
         <translation>Девиация Аллана</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="158"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="159"/>
         <source>Channel {0}</source>
         <translation>Канал {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="175"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="176"/>
         <source>No recording shown: choose one in Recordings, or record.</source>
         <translation>Запись не показана: выберите её в «Записях» или запишите.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="177"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="178"/>
         <source>“{0}”, all of it.</source>
         <translation>«{0}», целиком.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="180"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="181"/>
         <source>“{0}”, selected: {1} s … {2} s.</source>
         <translation>«{0}», выбрано: {1} с … {2} с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="197"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="198"/>
         <source>Nothing to analyse: choose a recording in Recordings, or record one.</source>
         <translation>Нечего анализировать: выберите запись в «Записях» или запишите её.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="221"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="222"/>
         <source>Analysing the random component…</source>
         <translation>Анализ случайной составляющей…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="226"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="227"/>
         <source>Analysing “{0}”…</source>
         <translation>Анализ «{0}»…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="240"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="241"/>
         <source>all</source>
         <translation>все</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="247"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="248"/>
         <source>Cancelled; nothing was kept.</source>
         <translation>Отменено; ничего не сохранено.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="250"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="251"/>
         <source>Could not analyse: {0}</source>
         <translation>Не удалось проанализировать: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="260"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="261"/>
         <source>Analysed {0} samples.</source>
         <translation>Проанализировано {0} отсчётов.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="262"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="263"/>
         <source>Kept in the session.</source>
         <translation>Сохранено в сеансе.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="264"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="265"/>
         <source>Not kept in the session: {0}</source>
         <translation>Не сохранено в сеансе: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="274"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="275"/>
         <source>No result yet: choose a recording and a span, then Analyse.</source>
         <translation>Результата ещё нет: выберите запись и участок, затем «Анализировать».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="301"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="316"/>
         <source>&lt;b&gt;{0}&lt;/b&gt;, channel {1} ({2}): {3} s … {4} s, {5} samples at {6} S/s.</source>
         <translation>&lt;b&gt;{0}&lt;/b&gt;, канал {1} ({2}): {3} с … {4} с, {5} отсчётов при {6} отсч./с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="358"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="373"/>
         <source>Simulating {0} samples…</source>
         <translation>Моделирование {0} отсчётов…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="371"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="386"/>
         <source>Could not simulate: {0}</source>
         <translation>Не удалось смоделировать: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="396"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="412"/>
         <source>Recording {0} s at {1} ms for the task; it is analysed when it ends.</source>
         <translation>Запись {0} с с шагом {1} мс для задания; она будет проанализирована по завершении.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="403"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="420"/>
         <source>The task&apos;s recording failed: {0}</source>
         <translation>Запись для задания не удалась: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="439"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="456"/>
         <source>The results kept in the session could not be read: {0}</source>
         <translation>Результаты, сохранённые в сеансе, не удалось прочитать: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="445"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="462"/>
         <source>{0} (unreadable)</source>
         <translation>{0} (нечитаемый)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="456"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="473"/>
         <source>That result cannot be read by this version of Gyrosoft.</source>
         <translation>Этот результат не может прочитать эта версия Gyrosoft.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="459"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="476"/>
         <source>Shown as kept in the session.</source>
         <translation>Показано как сохранено в сеансе.</translation>
     </message>
@@ -2526,70 +2526,70 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>PlanBox</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="62"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="63"/>
         <source>Factory: positions 1–4</source>
         <extracomment>the method each plan is made for (the operator may choose another)</extracomment>
         <translation>Заводская: положения 1–4</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="63"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="64"/>
         <source>Static: δ 0° → 180° → 0°</source>
         <translation>Статическая: δ 0° → 180° → 0°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="64"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="65"/>
         <source>Least squares: turns at tilts</source>
         <translation>Наименьшие квадраты: обороты при наклонах</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="65"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="66"/>
         <source>Full turn in N steps</source>
         <translation>Полный оборот за N шагов</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="66"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="67"/>
         <source>Custom plan</source>
         <translation>Свой план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="71"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="72"/>
         <source>h = 0°; δ = 0°, 180°, 90°, 270°</source>
         <translation>h = 0°; δ = 0°, 180°, 90°, 270°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="75"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="76"/>
         <source>and back (hysteresis)</source>
         <translation>и обратно (гистерезис)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="79"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="89"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="80"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="90"/>
         <source>Step of δ:</source>
         <translation>Шаг δ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="80"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="96"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="81"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="97"/>
         <source>Tilt h:</source>
         <translation>Наклон h:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="87"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="88"/>
         <source>At least two tilts of different sin h separate Δa from μ34</source>
         <translation>Не менее двух наклонов с различным sin h отделяют Δa от μ34</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="89"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="90"/>
         <source>Tilts h (°):</source>
         <translation>Наклоны h (°):</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="96"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="97"/>
         <source>Steps N:</source>
         <translation>Шагов N:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="99"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="100"/>
         <source>One position a line: h δ (degrees)
 0 0
 0 90
@@ -2600,57 +2600,57 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 45 180</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="102"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="103"/>
         <source>Load a CSV…</source>
         <translation>Загрузить CSV…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="103"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="104"/>
         <source>A CSV with the columns h_deg and delta_deg (a positions CSV serves)</source>
         <translation>CSV со столбцами h_deg и delta_deg (подходит CSV положений)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="116"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="117"/>
         <source>One measurement is the mean of one Step of Points samples</source>
         <translation>Одно измерение — среднее одного Шага из Точек отсчётов</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="118"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="119"/>
         <source>How long the head is left to settle after a turn before recording</source>
         <translation>Сколько головка успокаивается после поворота перед записью</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="124"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="125"/>
         <source>Plan:</source>
         <translation>План:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="126"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="127"/>
         <source>Measurements per position:</source>
         <translation>Измерений в положении:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="127"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="128"/>
         <source>Settle after a turn:</source>
         <translation>Успокоение после поворота:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="179"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="180"/>
         <source>Tilts must be numbers from 0 to 90°, separated by commas: “0, 45”.</source>
         <translation>Наклоны должны быть числами от 0 до 90° через запятую: «0, 45».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="190"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="191"/>
         <source>{0} positions</source>
         <translation>{0} положений</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="195"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="196"/>
         <source>Load a plan</source>
         <translation>Загрузить план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="195"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="196"/>
         <source>CSV files (*.csv *.txt);;All files (*)</source>
         <translation>Файлы CSV (*.csv *.txt);;Все файлы (*)</translation>
     </message>
@@ -2658,27 +2658,27 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>PlotPanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="85"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="86"/>
         <source>Save…</source>
         <translation>Сохранить…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="86"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="87"/>
         <source>Save the picture as PNG or SVG</source>
         <translation>Сохранить изображение как PNG или SVG</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="221"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="222"/>
         <source>Save picture</source>
         <translation>Сохранить изображение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="223"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="224"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Изображение PNG (*.png);;Рисунок SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="233"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="234"/>
         <source>Could not save {0}: {1}</source>
         <translation>Не удалось сохранить {0}: {1}</translation>
     </message>
@@ -2686,34 +2686,34 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>PositionDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="120"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="122"/>
         <source>Next position</source>
         <translation>Следующее положение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="121"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="123"/>
         <source>Turn the dividing head to
 h = {0:g}°,  δ = {1:g}°</source>
         <translation>Поверните делительную головку на
 h = {0:g}°,  δ = {1:g}°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="128"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="130"/>
         <source>Tilt h as set:</source>
         <translation>Установленный наклон h:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="129"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="131"/>
         <source>Rotation δ as set:</source>
         <translation>Установленный поворот δ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="133"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="135"/>
         <source>Record here</source>
         <translation>Записать здесь</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="140"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="142"/>
         <source>then press Enter. Correct the angles if the head stands elsewhere.</source>
         <translation>затем нажмите Enter. Исправьте углы, если головка стоит иначе.</translation>
     </message>
@@ -2721,83 +2721,83 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>PositionsModel</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="27"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="31"/>
         <source>Use</source>
         <extracomment>the operator included or left out a position (its row)</extracomment>
         <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="28"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="32"/>
         <source>h, °</source>
         <translation>h, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="29"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="33"/>
         <source>δ, °</source>
         <translation>δ, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="30"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="34"/>
         <source>Visit</source>
         <translation>Проход</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="31"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="35"/>
         <source>Measurements</source>
         <translation>Измерения</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="32"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="36"/>
         <source>Mean U, V</source>
         <translation>Среднее U, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="33"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="37"/>
         <source>± SE, mV</source>
         <translation>± СО, мВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="34"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="38"/>
         <source>Spread, mV</source>
         <translation>Разброс, мВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="35"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="39"/>
         <source>Flags</source>
         <translation>Отметки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="36"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="40"/>
         <source>Source</source>
         <translation>Источник</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="57"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="70"/>
         <source>clipped ({0} codes at the range&apos;s end)</source>
         <translation>ограничено ({0} кодов на краю диапазона)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="58"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="71"/>
         <source>{0} samples lost</source>
         <translation>потеряно {0} отсчётов</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="59"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="72"/>
         <source>spread far above the others&apos;</source>
         <translation>разброс намного больше, чем у других</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="67"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="80"/>
         <source>yes</source>
         <translation>да</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="67"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="80"/>
         <source>no</source>
         <translation>нет</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="94"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="107"/>
         <source>Flagged: {0}. Select the row and measure it again.</source>
         <translation>Отмечено: {0}. Выберите строку и измерьте её снова.</translation>
     </message>
@@ -2805,255 +2805,255 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>PositionsPage</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="105"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="106"/>
         <source>A guided plan on the dividing head</source>
         <translation>Управляемый план на делительной головке</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="106"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="107"/>
         <source>The session&apos;s recordings</source>
         <translation>Записи сеанса</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="107"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="108"/>
         <source>Still segments of a recording</source>
         <translation>Неподвижные участки записи</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="108"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="109"/>
         <source>A positions CSV</source>
         <translation>CSV положений</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="112"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="113"/>
         <source>Start the plan</source>
         <translation>Начать план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="113"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="114"/>
         <source>Continue the plan</source>
         <translation>Продолжить план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="129"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="130"/>
         <source>The channel the accelerometer&apos;s output is on</source>
         <translation>Канал, на котором выход акселерометра</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="130"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="131"/>
         <source>Positions</source>
         <translation>Положения</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="132"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="133"/>
         <source>From:</source>
         <translation>Источник:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="134"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="135"/>
         <source>Channel:</source>
         <translation>Канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="136"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="137"/>
         <source>Method</source>
         <translation>Метод</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="141"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="142"/>
         <source>What these positions determine (least squares)</source>
         <translation>Что определяют эти положения (наименьшие квадраты)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="167"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="168"/>
         <source>Measure again</source>
         <translation>Измерить снова</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="168"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="169"/>
         <source>Record the selected positions again, replacing them</source>
         <translation>Записать выбранные положения снова, заменив их</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="169"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="170"/>
         <source>Remove</source>
         <translation>Убрать</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="170"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="171"/>
         <source>Export…</source>
         <translation>Экспорт…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="176"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="177"/>
         <source>Positions measured</source>
         <translation>Измеренные положения</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="188"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="189"/>
         <source>Name</source>
         <translation>Имя</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="189"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="190"/>
         <source>Keep in the session</source>
         <translation>Сохранить в сеансе</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="194"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="195"/>
         <source>Apply to channel</source>
         <translation>Применить к каналу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="195"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="196"/>
         <source>The channel table shows this channel in g or m/s² from now on</source>
         <translation>Отныне таблица каналов показывает этот канал в g или м/с²</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="197"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="198"/>
         <source>Kept:</source>
         <translation>Сохранено:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="205"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="206"/>
         <source>in</source>
         <translation>в</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="346"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="347"/>
         <source>{0}, {1} positions</source>
         <translation>{0}, {1} положений</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="361"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="449"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="587"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="362"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="451"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="596"/>
         <source>Calibration</source>
         <translation>Калибровка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="374"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="375"/>
         <source>A recording is going on: stop it before starting a plan.</source>
         <translation>Идёт запись: остановите её, прежде чем начать план.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="385"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="386"/>
         <source>Measuring position {0} again</source>
         <translation>Повторное измерение положения {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="387"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="388"/>
         <source>Position {0} of {1}</source>
         <translation>Положение {0} из {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="393"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="394"/>
         <source>Turn the dividing head to these angles, correct them below if it stands elsewhere, then press Enter.</source>
         <translation>Поверните делительную головку на эти углы, исправьте их ниже, если она стоит иначе, затем нажмите Enter.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="397"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="398"/>
         <source>The simulated head turns by itself.</source>
         <translation>Моделируемая головка поворачивается сама.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="402"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="403"/>
         <source>Settling for {0:g} s…</source>
         <translation>Успокоение {0:g} с…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="406"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="407"/>
         <source>Recording {0} measurements ({1:g} s)…</source>
         <translation>Запись {0} измерений ({1:g} с)…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="430"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="432"/>
         <source>The recording at {0} is shorter than one measurement.</source>
         <translation>Запись в {0} короче одного измерения.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="448"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="450"/>
         <source>Plan done: every position is measured.</source>
         <translation>План выполнен: каждое положение измерено.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="448"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="450"/>
         <source>Done</source>
         <translation>Готово</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="452"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="454"/>
         <source>stopped</source>
         <translation>остановлено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="454"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="457"/>
         <source>Plan paused ({0}); {1} positions to go. Continue when ready.</source>
         <translation>План приостановлен ({0}); осталось {1} положений. Продолжите, когда будете готовы.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="464"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="468"/>
         <source>{0}: {1}</source>
         <translation>{0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="473"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="477"/>
         <source>{0} positions from {1}.</source>
         <translation>{0} положений из {1}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="482"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="486"/>
         <source>Reading positions…</source>
         <translation>Чтение положений…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="496"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="500"/>
         <source>the session&apos;s recordings</source>
         <translation>записи сеанса</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="509"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="513"/>
         <source>still segments</source>
         <translation>неподвижные участки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="522"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="560"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="526"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="569"/>
         <source>No positions yet.</source>
         <translation>Положений ещё нет.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="592"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="601"/>
         <source>Could not keep it: {0}</source>
         <translation>Не удалось сохранить: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="594"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="603"/>
         <source>Kept in the session as “{0}”.</source>
         <translation>Сохранено в сеансе как «{0}».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="643"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="652"/>
         <source>Its positions no longer give a result.</source>
         <translation>Его положения больше не дают результата.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="651"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="660"/>
         <source>Nothing to set: start a plan.</source>
         <translation>Нечего устанавливать: начните план.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="675"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="684"/>
         <source>There is no channel {0} in the channel table.</source>
         <translation>В таблице каналов нет канала {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="693"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="703"/>
         <source>Channel {0} now shows {1}: (U − {2:.6g} V) / {3:.6g} V/g.</source>
         <translation>Канал {0} теперь показывает {1}: (U − {2:.6g} В) / {3:.6g} В/g.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="709"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="722"/>
         <source>Export the table</source>
         <translation>Экспортировать таблицу</translation>
     </message>
@@ -3094,92 +3094,92 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>Readout</name>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="58"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="59"/>
         <source>Channel</source>
         <translation>Канал</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="59"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="60"/>
         <source>Mean</source>
         <translation>Среднее</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="60"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="61"/>
         <source>Std dev</source>
         <translation>СКО</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="61"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="62"/>
         <source>Min</source>
         <translation>Мин.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="62"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="63"/>
         <source>Max</source>
         <translation>Макс.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="63"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="64"/>
         <source>Peak-to-peak</source>
         <translation>Размах</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="64"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="65"/>
         <source>n</source>
         <translation>n</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="65"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="66"/>
         <source>At T1</source>
         <translation>При T1</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="66"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="67"/>
         <source>At T2</source>
         <translation>При T2</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="67"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="68"/>
         <source>1 code</source>
         <translation>1 код</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="68"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="69"/>
         <source>Mean, codes</source>
         <translation>Среднее, коды</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="69"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="70"/>
         <source>Std dev, codes</source>
         <translation>СКО, коды</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="70"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="71"/>
         <source>P-p, codes</source>
         <translation>Размах, коды</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="102"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="103"/>
         <source>No data yet.</source>
         <translation>Данных ещё нет.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="105"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="106"/>
         <source>Between the cursors</source>
         <translation>Между курсорами</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="105"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="106"/>
         <source>In view</source>
         <translation>В видимой области</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="108"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="110"/>
         <source>{0}: T1 = {1:.4f} s, T2 = {2:.4f} s, ΔT = {3:.4f} s, {4} samples</source>
         <translation>{0}: T1 = {1:.4f} с, T2 = {2:.4f} с, ΔT = {3:.4f} с, {4} отсчётов</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="153"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="159"/>
         <source>volts as recorded</source>
         <translation>вольты, как записано</translation>
     </message>
@@ -3187,101 +3187,106 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>RecordingBrowser</name>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="66"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="67"/>
         <source>Name</source>
         <translation>Имя</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="67"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="68"/>
         <source>Length</source>
         <translation>Длительность</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="68"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="69"/>
         <source>h, °</source>
         <translation>h, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="69"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="70"/>
         <source>δ, °</source>
         <translation>δ, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="70"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="71"/>
         <source>Mean</source>
         <translation>Среднее</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="71"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="72"/>
         <source>State</source>
         <translation>Состояние</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="93"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="94"/>
         <source>Delete…</source>
         <translation>Удалить…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="99"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="100"/>
         <source>Notes: position, conditions, anything worth keeping</source>
         <translation>Примечания: положение, условия, всё, что стоит сохранить</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="105"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="106"/>
         <source>Operator:</source>
         <translation>Оператор:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="106"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="107"/>
         <source>Sensor serial:</source>
         <translation>Серийный номер датчика:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="158"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="159"/>
         <source>recording</source>
         <translation>записывается</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="159"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="160"/>
         <source>complete</source>
         <translation>завершена</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="160"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="161"/>
         <source>recovered after a crash</source>
         <translation>восстановлена после сбоя</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="163"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="164"/>
         <source>, {0} lost</source>
         <translation>, потеряно {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="164"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="166"/>
         <source>Started {0} · {1} channels at {2:g} S/s · {3} samples
 {4}</source>
         <translation>Начата {0} · {1} каналов при {2:g} отсч./с · {3} отсчётов
 {4}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="168"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="174"/>
         <source>Imported from {0}</source>
         <translation>Импортировано из {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="292"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="298"/>
         <source>Delete recording?</source>
         <translation>Удалить запись?</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="293"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="299"/>
         <source>Delete “{0}” and all its samples from the session? This cannot be undone.</source>
         <translation>Удалить «{0}» и все её отсчёты из сеанса? Это нельзя отменить.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="299"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="305"/>
         <source>Cannot delete</source>
         <translation>Не удаётся удалить</translation>
+    </message>
+    <message>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="320"/>
+        <source>{0:.1f} s</source>
+        <translation>{0:.1f} с</translation>
     </message>
 </context>
 <context>
@@ -3320,187 +3325,187 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>ResultText</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="78"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="79"/>
         <source>Quantity</source>
         <translation>Величина</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="79"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="80"/>
         <source>Value</source>
         <translation>Значение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="80"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="81"/>
         <source>± 1σ</source>
         <translation>± 1σ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="81"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="82"/>
         <source>Unit</source>
         <translation>Единица</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="84"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="85"/>
         <source>Verdict / 95 % interval</source>
         <translation>Вывод / интервал 95 %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="91"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="150"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="92"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="151"/>
         <source>not determined</source>
         <translation>не определено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="104"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="105"/>
         <source>U{0} (δ = {1:g}°)</source>
         <translation>U{0} (δ = {1:g}°)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="123"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="124"/>
         <source>bias K0/K1</source>
         <translation>смещение K0/K1</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="127"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="128"/>
         <source>nonlinearity</source>
         <translation>нелинейность</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="129"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="132"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="130"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="133"/>
         <source>% of full scale</source>
         <translation>% от полной шкалы</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="131"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="143"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="132"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="144"/>
         <source>residual std</source>
         <translation>СКО остатков</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="132"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="133"/>
         <source>hysteresis</source>
         <translation>гистерезис</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="150"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="151"/>
         <source>not estimable</source>
         <translation>не оценивается</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="152"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="153"/>
         <source>95 %: ± {0}</source>
         <translation>95 %: ± {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="157"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="158"/>
         <source>Δa − μ34·sin h (h = {0:g}°)</source>
         <translation>Δa − μ34·sin h (h = {0:g}°)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="166"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="167"/>
         <source>Factory method on positions 1–4: Ku = {0}; A0 = {1} ({2}); H = {3} ({4}).</source>
         <translation>Заводская методика по положениям 1–4: Ku = {0}; A0 = {1} ({2}); H = {3} ({4}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="176"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="177"/>
         <source>Static characteristic, {0} positions: K1 = {1}; bias = {2}; nonlinearity {3} % of full scale.</source>
         <translation>Статическая характеристика, {0} положений: K1 = {1}; смещение = {2}; нелинейность {3} % от полной шкалы.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="185"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="187"/>
         <source>Full turn, {0} positions at h = {1:g}°: K1 = {2}; μ33 = {3}.</source>
         <translation>Полный оборот, {0} положений при h = {1:g}°: K1 = {2}; μ33 = {3}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="194"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="196"/>
         <source>from the residuals</source>
         <translation>по остаткам</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="195"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="197"/>
         <source>from the readings&apos; spread</source>
         <translation>по разбросу отсчётов</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="196"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="198"/>
         <source>unknown</source>
         <translation>неизвестно</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="198"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="201"/>
         <source>Least squares, {0} positions: rank {1} of {2} columns, condition number {3}; residual rms {4} mV; σ {5}.</source>
         <translation>Наименьшие квадраты, {0} положений: ранг {1} из {2} столбцов, число обусловленности {3}; СКЗ остатков {4} мВ; σ {5}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="216"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="220"/>
         <source>{0} positions: rank {1} of {2} columns, condition number {3}, {4} to spare.</source>
         <translation>{0} положений: ранг {1} из {2} столбцов, число обусловленности {3}, лишних {4}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="219"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="227"/>
         <source>Determined: {0}.</source>
         <translation>Определено: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="219"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="227"/>
         <source>nothing</source>
         <translation>ничего</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="222"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="230"/>
         <source>Not determined: {0}.</source>
         <translation>Не определено: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="226"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="233"/>
         <source>The plan also identifies: {0}.</source>
         <translation>План также идентифицирует: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="253"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="259"/>
         <source>fitted, V</source>
         <translation>аппроксимированное, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="254"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="275"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="294"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="260"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="281"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="300"/>
         <source>residual, mV</source>
         <translation>остаток, мВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="255"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="261"/>
         <source>studentized</source>
         <translation>стьюдентизированный</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="256"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="262"/>
         <source>outlier</source>
         <translation>выброс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="267"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="273"/>
         <source>yes</source>
         <translation>да</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="275"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="281"/>
         <source>a, g</source>
         <translation>a, g</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="275"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="281"/>
         <source>visit</source>
         <translation>проход</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="304"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="310"/>
         <source>position</source>
         <translation>положение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="304"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="310"/>
         <source>from U0 + Ku·a, mV</source>
         <translation>от U0 + Ku·a, мВ</translation>
     </message>
@@ -3556,12 +3561,12 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>SamplesTableModel</name>
     <message>
-        <location filename="../../gyrosoft/ui/table_model.py" line="144"/>
+        <location filename="../../gyrosoft/ui/table_model.py" line="151"/>
         <source>Time, s (first {0} samples)</source>
         <translation>Время, с (первые {0} отсчётов)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/table_model.py" line="145"/>
+        <location filename="../../gyrosoft/ui/table_model.py" line="152"/>
         <source>Time, s</source>
         <translation>Время, с</translation>
     </message>
@@ -3582,70 +3587,70 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>SessionManager</name>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="58"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="59"/>
         <source>Could not reopen the last session ({0}); working in the scratch session.</source>
         <translation>Не удалось снова открыть последний сеанс ({0}); работа в черновом сеансе.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="78"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="79"/>
         <source>Recordings recovered</source>
         <translation>Записи восстановлены</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="80"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="82"/>
         <source>{0} recording(s) in {1} were left unfinished when Gyrosoft ended unexpectedly. Everything written up to the last second before that is kept; they are marked “recovered after a crash”.</source>
         <translation>{0} запис(ей) в {1} остались незавершёнными, когда Gyrosoft неожиданно завершился. Всё, что записано до последней секунды перед этим, сохранено; они отмечены «восстановлена после сбоя».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="96"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="101"/>
         <source>Open session</source>
         <translation>Открыть сеанс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="96"/>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="116"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="101"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="121"/>
         <source>Gyrosoft sessions (*.gyro)</source>
         <translation>Сеансы Gyrosoft (*.gyro)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="105"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="110"/>
         <source>Cannot open the session</source>
         <translation>Не удаётся открыть сеанс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="114"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="119"/>
         <source>Save session as</source>
         <translation>Сохранить сеанс как</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="129"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="134"/>
         <source>Cannot save the session</source>
         <translation>Не удаётся сохранить сеанс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="143"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="148"/>
         <source>Import a table</source>
         <translation>Импортировать таблицу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="145"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="150"/>
         <source>Tables (*.txt *.tsv *.csv *.xlsx *.xls);;All files (*)</source>
         <translation>Таблицы (*.txt *.tsv *.csv *.xlsx *.xls);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="159"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="164"/>
         <source>Sample rate</source>
         <translation>Частота дискретизации</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="161"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="166"/>
         <source>{0} does not say how fast it was sampled.
 Samples per second per channel:</source>
         <translation>{0} не указывает, с какой частотой он дискретизирован.
 Отсчётов в секунду на канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="169"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="175"/>
         <source>Cannot import</source>
         <translation>Не удаётся импортировать</translation>
     </message>
@@ -3707,108 +3712,108 @@ Samples per second per channel:</source>
 <context>
     <name>SettingsDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="59"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="60"/>
         <source>Acquisition settings</source>
         <translation>Параметры сбора данных</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="72"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="73"/>
         <source>{0:g} … {1:g} V</source>
         <translation>{0:g} … {1:g} В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="73"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="74"/>
         <source>Custom</source>
         <translation>Свой</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="86"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="87"/>
         <source>Step, ms:</source>
         <translation>Шаг, мс:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="87"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="88"/>
         <source>Points per step:</source>
         <translation>Точек на шаг:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="88"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="89"/>
         <source>Sampling:</source>
         <translation>Дискретизация:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="89"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="90"/>
         <source>Channels:</source>
         <translation>Каналы:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="90"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="91"/>
         <source>Gain:</source>
         <translation>Коэффициент усиления:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="95"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="96"/>
         <source>V</source>
         <translation>В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="99"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="100"/>
         <source>ADC input range:</source>
         <translation>Входной диапазон АЦП:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="101"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="102"/>
         <source>Recording length, s:</source>
         <translation>Длительность записи, с:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="104"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="105"/>
         <source>0 records until Stop. The gain is divided out: values are sensor volts. A replayed file brings its own channels and rate, and plays to its end.</source>
         <translation>0 — запись до Стоп. Усиление исключается: значения — это вольты датчика. Воспроизводимый файл имеет свои каналы и частоту и играет до конца.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="116"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="117"/>
         <source>Device</source>
         <translation>Устройство</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="118"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="119"/>
         <source>Sampling</source>
         <translation>Дискретизация</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="172"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="173"/>
         <source>A replayed file brings its own channels and rate, and plays to its end.</source>
         <extracomment>What a replayed file decides itself (disabled while Replay is chosen).</extracomment>
         <translation>Воспроизводимый файл имеет свои каналы и частоту и играет до конца.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="197"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="198"/>
         <source>a whole number</source>
         <translation>целое число</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="197"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="198"/>
         <source>a number</source>
         <translation>число</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="199"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="200"/>
         <source>“{0}” is not {1}.</source>
         <translation>«{0}» — не {1}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="201"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="202"/>
         <source>Enter {0}.</source>
         <translation>Введите {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="224"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="225"/>
         <source>As recorded in the file</source>
         <translation>Как записано в файле</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="228"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="230"/>
         <source>{0} samples/s per channel, one every {1}; {2} samples/s in all</source>
         <translation>{0} отсчётов/с на канал, один каждые {1}; всего {2} отсчётов/с</translation>
     </message>
@@ -3816,122 +3821,122 @@ Samples per second per channel:</source>
 <context>
     <name>SimulationView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="28"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="29"/>
         <source>Simulate again</source>
         <translation>Смоделировать снова</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="32"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="33"/>
         <source>Measured and simulated (task 14)</source>
         <translation>Измеренный и смоделированный (задание 14)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="33"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="34"/>
         <source>time from the first sample, s</source>
         <translation>время от первого отсчёта, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="34"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="35"/>
         <source>signal − mean, V</source>
         <translation>сигнал − среднее, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="38"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="39"/>
         <source>Their ACFs</source>
         <translation>Их АКФ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="38"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="39"/>
         <source>lag, s</source>
         <translation>сдвиг, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="38"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="39"/>
         <source>K(τ), V²</source>
         <translation>K(τ), В²</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="42"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="43"/>
         <source>Their PSDs</source>
         <translation>Их СПМ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="43"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="44"/>
         <source>frequency, Hz</source>
         <translation>частота, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="44"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="45"/>
         <source>PSD, V²/Hz</source>
         <translation>СПМ, В²/Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="50"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="51"/>
         <source>measured</source>
         <translation>измеренная</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="51"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="52"/>
         <source>simulated</source>
         <translation>смоделированный</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="52"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="53"/>
         <source>model (exact)</source>
         <translation>модель (точная)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="53"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="54"/>
         <source>model (expected Welch)</source>
         <translation>модель (ожидаемая оценка Уэлча)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="82"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="83"/>
         <source>Shaping filter: no model to shape.</source>
         <translation>Формирующий фильтр: нет модели для формирования.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="85"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="86"/>
         <source>no dynamics</source>
         <translation>без динамики</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="85"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="86"/>
         <source>first order</source>
         <translation>первого порядка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="85"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="86"/>
         <source>second order</source>
         <translation>второго порядка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="88"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="89"/>
         <source>&lt;b&gt;Shaping filter of {0}: invalid.&lt;/b&gt; {1}</source>
         <translation>&lt;b&gt;Формирующий фильтр {0}: недопустим.&lt;/b&gt; {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="90"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="91"/>
         <source>no finite-order filter</source>
         <translation>нет фильтра конечного порядка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="93"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="94"/>
         <source>&lt;b&gt;Shaping filter of {0}&lt;/b&gt; ({1}; w(t) white noise of unit intensity):&lt;br&gt;{2}</source>
         <translation>&lt;b&gt;Формирующий фильтр {0}&lt;/b&gt; ({1}; w(t) — белый шум единичной интенсивности):&lt;br&gt;{2}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="131"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="136"/>
         <source>{0} samples simulated (seed {1}) by the exact discrete equivalent of the {2} filter; ACF and Welch PSD computed as the measured ones (biased ACF; {3}-sample frames).</source>
         <translation>{0} отсчётов смоделировано (seed {1}) точным дискретным эквивалентом фильтра {2}; АКФ и СПМ Уэлча вычислены так же, как для измеренных (смещённая АКФ; кадры по {3} отсчётов).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="136"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="146"/>
         <source>The first {0} samples of each.</source>
         <translation>Первые {0} отсчётов каждого.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="138"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="149"/>
         <source>The first {0} simulated samples (the measured recording is not available).</source>
         <translation>Первые {0} смоделированных отсчётов (измеренная запись недоступна).</translation>
     </message>
@@ -3939,98 +3944,98 @@ Samples per second per channel:</source>
 <context>
     <name>SpectrumView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="91"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="93"/>
         <source>Power spectral density (task 10)</source>
         <translation>Спектральная плотность мощности (задание 10)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="92"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="94"/>
         <source>frequency, Hz</source>
         <translation>частота, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="93"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="99"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="154"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="95"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="101"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="156"/>
         <source>PSD, V²/Hz</source>
         <translation>СПМ, В²/Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="100"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="146"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="102"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="148"/>
         <source>ASD, V/√Hz</source>
         <translation>АСП, В/√Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="101"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="109"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="220"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="103"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="111"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="225"/>
         <source>Welch</source>
         <translation>Уэлч</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="102"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="104"/>
         <source>Periodogram</source>
         <translation>Периодограмма</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="108"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="220"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="110"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="225"/>
         <source>periodogram</source>
         <translation>периодограмма</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="110"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="112"/>
         <source>model</source>
         <translation>модель</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="111"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="113"/>
         <source>live</source>
         <translation>в реальном времени</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="149"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="151"/>
         <source>Amplitude spectral density: the square root of the one-sided PSD, in V/√Hz (for white noise the Allan deviation at τ = 1 s is ASD/√2).</source>
         <translation>Амплитудная спектральная плотность: квадратный корень из односторонней СПМ, в В/√Гц (для белого шума девиация Аллана при τ = 1 с равна АСП/√2).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="157"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="159"/>
         <source>One-sided power spectral density in V²/Hz on 0 … fs/2: its integral is the variance (the two-sided density is half of it on −fs/2 … fs/2).</source>
         <translation>Односторонняя спектральная плотность мощности в В²/Гц на 0 … fs/2: её интеграл — дисперсия (двусторонняя плотность — её половина на −fs/2 … fs/2).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="176"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="178"/>
         <source>No spectrum in this result (spectra were not asked for).</source>
         <translation>В этом результате нет спектра (спектры не запрашивали).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="187"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="189"/>
         <source>{0}, fitted (expected Welch estimate)</source>
         <translation>{0}, аппроксимированная (ожидаемая оценка Уэлча)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="195"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="198"/>
         <source>Welch: {0} frames of {1} samples ({2} window, {3} % overlap) from {4} of {5} samples in {6} gap-free segment(s); ν ≈ {7} degrees of freedom; resolution {8} Hz.</source>
         <translation>Уэлч: {0} кадров по {1} отсчётов (окно {2}, перекрытие {3} %) из {4} из {5} отсчётов в {6} участках без пропусков; ν ≈ {7} степеней свободы; разрешение {8} Гц.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="209"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="212"/>
         <source>Periodogram: left out for so long a record (Welch&apos;s stands).</source>
         <translation>Периодограмма: пропущена для такой длинной записи (оценка Уэлча остаётся).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="213"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="217"/>
         <source>Periodogram: {0} samples, pooled over {1} segment(s).</source>
         <translation>Периодограмма: {0} отсчётов, объединено по {1} участкам.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="223"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="229"/>
         <source>{0}: area {1} V², variance {2} V², ratio {3}</source>
         <translation>{0}: площадь {1} В², дисперсия {2} В², отношение {3}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="227"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="236"/>
         <source>Parseval check (area = variance): </source>
         <translation>Проверка Парсеваля (площадь = дисперсия): </translation>
     </message>
@@ -4038,112 +4043,112 @@ Samples per second per channel:</source>
 <context>
     <name>StatsView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="46"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="47"/>
         <source>Statistics (tasks 6–8)</source>
         <translation>Статистика (задания 6–8)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="51"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="52"/>
         <source>Histogram of the error (task 8)</source>
         <translation>Гистограмма ошибки (задание 8)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="52"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="53"/>
         <source>error (signal − mean), V</source>
         <translation>ошибка (сигнал − среднее), В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="53"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="54"/>
         <source>probability density, 1/V</source>
         <translation>плотность вероятности, 1/В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="56"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="57"/>
         <source>measured</source>
         <translation>измеренная</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="57"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="58"/>
         <source>normal density</source>
         <translation>нормальная плотность</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="76"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="77"/>
         <source>value</source>
         <translation>значение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="80"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="81"/>
         <source>Mean</source>
         <translation>Среднее</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="81"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="82"/>
         <source>Standard deviation (N − 1)</source>
         <translation>Среднеквадратическое отклонение (N − 1)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="82"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="83"/>
         <source>RMS instability (N)</source>
         <translation>СКЗ нестабильности (N)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="83"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="84"/>
         <source>Minimum</source>
         <translation>Минимум</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="84"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="85"/>
         <source>Maximum</source>
         <translation>Максимум</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="87"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="88"/>
         <source>Figure</source>
         <translation>Рисунок</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="95"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="96"/>
         <source>normal, mean 0, σ = {0} V</source>
         <translation>нормальное, среднее 0, σ = {0} В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="100"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="101"/>
         <source>All {0} samples of the span, {1} bins.</source>
         <translation>Все {0} отсчётов участка, {1} интервалов.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="108"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="110"/>
         <source>{0} samples from {1} s to {2} s at {3} S/s; {4} lost in gaps; {5} gap-free segment(s), the longest {6} samples.</source>
         <translation>{0} отсчётов от {1} с до {2} с при {3} отсч./с; {4} потеряно в пропусках; {5} участков без пропусков, самый длинный {6} отсчётов.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="122"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="124"/>
         <source>Normality: not tested (fewer than 20 samples).</source>
         <translation>Нормальность: не проверена (меньше 20 отсчётов).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="125"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="127"/>
         <source>not rejected at the {0} % level</source>
         <translation>не отвергается на уровне {0} %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="127"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="129"/>
         <source>rejected at the {0} % level</source>
         <translation>отвергается на уровне {0} %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="131"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="134"/>
         <source>Normality ({0}): statistic {1}, p = {2}: {3}; skewness {4}, excess kurtosis {5}. The test assumes independent samples: correlated noise and the ADC&apos;s steps make it reject more readily.</source>
         <translation>Нормальность ({0}): статистика {1}, p = {2}: {3}; асимметрия {4}, эксцесс {5}. Критерий предполагает независимые отсчёты: коррелированный шум и шаги АЦП заставляют его отвергать легче.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="145"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="148"/>
         <source>g, mg and m/s² need a scale factor: set the channel&apos;s unit to g (Channels…).</source>
         <translation>Для g, mg и м/с² нужен масштабный коэффициент: задайте единицу канала g (Каналы…).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="149"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="153"/>
         <source>In g with K = {0} V/g and local g = {1} m/s² (no bias removed).</source>
         <translation>В g с K = {0} В/g и местным g = {1} м/с² (смещение не исключено).</translation>
     </message>
@@ -4156,12 +4161,12 @@ Samples per second per channel:</source>
         <translation>{0} отсч./с × {1} кан.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="38"/>
+        <location filename="../../gyrosoft/ui/status_bar.py" line="37"/>
         <source>Recorded: {0}</source>
         <translation>Записано: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="39"/>
+        <location filename="../../gyrosoft/ui/status_bar.py" line="38"/>
         <source>Lost: {0}</source>
         <translation>Потеряно: {0}</translation>
     </message>
@@ -4171,22 +4176,22 @@ Samples per second per channel:</source>
         <translation>кан. {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="43"/>
+        <location filename="../../gyrosoft/ui/status_bar.py" line="44"/>
         <source>Clipped: {0}</source>
         <translation>Ограничено: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="46"/>
+        <location filename="../../gyrosoft/ui/status_bar.py" line="47"/>
         <source>Codes at the ends of the ADC range: lower the gain or widen the range.</source>
         <translation>Коды на краях диапазона АЦП: уменьшите усиление или расширьте диапазон.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="56"/>
+        <location filename="../../gyrosoft/ui/status_bar.py" line="58"/>
         <source>Frames {0} · CRC errors {1} · bytes dropped {2} · lines skipped {3}</source>
         <translation>Кадры {0} · ошибки CRC {1} · отброшено байтов {2} · пропущено строк {3}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="63"/>
+        <location filename="../../gyrosoft/ui/status_bar.py" line="66"/>
         <source> · values between codes {0}</source>
         <translation> · значений между кодами {0}</translation>
     </message>
@@ -4226,27 +4231,27 @@ Samples per second per channel:</source>
 <context>
     <name>TablePanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="47"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="48"/>
         <source>Export…</source>
         <translation>Экспорт…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="48"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="49"/>
         <source>Export the table as CSV</source>
         <translation>Экспортировать таблицу как CSV</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="109"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="110"/>
         <source>Export table</source>
         <translation>Экспортировать таблицу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="109"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="110"/>
         <source>CSV table (*.csv)</source>
         <translation>Таблица CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="117"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="118"/>
         <source>Could not write {0}: {1}</source>
         <translation>Не удалось записать {0}: {1}</translation>
     </message>
@@ -4254,18 +4259,18 @@ Samples per second per channel:</source>
 <context>
     <name>TaskRecorder</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="70"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="71"/>
         <source>A recording is being made: stop it first.</source>
         <extracomment>The task&apos;s run ended: the recording made (the window shows it now). It failed or could not start: the sentence why.</extracomment>
         <translation>Идёт запись: сначала остановите её.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="81"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="82"/>
         <source>The recording could not be started (see the window&apos;s message).</source>
         <translation>Запись не удалось начать (см. сообщение в окне).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="97"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="98"/>
         <source>The task&apos;s recording holds no samples.</source>
         <translation>Запись для задания не содержит отсчётов.</translation>
     </message>

@@ -4,18 +4,18 @@
 <context>
     <name>AcquisitionTab</name>
     <message>
-        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="213"/>
+        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="214"/>
         <source>Summing {0} samples…</source>
         <extracomment>The span the readout describes changed (seconds; None: nothing shown).</extracomment>
         <translation>Підсумовування {0} відліків…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="242"/>
+        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="243"/>
         <source>restart</source>
         <translation>перезапуск</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="249"/>
+        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="250"/>
         <source>gap: {0} lost</source>
         <translation>пропуск: втрачено {0}</translation>
     </message>
@@ -23,163 +23,163 @@
 <context>
     <name>AllanView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="58"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="59"/>
         <source>Allan deviation (overlapping)</source>
         <translation>Девіація Аллана (з перекриттям)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="59"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="183"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="60"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="185"/>
         <source>τ, s</source>
         <translation>τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="60"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="61"/>
         <source>σ(τ), V</source>
         <translation>σ(τ), В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="66"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="67"/>
         <source>confidence interval</source>
         <translation>довірчий інтервал</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="72"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="73"/>
         <source>σ(τ)</source>
         <translation>σ(τ)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="75"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="76"/>
         <source>Noise terms read off (IEEE 952)</source>
         <translation>Складові шуму (IEEE 952)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="76"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="77"/>
         <source>Allan deviation values</source>
         <translation>Значення девіації Аллана</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="98"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="99"/>
         <source>No Allan deviation in this result (it was not asked for).</source>
         <translation>У цьому результаті немає девіації Аллана (її не замовляли).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="103"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="104"/>
         <source>{0} % confidence interval</source>
         <translation>Довірчий інтервал {0} %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="111"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="113"/>
         <source>{0} of {1} samples in {2} gap-free run(s) (no difference spans a gap); {3} τ; intervals from the equivalent degrees of freedom of NIST SP 1065 for the noise type found at each τ.</source>
         <translation>{0} з {1} відліків у {2} відрізках без пропусків (жодна різниця не перетинає пропуск); {3} τ; інтервали — за еквівалентними ступенями вільності NIST SP 1065 для типу шуму, знайденого при кожному τ.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="118"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="120"/>
         <source>octave</source>
         <translation>октавні</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="120"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="122"/>
         <source>dense</source>
         <translation>щільні</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="131"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="133"/>
         <source>quantisation Q</source>
         <translation>квантування Q</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="132"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="134"/>
         <source>velocity random walk N</source>
         <translation>випадкове блукання швидкості N</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="133"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="135"/>
         <source>bias instability B</source>
         <translation>нестабільність зміщення B</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="134"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="136"/>
         <source>acceleration random walk K</source>
         <translation>випадкове блукання прискорення K</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="141"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="143"/>
         <source>Term</source>
         <translation>Складова</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="141"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="143"/>
         <source>Value</source>
         <translation>Значення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="141"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="143"/>
         <source>Unit</source>
         <translation>Одиниця</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="142"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="144"/>
         <source>in {0}</source>
         <translation>в {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="144"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="146"/>
         <source>Slope</source>
         <translation>Нахил</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="145"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="147"/>
         <source>Read at τ, s</source>
         <translation>Зчитано при τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="146"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="148"/>
         <source>From τ, s</source>
         <translation>Від τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="147"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="149"/>
         <source>To τ, s</source>
         <translation>До τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="148"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="150"/>
         <source>Points</source>
         <translation>Точок</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="184"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="186"/>
         <source>m</source>
         <translation>m</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="185"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="187"/>
         <source>σ, V</source>
         <translation>σ, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="186"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="188"/>
         <source>low, V</source>
         <translation>нижня, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="187"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="189"/>
         <source>high, V</source>
         <translation>верхня, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="188"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="190"/>
         <source>EDF</source>
         <translation>ЕСС</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="189"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="191"/>
         <source>noise α</source>
         <translation>шум α</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="190"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="192"/>
         <source>differences</source>
         <translation>різниць</translation>
     </message>
@@ -187,104 +187,104 @@
 <context>
     <name>AxesDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="34"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="35"/>
         <source>Axes</source>
         <translation>Осі</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="38"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="39"/>
         <source>All data</source>
         <translation>Усі дані</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="39"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="40"/>
         <source>Follow the latest</source>
         <translation>Стежити за останніми</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="40"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="41"/>
         <source>Fixed, from</source>
         <translation>Фіксована, від</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="47"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="48"/>
         <source>Scale automatically</source>
         <translation>Масштабувати автоматично</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="56"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="57"/>
         <source>Time axis</source>
         <translation>Вісь часу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="61"/>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="66"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="62"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="67"/>
         <source>s</source>
         <translation>с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="64"/>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="72"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="65"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="73"/>
         <source>to</source>
         <translation>до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="67"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="68"/>
         <source>Value axis</source>
         <translation>Вісь значень</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="70"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="71"/>
         <source>From</source>
         <translation>Від</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="74"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="75"/>
         <source>V</source>
         <translation>В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="102"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="103"/>
         <source>{0}: “{1}” is not a number.</source>
         <translation>{0}: «{1}» — не число.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="116"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="117"/>
         <source>Follow</source>
         <translation>Стежити</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="118"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="119"/>
         <source>The time window must be longer than 0 s.</source>
         <translation>Вікно часу має бути довшим за 0 с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="120"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="121"/>
         <source>Time from</source>
         <translation>Час від</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="121"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="122"/>
         <source>Time to</source>
         <translation>Час до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="123"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="124"/>
         <source>The time axis must end after it begins.</source>
         <translation>Вісь часу має закінчуватися після початку.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="125"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="126"/>
         <source>Value from</source>
         <translation>Значення від</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="126"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="127"/>
         <source>Value to</source>
         <translation>Значення до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="128"/>
+        <location filename="../../gyrosoft/ui/axes_dialog.py" line="129"/>
         <source>The value axis must end above where it begins.</source>
         <translation>Вісь значень має закінчуватися вище за свій початок.</translation>
     </message>
@@ -315,253 +315,253 @@
 <context>
     <name>BandwidthPage</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="79"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="80"/>
         <source>Record at each generator frequency</source>
         <translation>Записати на кожній частоті генератора</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="80"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="81"/>
         <source>The session&apos;s recordings</source>
         <translation>Записи сеансу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="81"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="82"/>
         <source>A CSV of f_Hz, amplitude_V</source>
         <translation>CSV з f_Hz, amplitude_V</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="86"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="87"/>
         <source>Generator frequencies in Hz, in the order they are set</source>
         <translation>Частоти генератора в Гц, у порядку встановлення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="88"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="89"/>
         <source>The simulator&apos;s generator; on the bench, set it on the generator</source>
         <translation>Генератор симулятора; на стенді встановіть частоту на генераторі</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="90"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="91"/>
         <source>Start</source>
         <translation>Пуск</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="94"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="95"/>
         <source>Frequencies (Hz):</source>
         <translation>Частоти (Гц):</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="95"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="96"/>
         <source>Amplitude:</source>
         <translation>Амплітуда:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="96"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="97"/>
         <source>Length at each frequency:</source>
         <translation>Тривалість на кожній частоті:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="99"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="100"/>
         <source>Fit the sines</source>
         <translation>Апроксимувати синусоїди</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="105"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="106"/>
         <source>Recordings that say their generator frequency: a generator event, f_Hz=… in the notes, or a name such as “50 Hz”.</source>
         <translation>Записи, що вказують частоту генератора: подія генератора, f_Hz=… у примітках або назва на кшталт «50 Гц».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="114"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="115"/>
         <source>Open a CSV of f_Hz, amplitude_V…</source>
         <translation>Відкрити CSV з f_Hz, amplitude_V…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="119"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="120"/>
         <source>Left out after the generator changes inside a recording</source>
         <translation>Відкидається після зміни частоти генератора всередині запису</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="126"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="127"/>
         <source>Amplitudes</source>
         <translation>Амплітуди</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="128"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="129"/>
         <source>From:</source>
         <translation>Джерело:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="130"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="131"/>
         <source>Channel:</source>
         <translation>Канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="131"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="132"/>
         <source>Settle after a change:</source>
         <translation>Усталення після зміни:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="132"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="133"/>
         <source>Reference:</source>
         <translation>Опорна:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="133"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="134"/>
         <source>Required −3 dB:</source>
         <translation>Потрібна −3 дБ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="146"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="147"/>
         <source>Nothing to set: start the check.</source>
         <translation>Нічого встановлювати: почніть перевірку.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="160"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="161"/>
         <source>Save picture…</source>
         <translation>Зберегти зображення…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="161"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="162"/>
         <source>Export table…</source>
         <translation>Експортувати таблицю…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="163"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="164"/>
         <source>Kept:</source>
         <translation>Збережено:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="207"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="447"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="208"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="459"/>
         <source>No frequency check yet.</source>
         <translation>Частотної перевірки ще немає.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="226"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="227"/>
         <source>Give at least two frequencies in Hz, separated by commas: “20, 50, 100”.</source>
         <translation>Задайте щонайменше дві частоти в Гц через кому: «20, 50, 100».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="232"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="233"/>
         <source>Sample rate {0:g} S/s (Settings: Step and Points).</source>
         <translation>Частота дискретизації {0:g} відл./с (Параметри: Крок і Точки).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="238"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="240"/>
         <source>It cannot show {0:g} Hz: raise it above {1:g} S/s.</source>
         <translation>Вона не може показати {0:g} Гц: підніміть її вище {1:g} відл./с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="264"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="265"/>
         <source>A recording is going on: stop it before starting the check.</source>
         <translation>Іде запис: зупиніть його, перш ніж почати перевірку.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="284"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="285"/>
         <source>Frequency {0} of {1}</source>
         <translation>Частота {0} з {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="286"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="287"/>
         <source>Set the generator to this frequency, then press Enter.</source>
         <translation>Встановіть генератор на цю частоту, потім натисніть Enter.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="288"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="289"/>
         <source>The simulator&apos;s generator is set by the program.</source>
         <translation>Генератор симулятора встановлює програма.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="290"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="291"/>
         <source>f = {0:g} Hz</source>
         <translation>f = {0:g} Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="293"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="294"/>
         <source>Recording {0:g} s…</source>
         <translation>Запис {0:g} с…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="311"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="312"/>
         <source>Every frequency is recorded.</source>
         <translation>Усі частоти записано.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="311"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="312"/>
         <source>Done</source>
         <translation>Готово</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="314"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="315"/>
         <source>Check stopped ({0}).</source>
         <translation>Перевірку зупинено ({0}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="314"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="315"/>
         <source>stopped</source>
         <translation>зупинено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="336"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="337"/>
         <source>Fitting the sines…</source>
         <translation>Апроксимація синусоїд…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="366"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="373"/>
         <source>−3 dB at {0:.1f} Hz: {1} (required ≥ {2:g} Hz)</source>
         <translation>−3 дБ на {0:.1f} Гц: {1} (потрібно ≥ {2:g} Гц)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="370"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="380"/>
         <source>Above {0:g} Hz, the highest measured: {1} (required ≥ {2:g} Hz)</source>
         <translation>Вище {0:g} Гц, найвищої виміряної: {1} (потрібно ≥ {2:g} Гц)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="393"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="405"/>
         <source>f, Hz</source>
         <translation>f, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="394"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="406"/>
         <source>fitted f, Hz</source>
         <translation>апроксимована f, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="395"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="407"/>
         <source>amplitude, V</source>
         <translation>амплітуда, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="397"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="409"/>
         <source>ratio</source>
         <translation>відношення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="399"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="411"/>
         <source>phase, °</source>
         <translation>фаза, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="400"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="412"/>
         <source>source</source>
         <translation>джерело</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="408"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="420"/>
         <source>Frequency check — {0:%Y-%m-%d %H:%M}</source>
         <translation>Частотна перевірка — {0:%Y-%m-%d %H:%M}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="410"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="422"/>
         <source>Kept in the session as “{0}”.</source>
         <translation>Збережено в сеансі як «{0}».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="466"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="478"/>
         <source>Save picture</source>
         <translation>Зберегти зображення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="475"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="487"/>
         <source>Export the table</source>
         <translation>Експортувати таблицю</translation>
     </message>
@@ -1019,27 +1019,27 @@
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="53"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="54"/>
         <source>not determined</source>
         <translation>не визначено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="61"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="62"/>
         <source>pass</source>
         <translation>відповідає</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="62"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="63"/>
         <source>fail</source>
         <translation>не відповідає</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="63"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="64"/>
         <source>inconclusive</source>
         <translation>невизначено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="69"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="70"/>
         <source>h = {0:g}°, δ = {1:g}°</source>
         <translation>h = {0:g}°, δ = {1:g}°</translation>
     </message>
@@ -1076,98 +1076,98 @@
 <context>
     <name>ChannelsDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="45"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="46"/>
         <source>Channels</source>
         <translation>Канали</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="51"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="52"/>
         <source>Shown</source>
         <translation>Показано</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="52"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="53"/>
         <source>Name</source>
         <translation>Назва</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="53"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="54"/>
         <source>Unit</source>
         <translation>Одиниця</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="54"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="55"/>
         <source>Scale, unit/V</source>
         <translation>Масштаб, од./В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="55"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="56"/>
         <source>Offset, unit</source>
         <translation>Зсув, од.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="56"/>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="146"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="57"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="147"/>
         <source>Colour</source>
         <translation>Колір</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="57"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="58"/>
         <source>Auto range</source>
         <translation>Автодіапазон</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="58"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="59"/>
         <source>Range from</source>
         <translation>Діапазон від</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="59"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="60"/>
         <source>Range to</source>
         <translation>Діапазон до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="78"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="79"/>
         <source>The load resistor that makes the AT-1104&apos;s current a voltage</source>
         <translation>Навантажувальний резистор, що перетворює струм AT-1104 на напругу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="79"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="80"/>
         <source>In g (1 mA/g over R)</source>
         <translation>У g (1 мА/g на R)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="81"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="82"/>
         <source>In °C (temperature output)</source>
         <translation>У °C (температурний вихід)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="83"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="84"/>
         <source>In volts</source>
         <translation>У вольтах</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="86"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="87"/>
         <source>Selected channel:</source>
         <translation>Вибраний канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="88"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="89"/>
         <source>R =</source>
         <translation>R =</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="106"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="107"/>
         <source>value = scale × volts + offset. Codes and volts are always kept; the unit is how plots, statistics and exports show them.</source>
         <translation>значення = масштаб × вольти + зсув. Коди й вольти зберігаються завжди; одиниця — це те, як їх показують графіки, статистика й експорт.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="138"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="139"/>
         <source>Double-click to choose the colour</source>
         <translation>Двічі клацніть, щоб вибрати колір</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="184"/>
+        <location filename="../../gyrosoft/ui/channels_dialog.py" line="185"/>
         <source>Channel {0}: {1}</source>
         <translation>Канал {0}: {1}</translation>
     </message>
@@ -1175,52 +1175,52 @@
 <context>
     <name>CorrelationView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="29"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="30"/>
         <source>Autocorrelation (task 9)</source>
         <translation>Автокореляція (завдання 9)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="29"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="30"/>
         <source>lag, s</source>
         <translation>зсув, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="29"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="30"/>
         <source>K(τ), V²</source>
         <translation>K(τ), В²</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="32"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="33"/>
         <source>Biased: sums / N</source>
         <translation>Зміщена: суми / N</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="33"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="34"/>
         <source>Unbiased: sums / (N − k)</source>
         <translation>Незміщена: суми / (N − k)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="36"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="37"/>
         <source>measured</source>
         <translation>виміряна</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="37"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="38"/>
         <source>model</source>
         <translation>модель</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="57"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="58"/>
         <source>No autocorrelation in this result (spectra were not asked for).</source>
         <translation>У цьому результаті немає автокореляції (спектри не замовляли).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="67"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="68"/>
         <source>{0}, fitted to the ACF</source>
         <translation>{0}, апроксимована за АКФ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="70"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="72"/>
         <source>Products within each of {0} gap-free segment(s), {1} samples, about their mean {2} V; lags 0 … {3} s ({4} lags).</source>
         <translation>Добутки в межах кожного з {0} відрізків без пропусків, {1} відліків, відносно їхнього середнього {2} В; зсуви 0 … {3} с ({4} зсувів).</translation>
     </message>
@@ -1251,178 +1251,178 @@
 <context>
     <name>DevicePanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="72"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="73"/>
         <source>Simulator of the bench</source>
         <translation>Симулятор стенда</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="73"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="74"/>
         <source>Serial port (ADC board)</source>
         <translation>Послідовний порт (плата АЦП)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="74"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="75"/>
         <source>Replay a recorded file</source>
         <translation>Відтворити записаний файл</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="84"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="85"/>
         <source>e.g. seed=3, white_v=0.002 (empty: defaults)</source>
         <extracomment>Each field&apos;s message line, by field: &quot;sim_options&quot;, &quot;port&quot;, &quot;baud&quot;, &quot;replay_file&quot;, and &quot;device&quot; for what belongs to no field shown (an option kept from a typed spec).</extracomment>
         <translation>напр., seed=3, white_v=0.002 (порожньо: типові)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="87"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="88"/>
         <source>Options:</source>
         <translation>Параметри:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="92"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="93"/>
         <source>A port, or any pyserial URL: socket://host:port, rfc2217://…, loop://</source>
         <translation>Порт або будь-яка URL-адреса pyserial: socket://host:port, rfc2217://…, loop://</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="93"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="94"/>
         <source>Refresh</source>
         <translation>Оновити</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="105"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="106"/>
         <source>Binary frames (every lost sample detected)</source>
         <translation>Двійкові кадри (виявляється кожен втрачений відлік)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="106"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="107"/>
         <source>ASCII lines (cannot detect a lost line)</source>
         <translation>Рядки ASCII (втрачений рядок не виявити)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="108"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="109"/>
         <source>ADC codes</source>
         <translation>Коди АЦП</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="109"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="110"/>
         <source>Volts</source>
         <translation>Вольти</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="112"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="113"/>
         <source>Reconnect automatically</source>
         <translation>Перепідключатися автоматично</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="113"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="114"/>
         <source>When the port vanishes, wait for it and resume as a new segment</source>
         <translation>Коли порт зникає, чекати на нього й продовжити новим сегментом</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="116"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="117"/>
         <source>Port:</source>
         <translation>Порт:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="117"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="118"/>
         <source>Baud rate:</source>
         <translation>Швидкість, бод:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="118"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="119"/>
         <source>DTR:</source>
         <translation>DTR:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="119"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="120"/>
         <source>RTS:</source>
         <translation>RTS:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="120"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="121"/>
         <source>Stream:</source>
         <translation>Потік:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="121"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="122"/>
         <source>ASCII values are:</source>
         <translation>Значення ASCII — це:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="122"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="123"/>
         <source>ADC resolution, bits:</source>
         <translation>Розрядність АЦП, біт:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="127"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="128"/>
         <source>Browse…</source>
         <translation>Огляд…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="134"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="135"/>
         <source>File:</source>
         <translation>Файл:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="171"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="172"/>
         <source>As the driver sets it</source>
         <translation>Як встановлює драйвер</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="172"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="173"/>
         <source>On</source>
         <translation>Увімк.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="173"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="174"/>
         <source>Off</source>
         <translation>Вимк.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="239"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="240"/>
         <source>Replay a recording</source>
         <translation>Відтворити запис</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="241"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="242"/>
         <source>Recordings (*.txt *.tsv *.xlsx)</source>
         <translation>Записи (*.txt *.tsv *.xlsx)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="287"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="288"/>
         <source>Choose the file to replay.</source>
         <translation>Виберіть файл для відтворення.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="289"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="291"/>
         <source>There is no file “{0}”: choose the file to replay.</source>
         <translation>Файлу «{0}» немає: виберіть файл для відтворення.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="295"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="296"/>
         <source>Choose the port the board is connected to.</source>
         <translation>Виберіть порт, до якого підключено плату.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="298"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="299"/>
         <source>No serial port was found: connect the board and press Refresh, or type the port&apos;s name.</source>
         <translation>Послідовного порту не знайдено: підключіть плату й натисніть «Оновити» або введіть назву порту.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="304"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="306"/>
         <source>“{0}” is not a baud rate: choose one from the list, or type a whole number from {1} to {2}.</source>
         <translation>«{0}» — не швидкість передачі: виберіть зі списку або введіть ціле число від {1} до {2}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="313"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="320"/>
         <source>These simulator options cannot be used: {0}.</source>
         <translation>Ці параметри симулятора не можна використати: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="317"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="323"/>
         <source>These port options cannot be used: {0}.</source>
         <translation>Ці параметри порту не можна використати: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="334"/>
+        <location filename="../../gyrosoft/ui/device_panel.py" line="340"/>
         <source>Binary frames always carry ADC codes: this is for ASCII lines.</source>
         <translation>Двійкові кадри завжди несуть коди АЦП: це для рядків ASCII.</translation>
     </message>
@@ -1468,108 +1468,108 @@
 <context>
     <name>ExportDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="47"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="48"/>
         <source>Text, tab-separated (*.txt)</source>
         <translation>Текст, розділений табуляцією (*.txt)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="48"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="49"/>
         <source>CSV, comma-separated (*.csv)</source>
         <translation>CSV, розділений комами (*.csv)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="49"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="50"/>
         <source>MATLAB / Octave (*.mat)</source>
         <translation>MATLAB / Octave (*.mat)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="71"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="72"/>
         <source>Export to Excel</source>
         <translation>Експорт в Excel</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="71"/>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="125"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="72"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="127"/>
         <source>Export</source>
         <translation>Експорт</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="74"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="75"/>
         <source>Browse…</source>
         <translation>Огляд…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="85"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="86"/>
         <source>Time and one column per channel</source>
         <translation>Час і по стовпцю на канал</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="86"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="87"/>
         <source>Old Gyrosoft: channels in rows (up to 16,383 samples)</source>
         <translation>Старий Gyrosoft: канали в рядках (до 16 383 відліків)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="92"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="93"/>
         <source>Only the span shown in the plot: {0:.6g} … {1:.6g} s</source>
         <translation>Лише ділянка, показана на графіку: {0:.6g} … {1:.6g} с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="96"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="97"/>
         <source>This recording</source>
         <translation>Цей запис</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="98"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="100"/>
         <source>The whole session: {0} recordings, a sheet each, and a summary</source>
         <translation>Увесь сеанс: {0} записів, по аркушу на кожен, і зведення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="105"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="107"/>
         <source>Point: 0.994 (English Excel, numpy, MATLAB)</source>
         <translation>Крапка: 0.994 (англійський Excel, numpy, MATLAB)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="106"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="108"/>
         <source>Comma: 0,994 (Ukrainian and Russian Excel)</source>
         <translation>Кома: 0,994 (український і російський Excel)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="109"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="111"/>
         <source>Open the file when done</source>
         <translation>Відкрити файл після завершення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="112"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="114"/>
         <source>File:</source>
         <translation>Файл:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="115"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="117"/>
         <source>What:</source>
         <translation>Що:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="116"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="118"/>
         <source>Layout:</source>
         <translation>Компонування:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="118"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="120"/>
         <source>Format:</source>
         <translation>Формат:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="119"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="121"/>
         <source>Decimal mark:</source>
         <translation>Десятковий знак:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="152"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="154"/>
         <source>Excel workbook (*.xlsx)</source>
         <translation>Книга Excel (*.xlsx)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="161"/>
+        <location filename="../../gyrosoft/ui/export_flow.py" line="163"/>
         <source>Choose a file in an existing folder.</source>
         <translation>Виберіть файл в існуючій теці.</translation>
     </message>
@@ -1577,39 +1577,39 @@
 <context>
     <name>HeadPanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="45"/>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="85"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="47"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="87"/>
         <source>Set</source>
         <extracomment>The factory method&apos;s four positions, in order: (label, δ in degrees) with h = 0.</extracomment>
         <translation>Встановити</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="52"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="54"/>
         <source>Tilt h:</source>
         <translation>Нахил h:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="53"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="55"/>
         <source>Rotation δ:</source>
         <translation>Поворот δ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="56"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="58"/>
         <source>Position {0}</source>
         <translation>Положення {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="57"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="59"/>
         <source>h = 0°, δ = {0:g}°</source>
         <translation>h = 0°, δ = {0:g}°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="85"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="87"/>
         <source>Record these angles</source>
         <translation>Записати ці кути</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="90"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="92"/>
         <source>Turn the dividing head by hand, then enter the angles it was set to: they are recorded with the data (nothing is moved).</source>
         <translation>Поверніть ділильну головку вручну, потім введіть кути, на які її встановлено: вони записуються разом із даними (нічого не рухається).</translation>
     </message>
@@ -1635,18 +1635,18 @@
 <context>
     <name>LiveSpectrum</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="92"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="93"/>
         <source>Live: waiting for a recording to start (Start, or Record and analyse).</source>
         <extracomment>A new live estimate (a Spectrum, or None to hide it) and the sentence saying what it used.</extracomment>
         <translation>Наживо: очікування початку запису (Пуск або «Записати й аналізувати»).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="114"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="115"/>
         <source>Live: {0}</source>
         <translation>Наживо: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="120"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="122"/>
         <source>Live: the last {0} s up to {1} s — {2} samples, {3} frames of {4}.</source>
         <translation>Наживо: останні {0} с до {1} с — {2} відліків, {3} кадрів з {4}.</translation>
     </message>
@@ -1654,27 +1654,27 @@
 <context>
     <name>LocalGravity</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="26"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="27"/>
         <source>The lab&apos;s site (Kyiv, 50.45° N, 180 m)</source>
         <translation>Місце лабораторії (Київ, 50,45° пн. ш., 180 м)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="27"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="28"/>
         <source>g =</source>
         <translation>g =</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="28"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="29"/>
         <source>At latitude</source>
         <translation>На широті</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="44"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="45"/>
         <source>height</source>
         <translation>висота</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="73"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="74"/>
         <source>Local g: {0:.5f} m/s²</source>
         <translation>Місцеве g: {0:.5f} м/с²</translation>
     </message>
@@ -1783,7 +1783,7 @@
     </message>
     <message>
         <location filename="../../gyrosoft/ui/main_window.py" line="230"/>
-        <location filename="../../gyrosoft/ui/main_window.py" line="840"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="842"/>
         <source>About Gyrosoft</source>
         <translation>Про Gyrosoft</translation>
     </message>
@@ -1848,43 +1848,43 @@
         <translation>Основна</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="439"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="441"/>
         <source>Cannot start</source>
         <translation>Не вдається почати</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="458"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="460"/>
         <source>Starting…</source>
         <translation>Запуск…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="485"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="487"/>
         <source>Stopping…</source>
         <translation>Зупинка…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="525"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="527"/>
         <source>Recording</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="540"/>
-        <location filename="../../gyrosoft/ui/main_window.py" line="543"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="542"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="545"/>
         <source>Stopped: {0}</source>
         <translation>Зупинено: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="541"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="543"/>
         <source>Acquisition stopped</source>
         <translation>Збирання даних зупинено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="550"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="552"/>
         <source>write error</source>
         <translation>помилка запису</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="553"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="555"/>
         <source>{0}
 
 The {1} samples recorded before this are kept.</source>
@@ -1893,78 +1893,78 @@ The {1} samples recorded before this are kept.</source>
 {1} відліків, записаних до цього, збережено.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="580"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="582"/>
         <source>Simulator</source>
         <translation>Симулятор</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="613"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="615"/>
         <source>Gyrosoft</source>
         <translation>Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="615"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="617"/>
         <source>Scratch session — Gyrosoft</source>
         <translation>Чернетковий сеанс — Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="617"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="619"/>
         <source>{0} — Gyrosoft</source>
         <translation>{0} — Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="692"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="694"/>
         <source>Dividing head: h = {0:g}°, δ = {1:g}°</source>
         <translation>Ділильна головка: h = {0:g}°, δ = {1:g}°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="712"/>
-        <location filename="../../gyrosoft/ui/main_window.py" line="734"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="714"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="736"/>
         <source>Save picture</source>
         <translation>Зберегти зображення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="714"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="716"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="736"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="738"/>
         <source>Saved the picture as {0}</source>
         <translation>Зображення збережено як {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="773"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="775"/>
         <source>Replace file?</source>
         <translation>Замінити файл?</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="773"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="775"/>
         <source>{0} exists. Replace it?</source>
         <translation>{0} існує. Замінити його?</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="804"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="806"/>
         <source>Writing {0}…</source>
         <translation>Запис {0}…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="815"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="817"/>
         <source>Exported {0} samples to {1}</source>
         <translation>Експортовано {0} відліків у {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="820"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="822"/>
         <source>Export cancelled; no file was written.</source>
         <translation>Експорт скасовано; файл не записано.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="822"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="824"/>
         <source>Export failed</source>
         <translation>Експорт не вдався</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="842"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="845"/>
         <source>Gyrosoft {0}
 
 The lab program for the AT-1104 accelerometer on an optical dividing head: acquisition, statistics and export today, calibration and noise analysis next.</source>
@@ -1973,12 +1973,12 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 Лабораторна програма для акселерометра AT-1104 на оптичній ділильній головці: збирання даних, статистика й експорт, калібровка й аналіз шуму.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="891"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="896"/>
         <source>Imported as a new recording of the session</source>
         <translation>Імпортовано як новий запис сеансу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="932"/>
+        <location filename="../../gyrosoft/ui/main_window.py" line="937"/>
         <source>(none yet)</source>
         <translation>(поки немає)</translation>
     </message>
@@ -2044,88 +2044,88 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>ModelsView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="52"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="53"/>
         <source>Models fitted (tasks 11–12)</source>
         <extracomment>The user chose the model to draw (its name).</extracomment>
         <translation>Апроксимовані моделі (завдання 11–12)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="56"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="57"/>
         <source>The PSD fits (Whittle likelihood on the Welch estimate, with a white floor) choose the model: the fewest parameters among those within 2 of the lowest AIC; a searched frequency counts 2·ln(bins). The ACF fits (least squares on the unbiased ACF) are the manual&apos;s task 11; their AIC compares them with one another only.</source>
         <translation>Апроксимації СГП (правдоподібність Віттла за оцінкою Велча, з білим рівнем) вибирають модель: найменше параметрів серед тих, що в межах 2 від найменшого AIC; шукана частота рахується як 2·ln(бінів). Апроксимації АКФ (найменші квадрати за незміщеною АКФ) — це завдання 11 посібника; їхній AIC порівнює їх лише між собою.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="65"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="66"/>
         <source>Model drawn:</source>
         <translation>Показана модель:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="89"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="90"/>
         <source>No models in this result (spectra were not asked for).</source>
         <translation>У цьому результаті немає моделей (спектри не замовляли).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="96"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="97"/>
         <source>chosen by AIC: {0}</source>
         <translation>вибрано за AIC: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="98"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="99"/>
         <source>no model could be fitted</source>
         <translation>жодну модель не вдалося апроксимувати</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="108"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="109"/>
         <source>PSD</source>
         <translation>СГП</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="110"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="111"/>
         <source>ACF</source>
         <translation>АКФ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="113"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="114"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="114"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="115"/>
         <source>Fitted to</source>
         <translation>Апроксимовано за</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="115"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="116"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="116"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="117"/>
         <source>ΔAIC</source>
         <translation>ΔAIC</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="117"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="118"/>
         <source>Residual RMS</source>
         <translation>СКЗ залишків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="118"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="119"/>
         <source>unit</source>
         <translation>одиниця</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="119"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="120"/>
         <source>White floor a, V²/Hz</source>
         <translation>Білий рівень a, В²/Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="120"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="121"/>
         <source>Parameters ± standard errors</source>
         <translation>Параметри ± стандартні похибки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="135"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="136"/>
         <source>{0}: {1};  one-sided {2}.</source>
         <translation>{0}: {1};  однобічний {2}.</translation>
     </message>
@@ -2377,148 +2377,148 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>NoiseTab</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="95"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="96"/>
         <source>Statistics</source>
         <extracomment>A result is shown (a NoiseResult): analysed, chosen from those kept, or restored. The simulated component (task 14) is drawn.</extracomment>
         <translation>Статистика</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="96"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="97"/>
         <source>Correlation</source>
         <translation>Кореляція</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="97"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="98"/>
         <source>Spectrum</source>
         <translation>Спектр</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="98"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="99"/>
         <source>Models</source>
         <translation>Моделі</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="99"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="100"/>
         <source>Shaping &amp;&amp; simulation</source>
         <translation>Формування та моделювання</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="100"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="101"/>
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="158"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="159"/>
         <source>Channel {0}</source>
         <translation>Канал {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="175"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="176"/>
         <source>No recording shown: choose one in Recordings, or record.</source>
         <translation>Запис не показано: виберіть його в «Записах» або запишіть.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="177"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="178"/>
         <source>“{0}”, all of it.</source>
         <translation>«{0}», повністю.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="180"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="181"/>
         <source>“{0}”, selected: {1} s … {2} s.</source>
         <translation>«{0}», вибрано: {1} с … {2} с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="197"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="198"/>
         <source>Nothing to analyse: choose a recording in Recordings, or record one.</source>
         <translation>Нічого аналізувати: виберіть запис у «Записах» або запишіть його.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="221"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="222"/>
         <source>Analysing the random component…</source>
         <translation>Аналіз випадкової складової…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="226"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="227"/>
         <source>Analysing “{0}”…</source>
         <translation>Аналіз «{0}»…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="240"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="241"/>
         <source>all</source>
         <translation>усі</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="247"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="248"/>
         <source>Cancelled; nothing was kept.</source>
         <translation>Скасовано; нічого не збережено.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="250"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="251"/>
         <source>Could not analyse: {0}</source>
         <translation>Не вдалося проаналізувати: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="260"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="261"/>
         <source>Analysed {0} samples.</source>
         <translation>Проаналізовано {0} відліків.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="262"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="263"/>
         <source>Kept in the session.</source>
         <translation>Збережено в сеансі.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="264"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="265"/>
         <source>Not kept in the session: {0}</source>
         <translation>Не збережено в сеансі: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="274"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="275"/>
         <source>No result yet: choose a recording and a span, then Analyse.</source>
         <translation>Результату ще немає: виберіть запис і ділянку, потім «Аналізувати».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="301"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="316"/>
         <source>&lt;b&gt;{0}&lt;/b&gt;, channel {1} ({2}): {3} s … {4} s, {5} samples at {6} S/s.</source>
         <translation>&lt;b&gt;{0}&lt;/b&gt;, канал {1} ({2}): {3} с … {4} с, {5} відліків при {6} відл./с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="358"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="373"/>
         <source>Simulating {0} samples…</source>
         <translation>Моделювання {0} відліків…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="371"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="386"/>
         <source>Could not simulate: {0}</source>
         <translation>Не вдалося змоделювати: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="396"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="412"/>
         <source>Recording {0} s at {1} ms for the task; it is analysed when it ends.</source>
         <translation>Запис {0} с з кроком {1} мс для завдання; його буде проаналізовано після завершення.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="403"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="420"/>
         <source>The task&apos;s recording failed: {0}</source>
         <translation>Запис для завдання не вдався: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="439"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="456"/>
         <source>The results kept in the session could not be read: {0}</source>
         <translation>Результати, збережені в сеансі, не вдалося прочитати: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="445"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="462"/>
         <source>{0} (unreadable)</source>
         <translation>{0} (нечитабельний)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="456"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="473"/>
         <source>That result cannot be read by this version of Gyrosoft.</source>
         <translation>Цей результат не може прочитати ця версія Gyrosoft.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="459"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="476"/>
         <source>Shown as kept in the session.</source>
         <translation>Показано як збережено в сеансі.</translation>
     </message>
@@ -2526,70 +2526,70 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>PlanBox</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="62"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="63"/>
         <source>Factory: positions 1–4</source>
         <extracomment>the method each plan is made for (the operator may choose another)</extracomment>
         <translation>Заводська: положення 1–4</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="63"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="64"/>
         <source>Static: δ 0° → 180° → 0°</source>
         <translation>Статична: δ 0° → 180° → 0°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="64"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="65"/>
         <source>Least squares: turns at tilts</source>
         <translation>Найменші квадрати: оберти при нахилах</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="65"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="66"/>
         <source>Full turn in N steps</source>
         <translation>Повний оберт за N кроків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="66"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="67"/>
         <source>Custom plan</source>
         <translation>Власний план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="71"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="72"/>
         <source>h = 0°; δ = 0°, 180°, 90°, 270°</source>
         <translation>h = 0°; δ = 0°, 180°, 90°, 270°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="75"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="76"/>
         <source>and back (hysteresis)</source>
         <translation>і назад (гістерезис)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="79"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="89"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="80"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="90"/>
         <source>Step of δ:</source>
         <translation>Крок δ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="80"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="96"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="81"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="97"/>
         <source>Tilt h:</source>
         <translation>Нахил h:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="87"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="88"/>
         <source>At least two tilts of different sin h separate Δa from μ34</source>
         <translation>Щонайменше два нахили з різним sin h відокремлюють Δa від μ34</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="89"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="90"/>
         <source>Tilts h (°):</source>
         <translation>Нахили h (°):</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="96"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="97"/>
         <source>Steps N:</source>
         <translation>Кроків N:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="99"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="100"/>
         <source>One position a line: h δ (degrees)
 0 0
 0 90
@@ -2600,57 +2600,57 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 45 180</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="102"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="103"/>
         <source>Load a CSV…</source>
         <translation>Завантажити CSV…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="103"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="104"/>
         <source>A CSV with the columns h_deg and delta_deg (a positions CSV serves)</source>
         <translation>CSV зі стовпцями h_deg і delta_deg (підходить CSV положень)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="116"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="117"/>
         <source>One measurement is the mean of one Step of Points samples</source>
         <translation>Одне вимірювання — середнє одного Кроку з Точок відліків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="118"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="119"/>
         <source>How long the head is left to settle after a turn before recording</source>
         <translation>Скільки головка усталюється після повороту перед записом</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="124"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="125"/>
         <source>Plan:</source>
         <translation>План:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="126"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="127"/>
         <source>Measurements per position:</source>
         <translation>Вимірювань у положенні:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="127"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="128"/>
         <source>Settle after a turn:</source>
         <translation>Усталення після повороту:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="179"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="180"/>
         <source>Tilts must be numbers from 0 to 90°, separated by commas: “0, 45”.</source>
         <translation>Нахили мають бути числами від 0 до 90° через кому: «0, 45».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="190"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="191"/>
         <source>{0} positions</source>
         <translation>{0} положень</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="195"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="196"/>
         <source>Load a plan</source>
         <translation>Завантажити план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="195"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="196"/>
         <source>CSV files (*.csv *.txt);;All files (*)</source>
         <translation>Файли CSV (*.csv *.txt);;Усі файли (*)</translation>
     </message>
@@ -2658,27 +2658,27 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>PlotPanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="85"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="86"/>
         <source>Save…</source>
         <translation>Зберегти…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="86"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="87"/>
         <source>Save the picture as PNG or SVG</source>
         <translation>Зберегти зображення як PNG або SVG</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="221"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="222"/>
         <source>Save picture</source>
         <translation>Зберегти зображення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="223"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="224"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="233"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="234"/>
         <source>Could not save {0}: {1}</source>
         <translation>Не вдалося зберегти {0}: {1}</translation>
     </message>
@@ -2686,34 +2686,34 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>PositionDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="120"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="122"/>
         <source>Next position</source>
         <translation>Наступне положення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="121"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="123"/>
         <source>Turn the dividing head to
 h = {0:g}°,  δ = {1:g}°</source>
         <translation>Поверніть ділильну головку на
 h = {0:g}°,  δ = {1:g}°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="128"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="130"/>
         <source>Tilt h as set:</source>
         <translation>Встановлений нахил h:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="129"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="131"/>
         <source>Rotation δ as set:</source>
         <translation>Встановлений поворот δ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="133"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="135"/>
         <source>Record here</source>
         <translation>Записати тут</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="140"/>
+        <location filename="../../gyrosoft/ui/head_panel.py" line="142"/>
         <source>then press Enter. Correct the angles if the head stands elsewhere.</source>
         <translation>потім натисніть Enter. Виправте кути, якщо головка стоїть інакше.</translation>
     </message>
@@ -2721,83 +2721,83 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>PositionsModel</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="27"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="31"/>
         <source>Use</source>
         <extracomment>the operator included or left out a position (its row)</extracomment>
         <translation>Вжити</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="28"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="32"/>
         <source>h, °</source>
         <translation>h, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="29"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="33"/>
         <source>δ, °</source>
         <translation>δ, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="30"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="34"/>
         <source>Visit</source>
         <translation>Прохід</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="31"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="35"/>
         <source>Measurements</source>
         <translation>Вимірювання</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="32"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="36"/>
         <source>Mean U, V</source>
         <translation>Середнє U, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="33"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="37"/>
         <source>± SE, mV</source>
         <translation>± СП, мВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="34"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="38"/>
         <source>Spread, mV</source>
         <translation>Розкид, мВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="35"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="39"/>
         <source>Flags</source>
         <translation>Позначки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="36"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="40"/>
         <source>Source</source>
         <translation>Джерело</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="57"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="70"/>
         <source>clipped ({0} codes at the range&apos;s end)</source>
         <translation>обмежено ({0} кодів на краю діапазону)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="58"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="71"/>
         <source>{0} samples lost</source>
         <translation>втрачено {0} відліків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="59"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="72"/>
         <source>spread far above the others&apos;</source>
         <translation>розкид значно більший, ніж в інших</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="67"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="80"/>
         <source>yes</source>
         <translation>так</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="67"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="80"/>
         <source>no</source>
         <translation>ні</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="94"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="107"/>
         <source>Flagged: {0}. Select the row and measure it again.</source>
         <translation>Позначено: {0}. Виберіть рядок і виміряйте його знову.</translation>
     </message>
@@ -2805,255 +2805,255 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>PositionsPage</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="105"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="106"/>
         <source>A guided plan on the dividing head</source>
         <translation>Керований план на ділильній головці</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="106"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="107"/>
         <source>The session&apos;s recordings</source>
         <translation>Записи сеансу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="107"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="108"/>
         <source>Still segments of a recording</source>
         <translation>Нерухомі ділянки запису</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="108"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="109"/>
         <source>A positions CSV</source>
         <translation>CSV положень</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="112"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="113"/>
         <source>Start the plan</source>
         <translation>Почати план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="113"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="114"/>
         <source>Continue the plan</source>
         <translation>Продовжити план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="129"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="130"/>
         <source>The channel the accelerometer&apos;s output is on</source>
         <translation>Канал, на якому вихід акселерометра</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="130"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="131"/>
         <source>Positions</source>
         <translation>Положення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="132"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="133"/>
         <source>From:</source>
         <translation>Джерело:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="134"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="135"/>
         <source>Channel:</source>
         <translation>Канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="136"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="137"/>
         <source>Method</source>
         <translation>Метод</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="141"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="142"/>
         <source>What these positions determine (least squares)</source>
         <translation>Що визначають ці положення (найменші квадрати)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="167"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="168"/>
         <source>Measure again</source>
         <translation>Виміряти знову</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="168"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="169"/>
         <source>Record the selected positions again, replacing them</source>
         <translation>Записати вибрані положення знову, замінивши їх</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="169"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="170"/>
         <source>Remove</source>
         <translation>Вилучити</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="170"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="171"/>
         <source>Export…</source>
         <translation>Експорт…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="176"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="177"/>
         <source>Positions measured</source>
         <translation>Виміряні положення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="188"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="189"/>
         <source>Name</source>
         <translation>Назва</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="189"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="190"/>
         <source>Keep in the session</source>
         <translation>Зберегти в сеансі</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="194"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="195"/>
         <source>Apply to channel</source>
         <translation>Застосувати до каналу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="195"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="196"/>
         <source>The channel table shows this channel in g or m/s² from now on</source>
         <translation>Відтепер таблиця каналів показує цей канал у g або м/с²</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="197"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="198"/>
         <source>Kept:</source>
         <translation>Збережено:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="205"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="206"/>
         <source>in</source>
         <translation>в</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="346"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="347"/>
         <source>{0}, {1} positions</source>
         <translation>{0}, {1} положень</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="361"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="449"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="587"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="362"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="451"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="596"/>
         <source>Calibration</source>
         <translation>Калібровка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="374"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="375"/>
         <source>A recording is going on: stop it before starting a plan.</source>
         <translation>Іде запис: зупиніть його, перш ніж почати план.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="385"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="386"/>
         <source>Measuring position {0} again</source>
         <translation>Повторне вимірювання положення {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="387"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="388"/>
         <source>Position {0} of {1}</source>
         <translation>Положення {0} з {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="393"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="394"/>
         <source>Turn the dividing head to these angles, correct them below if it stands elsewhere, then press Enter.</source>
         <translation>Поверніть ділильну головку на ці кути, виправте їх нижче, якщо вона стоїть інакше, потім натисніть Enter.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="397"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="398"/>
         <source>The simulated head turns by itself.</source>
         <translation>Змодельована головка повертається сама.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="402"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="403"/>
         <source>Settling for {0:g} s…</source>
         <translation>Усталення {0:g} с…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="406"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="407"/>
         <source>Recording {0} measurements ({1:g} s)…</source>
         <translation>Запис {0} вимірювань ({1:g} с)…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="430"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="432"/>
         <source>The recording at {0} is shorter than one measurement.</source>
         <translation>Запис у {0} коротший за одне вимірювання.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="448"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="450"/>
         <source>Plan done: every position is measured.</source>
         <translation>План виконано: кожне положення виміряно.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="448"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="450"/>
         <source>Done</source>
         <translation>Готово</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="452"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="454"/>
         <source>stopped</source>
         <translation>зупинено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="454"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="457"/>
         <source>Plan paused ({0}); {1} positions to go. Continue when ready.</source>
         <translation>План призупинено ({0}); лишилося {1} положень. Продовжте, коли будете готові.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="464"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="468"/>
         <source>{0}: {1}</source>
         <translation>{0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="473"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="477"/>
         <source>{0} positions from {1}.</source>
         <translation>{0} положень з {1}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="482"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="486"/>
         <source>Reading positions…</source>
         <translation>Читання положень…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="496"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="500"/>
         <source>the session&apos;s recordings</source>
         <translation>записи сеансу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="509"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="513"/>
         <source>still segments</source>
         <translation>нерухомі ділянки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="522"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="560"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="526"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="569"/>
         <source>No positions yet.</source>
         <translation>Положень ще немає.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="592"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="601"/>
         <source>Could not keep it: {0}</source>
         <translation>Не вдалося зберегти: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="594"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="603"/>
         <source>Kept in the session as “{0}”.</source>
         <translation>Збережено в сеансі як «{0}».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="643"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="652"/>
         <source>Its positions no longer give a result.</source>
         <translation>Його положення більше не дають результату.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="651"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="660"/>
         <source>Nothing to set: start a plan.</source>
         <translation>Нічого встановлювати: почніть план.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="675"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="684"/>
         <source>There is no channel {0} in the channel table.</source>
         <translation>У таблиці каналів немає каналу {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="693"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="703"/>
         <source>Channel {0} now shows {1}: (U − {2:.6g} V) / {3:.6g} V/g.</source>
         <translation>Канал {0} тепер показує {1}: (U − {2:.6g} В) / {3:.6g} В/g.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="709"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="722"/>
         <source>Export the table</source>
         <translation>Експортувати таблицю</translation>
     </message>
@@ -3094,92 +3094,92 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>Readout</name>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="58"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="59"/>
         <source>Channel</source>
         <translation>Канал</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="59"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="60"/>
         <source>Mean</source>
         <translation>Середнє</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="60"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="61"/>
         <source>Std dev</source>
         <translation>СКВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="61"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="62"/>
         <source>Min</source>
         <translation>Мін.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="62"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="63"/>
         <source>Max</source>
         <translation>Макс.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="63"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="64"/>
         <source>Peak-to-peak</source>
         <translation>Розмах</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="64"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="65"/>
         <source>n</source>
         <translation>n</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="65"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="66"/>
         <source>At T1</source>
         <translation>При T1</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="66"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="67"/>
         <source>At T2</source>
         <translation>При T2</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="67"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="68"/>
         <source>1 code</source>
         <translation>1 код</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="68"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="69"/>
         <source>Mean, codes</source>
         <translation>Середнє, коди</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="69"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="70"/>
         <source>Std dev, codes</source>
         <translation>СКВ, коди</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="70"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="71"/>
         <source>P-p, codes</source>
         <translation>Розмах, коди</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="102"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="103"/>
         <source>No data yet.</source>
         <translation>Даних ще немає.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="105"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="106"/>
         <source>Between the cursors</source>
         <translation>Між курсорами</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="105"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="106"/>
         <source>In view</source>
         <translation>У видимій області</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="108"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="110"/>
         <source>{0}: T1 = {1:.4f} s, T2 = {2:.4f} s, ΔT = {3:.4f} s, {4} samples</source>
         <translation>{0}: T1 = {1:.4f} с, T2 = {2:.4f} с, ΔT = {3:.4f} с, {4} відліків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="153"/>
+        <location filename="../../gyrosoft/ui/readout.py" line="159"/>
         <source>volts as recorded</source>
         <translation>вольти, як записано</translation>
     </message>
@@ -3187,101 +3187,106 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>RecordingBrowser</name>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="66"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="67"/>
         <source>Name</source>
         <translation>Назва</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="67"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="68"/>
         <source>Length</source>
         <translation>Тривалість</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="68"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="69"/>
         <source>h, °</source>
         <translation>h, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="69"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="70"/>
         <source>δ, °</source>
         <translation>δ, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="70"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="71"/>
         <source>Mean</source>
         <translation>Середнє</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="71"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="72"/>
         <source>State</source>
         <translation>Стан</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="93"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="94"/>
         <source>Delete…</source>
         <translation>Видалити…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="99"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="100"/>
         <source>Notes: position, conditions, anything worth keeping</source>
         <translation>Примітки: положення, умови, усе, що варто зберегти</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="105"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="106"/>
         <source>Operator:</source>
         <translation>Оператор:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="106"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="107"/>
         <source>Sensor serial:</source>
         <translation>Серійний номер датчика:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="158"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="159"/>
         <source>recording</source>
         <translation>записується</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="159"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="160"/>
         <source>complete</source>
         <translation>завершено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="160"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="161"/>
         <source>recovered after a crash</source>
         <translation>відновлено після збою</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="163"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="164"/>
         <source>, {0} lost</source>
         <translation>, втрачено {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="164"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="166"/>
         <source>Started {0} · {1} channels at {2:g} S/s · {3} samples
 {4}</source>
         <translation>Почато {0} · {1} каналів при {2:g} відл./с · {3} відліків
 {4}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="168"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="174"/>
         <source>Imported from {0}</source>
         <translation>Імпортовано з {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="292"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="298"/>
         <source>Delete recording?</source>
         <translation>Видалити запис?</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="293"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="299"/>
         <source>Delete “{0}” and all its samples from the session? This cannot be undone.</source>
         <translation>Видалити «{0}» і всі його відліки із сеансу? Це не можна скасувати.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="299"/>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="305"/>
         <source>Cannot delete</source>
         <translation>Не вдається видалити</translation>
+    </message>
+    <message>
+        <location filename="../../gyrosoft/ui/recording_browser.py" line="320"/>
+        <source>{0:.1f} s</source>
+        <translation>{0:.1f} с</translation>
     </message>
 </context>
 <context>
@@ -3320,187 +3325,187 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>ResultText</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="78"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="79"/>
         <source>Quantity</source>
         <translation>Величина</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="79"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="80"/>
         <source>Value</source>
         <translation>Значення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="80"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="81"/>
         <source>± 1σ</source>
         <translation>± 1σ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="81"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="82"/>
         <source>Unit</source>
         <translation>Одиниця</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="84"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="85"/>
         <source>Verdict / 95 % interval</source>
         <translation>Висновок / інтервал 95 %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="91"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="150"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="92"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="151"/>
         <source>not determined</source>
         <translation>не визначено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="104"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="105"/>
         <source>U{0} (δ = {1:g}°)</source>
         <translation>U{0} (δ = {1:g}°)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="123"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="124"/>
         <source>bias K0/K1</source>
         <translation>зміщення K0/K1</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="127"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="128"/>
         <source>nonlinearity</source>
         <translation>нелінійність</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="129"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="132"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="130"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="133"/>
         <source>% of full scale</source>
         <translation>% від повної шкали</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="131"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="143"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="132"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="144"/>
         <source>residual std</source>
         <translation>СКВ залишків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="132"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="133"/>
         <source>hysteresis</source>
         <translation>гістерезис</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="150"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="151"/>
         <source>not estimable</source>
         <translation>не оцінюється</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="152"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="153"/>
         <source>95 %: ± {0}</source>
         <translation>95 %: ± {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="157"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="158"/>
         <source>Δa − μ34·sin h (h = {0:g}°)</source>
         <translation>Δa − μ34·sin h (h = {0:g}°)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="166"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="167"/>
         <source>Factory method on positions 1–4: Ku = {0}; A0 = {1} ({2}); H = {3} ({4}).</source>
         <translation>Заводська методика за положеннями 1–4: Ku = {0}; A0 = {1} ({2}); H = {3} ({4}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="176"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="177"/>
         <source>Static characteristic, {0} positions: K1 = {1}; bias = {2}; nonlinearity {3} % of full scale.</source>
         <translation>Статична характеристика, {0} положень: K1 = {1}; зміщення = {2}; нелінійність {3} % від повної шкали.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="185"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="187"/>
         <source>Full turn, {0} positions at h = {1:g}°: K1 = {2}; μ33 = {3}.</source>
         <translation>Повний оберт, {0} положень при h = {1:g}°: K1 = {2}; μ33 = {3}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="194"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="196"/>
         <source>from the residuals</source>
         <translation>із залишків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="195"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="197"/>
         <source>from the readings&apos; spread</source>
         <translation>з розкиду відліків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="196"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="198"/>
         <source>unknown</source>
         <translation>невідомо</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="198"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="201"/>
         <source>Least squares, {0} positions: rank {1} of {2} columns, condition number {3}; residual rms {4} mV; σ {5}.</source>
         <translation>Найменші квадрати, {0} положень: ранг {1} з {2} стовпців, число обумовленості {3}; СКЗ залишків {4} мВ; σ {5}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="216"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="220"/>
         <source>{0} positions: rank {1} of {2} columns, condition number {3}, {4} to spare.</source>
         <translation>{0} положень: ранг {1} з {2} стовпців, число обумовленості {3}, зайвих {4}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="219"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="227"/>
         <source>Determined: {0}.</source>
         <translation>Визначено: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="219"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="227"/>
         <source>nothing</source>
         <translation>нічого</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="222"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="230"/>
         <source>Not determined: {0}.</source>
         <translation>Не визначено: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="226"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="233"/>
         <source>The plan also identifies: {0}.</source>
         <translation>План також ідентифікує: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="253"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="259"/>
         <source>fitted, V</source>
         <translation>апроксимоване, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="254"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="275"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="294"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="260"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="281"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="300"/>
         <source>residual, mV</source>
         <translation>залишок, мВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="255"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="261"/>
         <source>studentized</source>
         <translation>стьюдентизований</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="256"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="262"/>
         <source>outlier</source>
         <translation>викид</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="267"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="273"/>
         <source>yes</source>
         <translation>так</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="275"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="281"/>
         <source>a, g</source>
         <translation>a, g</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="275"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="281"/>
         <source>visit</source>
         <translation>прохід</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="304"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="310"/>
         <source>position</source>
         <translation>положення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="304"/>
+        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="310"/>
         <source>from U0 + Ku·a, mV</source>
         <translation>від U0 + Ku·a, мВ</translation>
     </message>
@@ -3556,12 +3561,12 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>SamplesTableModel</name>
     <message>
-        <location filename="../../gyrosoft/ui/table_model.py" line="144"/>
+        <location filename="../../gyrosoft/ui/table_model.py" line="151"/>
         <source>Time, s (first {0} samples)</source>
         <translation>Час, с (перші {0} відліків)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/table_model.py" line="145"/>
+        <location filename="../../gyrosoft/ui/table_model.py" line="152"/>
         <source>Time, s</source>
         <translation>Час, с</translation>
     </message>
@@ -3582,70 +3587,70 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>SessionManager</name>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="58"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="59"/>
         <source>Could not reopen the last session ({0}); working in the scratch session.</source>
         <translation>Не вдалося знову відкрити останній сеанс ({0}); робота в чернетковому сеансі.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="78"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="79"/>
         <source>Recordings recovered</source>
         <translation>Записи відновлено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="80"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="82"/>
         <source>{0} recording(s) in {1} were left unfinished when Gyrosoft ended unexpectedly. Everything written up to the last second before that is kept; they are marked “recovered after a crash”.</source>
         <translation>{0} запис(ів) у {1} лишилися незавершеними, коли Gyrosoft несподівано завершився. Усе, що записано до останньої секунди перед цим, збережено; їх позначено «відновлено після збою».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="96"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="101"/>
         <source>Open session</source>
         <translation>Відкрити сеанс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="96"/>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="116"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="101"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="121"/>
         <source>Gyrosoft sessions (*.gyro)</source>
         <translation>Сеанси Gyrosoft (*.gyro)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="105"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="110"/>
         <source>Cannot open the session</source>
         <translation>Не вдається відкрити сеанс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="114"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="119"/>
         <source>Save session as</source>
         <translation>Зберегти сеанс як</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="129"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="134"/>
         <source>Cannot save the session</source>
         <translation>Не вдається зберегти сеанс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="143"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="148"/>
         <source>Import a table</source>
         <translation>Імпортувати таблицю</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="145"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="150"/>
         <source>Tables (*.txt *.tsv *.csv *.xlsx *.xls);;All files (*)</source>
         <translation>Таблиці (*.txt *.tsv *.csv *.xlsx *.xls);;Усі файли (*)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="159"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="164"/>
         <source>Sample rate</source>
         <translation>Частота дискретизації</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="161"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="166"/>
         <source>{0} does not say how fast it was sampled.
 Samples per second per channel:</source>
         <translation>{0} не вказує, з якою частотою його дискретизовано.
 Відліків за секунду на канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="169"/>
+        <location filename="../../gyrosoft/ui/session_manager.py" line="175"/>
         <source>Cannot import</source>
         <translation>Не вдається імпортувати</translation>
     </message>
@@ -3707,108 +3712,108 @@ Samples per second per channel:</source>
 <context>
     <name>SettingsDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="59"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="60"/>
         <source>Acquisition settings</source>
         <translation>Параметри збирання даних</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="72"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="73"/>
         <source>{0:g} … {1:g} V</source>
         <translation>{0:g} … {1:g} В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="73"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="74"/>
         <source>Custom</source>
         <translation>Власний</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="86"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="87"/>
         <source>Step, ms:</source>
         <translation>Крок, мс:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="87"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="88"/>
         <source>Points per step:</source>
         <translation>Точок на крок:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="88"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="89"/>
         <source>Sampling:</source>
         <translation>Дискретизація:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="89"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="90"/>
         <source>Channels:</source>
         <translation>Канали:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="90"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="91"/>
         <source>Gain:</source>
         <translation>Коефіцієнт підсилення:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="95"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="96"/>
         <source>V</source>
         <translation>В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="99"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="100"/>
         <source>ADC input range:</source>
         <translation>Вхідний діапазон АЦП:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="101"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="102"/>
         <source>Recording length, s:</source>
         <translation>Тривалість запису, с:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="104"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="105"/>
         <source>0 records until Stop. The gain is divided out: values are sensor volts. A replayed file brings its own channels and rate, and plays to its end.</source>
         <translation>0 — запис до Стоп. Підсилення вилучається: значення — це вольти датчика. Відтворюваний файл має власні канали й частоту і грає до кінця.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="116"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="117"/>
         <source>Device</source>
         <translation>Пристрій</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="118"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="119"/>
         <source>Sampling</source>
         <translation>Дискретизація</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="172"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="173"/>
         <source>A replayed file brings its own channels and rate, and plays to its end.</source>
         <extracomment>What a replayed file decides itself (disabled while Replay is chosen).</extracomment>
         <translation>Відтворюваний файл має власні канали й частоту і грає до кінця.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="197"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="198"/>
         <source>a whole number</source>
         <translation>ціле число</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="197"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="198"/>
         <source>a number</source>
         <translation>число</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="199"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="200"/>
         <source>“{0}” is not {1}.</source>
         <translation>«{0}» — не {1}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="201"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="202"/>
         <source>Enter {0}.</source>
         <translation>Введіть {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="224"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="225"/>
         <source>As recorded in the file</source>
         <translation>Як записано у файлі</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="228"/>
+        <location filename="../../gyrosoft/ui/settings_dialog.py" line="230"/>
         <source>{0} samples/s per channel, one every {1}; {2} samples/s in all</source>
         <translation>{0} відліків/с на канал, один кожні {1}; усього {2} відліків/с</translation>
     </message>
@@ -3816,122 +3821,122 @@ Samples per second per channel:</source>
 <context>
     <name>SimulationView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="28"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="29"/>
         <source>Simulate again</source>
         <translation>Змоделювати знову</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="32"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="33"/>
         <source>Measured and simulated (task 14)</source>
         <translation>Виміряний і змодельований (завдання 14)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="33"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="34"/>
         <source>time from the first sample, s</source>
         <translation>час від першого відліку, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="34"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="35"/>
         <source>signal − mean, V</source>
         <translation>сигнал − середнє, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="38"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="39"/>
         <source>Their ACFs</source>
         <translation>Їхні АКФ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="38"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="39"/>
         <source>lag, s</source>
         <translation>зсув, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="38"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="39"/>
         <source>K(τ), V²</source>
         <translation>K(τ), В²</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="42"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="43"/>
         <source>Their PSDs</source>
         <translation>Їхні СГП</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="43"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="44"/>
         <source>frequency, Hz</source>
         <translation>частота, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="44"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="45"/>
         <source>PSD, V²/Hz</source>
         <translation>СГП, В²/Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="50"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="51"/>
         <source>measured</source>
         <translation>виміряна</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="51"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="52"/>
         <source>simulated</source>
         <translation>змодельований</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="52"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="53"/>
         <source>model (exact)</source>
         <translation>модель (точна)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="53"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="54"/>
         <source>model (expected Welch)</source>
         <translation>модель (очікувана оцінка Велча)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="82"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="83"/>
         <source>Shaping filter: no model to shape.</source>
         <translation>Формувальний фільтр: немає моделі для формування.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="85"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="86"/>
         <source>no dynamics</source>
         <translation>без динаміки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="85"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="86"/>
         <source>first order</source>
         <translation>першого порядку</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="85"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="86"/>
         <source>second order</source>
         <translation>другого порядку</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="88"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="89"/>
         <source>&lt;b&gt;Shaping filter of {0}: invalid.&lt;/b&gt; {1}</source>
         <translation>&lt;b&gt;Формувальний фільтр {0}: недопустимий.&lt;/b&gt; {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="90"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="91"/>
         <source>no finite-order filter</source>
         <translation>немає фільтра скінченного порядку</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="93"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="94"/>
         <source>&lt;b&gt;Shaping filter of {0}&lt;/b&gt; ({1}; w(t) white noise of unit intensity):&lt;br&gt;{2}</source>
         <translation>&lt;b&gt;Формувальний фільтр {0}&lt;/b&gt; ({1}; w(t) — білий шум одиничної інтенсивності):&lt;br&gt;{2}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="131"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="136"/>
         <source>{0} samples simulated (seed {1}) by the exact discrete equivalent of the {2} filter; ACF and Welch PSD computed as the measured ones (biased ACF; {3}-sample frames).</source>
         <translation>{0} відліків змодельовано (seed {1}) точним дискретним еквівалентом фільтра {2}; АКФ і СГП Велча обчислено так само, як для виміряних (зміщена АКФ; кадри по {3} відліків).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="136"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="146"/>
         <source>The first {0} samples of each.</source>
         <translation>Перші {0} відліків кожного.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="138"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="149"/>
         <source>The first {0} simulated samples (the measured recording is not available).</source>
         <translation>Перші {0} змодельованих відліків (виміряний запис недоступний).</translation>
     </message>
@@ -3939,98 +3944,98 @@ Samples per second per channel:</source>
 <context>
     <name>SpectrumView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="91"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="93"/>
         <source>Power spectral density (task 10)</source>
         <translation>Спектральна густина потужності (завдання 10)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="92"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="94"/>
         <source>frequency, Hz</source>
         <translation>частота, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="93"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="99"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="154"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="95"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="101"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="156"/>
         <source>PSD, V²/Hz</source>
         <translation>СГП, В²/Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="100"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="146"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="102"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="148"/>
         <source>ASD, V/√Hz</source>
         <translation>АСГ, В/√Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="101"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="109"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="220"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="103"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="111"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="225"/>
         <source>Welch</source>
         <translation>Велч</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="102"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="104"/>
         <source>Periodogram</source>
         <translation>Періодограма</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="108"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="220"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="110"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="225"/>
         <source>periodogram</source>
         <translation>періодограма</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="110"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="112"/>
         <source>model</source>
         <translation>модель</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="111"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="113"/>
         <source>live</source>
         <translation>наживо</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="149"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="151"/>
         <source>Amplitude spectral density: the square root of the one-sided PSD, in V/√Hz (for white noise the Allan deviation at τ = 1 s is ASD/√2).</source>
         <translation>Амплітудна спектральна густина: квадратний корінь з однобічної СГП, у В/√Гц (для білого шуму девіація Аллана при τ = 1 с дорівнює АСГ/√2).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="157"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="159"/>
         <source>One-sided power spectral density in V²/Hz on 0 … fs/2: its integral is the variance (the two-sided density is half of it on −fs/2 … fs/2).</source>
         <translation>Однобічна спектральна густина потужності у В²/Гц на 0 … fs/2: її інтеграл — дисперсія (двобічна густина — її половина на −fs/2 … fs/2).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="176"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="178"/>
         <source>No spectrum in this result (spectra were not asked for).</source>
         <translation>У цьому результаті немає спектра (спектри не замовляли).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="187"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="189"/>
         <source>{0}, fitted (expected Welch estimate)</source>
         <translation>{0}, апроксимована (очікувана оцінка Велча)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="195"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="198"/>
         <source>Welch: {0} frames of {1} samples ({2} window, {3} % overlap) from {4} of {5} samples in {6} gap-free segment(s); ν ≈ {7} degrees of freedom; resolution {8} Hz.</source>
         <translation>Велч: {0} кадрів по {1} відліків (вікно {2}, перекриття {3} %) з {4} з {5} відліків у {6} відрізках без пропусків; ν ≈ {7} ступенів вільності; роздільність {8} Гц.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="209"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="212"/>
         <source>Periodogram: left out for so long a record (Welch&apos;s stands).</source>
         <translation>Періодограма: пропущено для такого довгого запису (оцінка Велча лишається).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="213"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="217"/>
         <source>Periodogram: {0} samples, pooled over {1} segment(s).</source>
         <translation>Періодограма: {0} відліків, об&apos;єднано по {1} відрізках.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="223"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="229"/>
         <source>{0}: area {1} V², variance {2} V², ratio {3}</source>
         <translation>{0}: площа {1} В², дисперсія {2} В², відношення {3}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="227"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="236"/>
         <source>Parseval check (area = variance): </source>
         <translation>Перевірка Парсеваля (площа = дисперсія): </translation>
     </message>
@@ -4038,112 +4043,112 @@ Samples per second per channel:</source>
 <context>
     <name>StatsView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="46"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="47"/>
         <source>Statistics (tasks 6–8)</source>
         <translation>Статистика (завдання 6–8)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="51"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="52"/>
         <source>Histogram of the error (task 8)</source>
         <translation>Гістограма похибки (завдання 8)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="52"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="53"/>
         <source>error (signal − mean), V</source>
         <translation>похибка (сигнал − середнє), В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="53"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="54"/>
         <source>probability density, 1/V</source>
         <translation>густина ймовірності, 1/В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="56"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="57"/>
         <source>measured</source>
         <translation>виміряна</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="57"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="58"/>
         <source>normal density</source>
         <translation>нормальна густина</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="76"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="77"/>
         <source>value</source>
         <translation>значення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="80"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="81"/>
         <source>Mean</source>
         <translation>Середнє</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="81"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="82"/>
         <source>Standard deviation (N − 1)</source>
         <translation>Середньоквадратичне відхилення (N − 1)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="82"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="83"/>
         <source>RMS instability (N)</source>
         <translation>СКЗ нестабільності (N)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="83"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="84"/>
         <source>Minimum</source>
         <translation>Мінімум</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="84"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="85"/>
         <source>Maximum</source>
         <translation>Максимум</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="87"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="88"/>
         <source>Figure</source>
         <translation>Рисунок</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="95"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="96"/>
         <source>normal, mean 0, σ = {0} V</source>
         <translation>нормальний, середнє 0, σ = {0} В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="100"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="101"/>
         <source>All {0} samples of the span, {1} bins.</source>
         <translation>Усі {0} відліків ділянки, {1} інтервалів.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="108"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="110"/>
         <source>{0} samples from {1} s to {2} s at {3} S/s; {4} lost in gaps; {5} gap-free segment(s), the longest {6} samples.</source>
         <translation>{0} відліків від {1} с до {2} с при {3} відл./с; {4} втрачено в пропусках; {5} відрізків без пропусків, найдовший {6} відліків.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="122"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="124"/>
         <source>Normality: not tested (fewer than 20 samples).</source>
         <translation>Нормальність: не перевірено (менше за 20 відліків).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="125"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="127"/>
         <source>not rejected at the {0} % level</source>
         <translation>не відхиляється на рівні {0} %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="127"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="129"/>
         <source>rejected at the {0} % level</source>
         <translation>відхиляється на рівні {0} %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="131"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="134"/>
         <source>Normality ({0}): statistic {1}, p = {2}: {3}; skewness {4}, excess kurtosis {5}. The test assumes independent samples: correlated noise and the ADC&apos;s steps make it reject more readily.</source>
         <translation>Нормальність ({0}): статистика {1}, p = {2}: {3}; асиметрія {4}, ексцес {5}. Критерій припускає незалежні відліки: корельований шум і кроки АЦП змушують його відхиляти легше.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="145"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="148"/>
         <source>g, mg and m/s² need a scale factor: set the channel&apos;s unit to g (Channels…).</source>
         <translation>Для g, mg і м/с² потрібен масштабний коефіцієнт: задайте одиницю каналу g (Канали…).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="149"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="153"/>
         <source>In g with K = {0} V/g and local g = {1} m/s² (no bias removed).</source>
         <translation>У g з K = {0} В/g і місцевим g = {1} м/с² (зміщення не вилучено).</translation>
     </message>
@@ -4156,12 +4161,12 @@ Samples per second per channel:</source>
         <translation>{0} відл./с × {1} кан.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="38"/>
+        <location filename="../../gyrosoft/ui/status_bar.py" line="37"/>
         <source>Recorded: {0}</source>
         <translation>Записано: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="39"/>
+        <location filename="../../gyrosoft/ui/status_bar.py" line="38"/>
         <source>Lost: {0}</source>
         <translation>Втрачено: {0}</translation>
     </message>
@@ -4171,22 +4176,22 @@ Samples per second per channel:</source>
         <translation>кан. {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="43"/>
+        <location filename="../../gyrosoft/ui/status_bar.py" line="44"/>
         <source>Clipped: {0}</source>
         <translation>Обмежено: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="46"/>
+        <location filename="../../gyrosoft/ui/status_bar.py" line="47"/>
         <source>Codes at the ends of the ADC range: lower the gain or widen the range.</source>
         <translation>Коди на краях діапазону АЦП: зменшіть підсилення або розширте діапазон.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="56"/>
+        <location filename="../../gyrosoft/ui/status_bar.py" line="58"/>
         <source>Frames {0} · CRC errors {1} · bytes dropped {2} · lines skipped {3}</source>
         <translation>Кадри {0} · помилки CRC {1} · відкинуто байтів {2} · пропущено рядків {3}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="63"/>
+        <location filename="../../gyrosoft/ui/status_bar.py" line="66"/>
         <source> · values between codes {0}</source>
         <translation> · значень між кодами {0}</translation>
     </message>
@@ -4226,27 +4231,27 @@ Samples per second per channel:</source>
 <context>
     <name>TablePanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="47"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="48"/>
         <source>Export…</source>
         <translation>Експорт…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="48"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="49"/>
         <source>Export the table as CSV</source>
         <translation>Експортувати таблицю як CSV</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="109"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="110"/>
         <source>Export table</source>
         <translation>Експортувати таблицю</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="109"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="110"/>
         <source>CSV table (*.csv)</source>
         <translation>Таблиця CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="117"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="118"/>
         <source>Could not write {0}: {1}</source>
         <translation>Не вдалося записати {0}: {1}</translation>
     </message>
@@ -4254,18 +4259,18 @@ Samples per second per channel:</source>
 <context>
     <name>TaskRecorder</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="70"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="71"/>
         <source>A recording is being made: stop it first.</source>
         <extracomment>The task&apos;s run ended: the recording made (the window shows it now). It failed or could not start: the sentence why.</extracomment>
         <translation>Іде запис: спочатку зупиніть його.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="81"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="82"/>
         <source>The recording could not be started (see the window&apos;s message).</source>
         <translation>Запис не вдалося почати (див. повідомлення у вікні).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="97"/>
+        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="98"/>
         <source>The task&apos;s recording holds no samples.</source>
         <translation>Запис для завдання не містить відліків.</translation>
     </message>

@@ -352,6 +352,11 @@ class BandwidthPage(QWidget):
         )
 
     # --- the result --------------------------------------------------------------------------------
+    def retranslate(self) -> None:
+        """The check shown written again in the language just chosen."""
+        if self.check is not None:
+            self.show_check(self.check)
+
     def show_check(self, check: BandwidthRun | None, why: str = "") -> None:
         self.check = check
         self.figure.show_result(check.result if check is not None else None)

@@ -24,7 +24,10 @@ class PositionsModel(QAbstractTableModel):
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
         self.positions: list[Position] = []
-        self.headers = [
+        self.headers = self._headers()
+
+    def _headers(self) -> list[str]:
+        return [
             self.tr("Use"),
             self.tr("h, °"),
             self.tr("δ, °"),
@@ -36,6 +39,15 @@ class PositionsModel(QAbstractTableModel):
             self.tr("Flags"),
             self.tr("Source"),
         ]
+
+    def retranslate(self) -> None:
+        """Headers and flags in the language just chosen."""
+        self.headers = self._headers()
+        self.headerDataChanged.emit(Qt.Orientation.Horizontal, 0, len(self.headers) - 1)
+        if self.positions:
+            self.dataChanged.emit(
+                self.index(0, 0), self.index(len(self.positions) - 1, len(self.headers) - 1)
+            )
 
     def set_positions(self, positions: list[Position]) -> None:
         self.beginResetModel()

@@ -547,6 +547,11 @@ class PositionsPage(QWidget):
         self.result.show_run(result, why)
         self._update_buttons()
 
+    def retranslate(self) -> None:
+        """The result shown written again in the language just chosen."""
+        if self.run is not None:
+            self.result.show_run(self.run)
+
     def _check_plan(self) -> None:
         """What the plan (or the positions loaded) will determine, before any reading matters."""
         if self._check_job is not None:

@@ -42,6 +42,10 @@ class CalibrationTab(QWidget):
         self.positions.session_changed(session)
         self.bandwidth.session_changed(session)
 
+    def retranslate(self) -> None:
+        self.positions.retranslate()
+        self.bandwidth.retranslate()
+
     def _on_recordings(self) -> None:
         self.positions.recordings_changed()
         self.bandwidth.recordings_changed()

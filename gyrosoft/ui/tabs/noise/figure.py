@@ -19,7 +19,8 @@ from PySide6.QtWidgets import QFileDialog, QHBoxLayout, QLabel, QToolButton, QVB
 
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.svg_figure import Axis, Curve, Panel, figure_svg
-from gyrosoft.ui.language import fill
+from gyrosoft.ui.language import fill, localized
+from gyrosoft.ui.plots import LocalizedAxis
 
 SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
@@ -32,7 +33,7 @@ def decade_text(value: float) -> str:
     return f"{value:g}" if -3 <= k <= 4 else "10" + str(k).translate(SUPERSCRIPT)
 
 
-class Axis10(pg.AxisItem):
+class Axis10(LocalizedAxis):
     """An axis whose log mode labels the decades only (pyqtgraph's labels every minor tick,
     which overlap); with less than a decade in view, every tick it draws."""
 
@@ -41,7 +42,7 @@ class Axis10(pg.AxisItem):
             return super().tickStrings(values, scale, spacing)
         lo, hi = self.range
         whole = hi - lo >= 1.0
-        return ["" if whole and abs(v - round(v)) > 1e-6 else decade_text(10.0**v) for v in values]
+        return ["" if whole and abs(v - round(v)) > 1e-6 else localized(decade_text(10.0**v)) for v in values]
 
 
 class ExportPlace:

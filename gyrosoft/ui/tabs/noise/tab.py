@@ -295,6 +295,19 @@ class NoiseTab(QWidget):
         self._update_shaping()
         self.result_shown.emit(result)
 
+    def retranslate(self) -> None:
+        """The result shown written again in the language just chosen; nothing is recomputed."""
+        r, model = self.result, self.model
+        if r is None:
+            return
+        self._show_title()
+        self.stats_view.show_result(r, self.workspace.channel(r.data.channel))
+        self.acf_view.show_result(r, model)
+        self.psd_view.show_result(r, model)
+        self.models_view.show_result(r, model)
+        self.allan_view.show_result(r)
+        self.sim_view.show_filter(model, self.shaping)
+
     def _show_title(self) -> None:
         d = self.result.data
         spec = self.workspace.channel(d.channel)
