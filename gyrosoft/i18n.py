@@ -4,7 +4,8 @@ The non-Qt packages may not import Qt, yet their messages (validation errors, fo
 the user through the GUI. They mark a message with :func:`QT_TRANSLATE_NOOP`, which Qt's
 ``lupdate`` recognises by name, and the GUI passes the marked text through
 ``QCoreApplication.translate`` with the same context before showing it. The CLI shows the
-English text as it is.
+English text as it is. The context must be a string literal (``QT_TRANSLATE_NOOP("Noise", …)``,
+not a constant's name): lupdate reads the source, it does not run it.
 """
 
 from __future__ import annotations

@@ -4,18 +4,15 @@
 <context>
     <name>AcquisitionTab</name>
     <message>
-        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="214"/>
         <source>Summing {0} samples…</source>
         <extracomment>The span the readout describes changed (seconds; None: nothing shown).</extracomment>
         <translation>Суммирование {0} отсчётов…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="243"/>
         <source>restart</source>
         <translation>перезапуск</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="250"/>
         <source>gap: {0} lost</source>
         <translation>пропуск: потеряно {0}</translation>
     </message>
@@ -23,163 +20,130 @@
 <context>
     <name>AllanView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="59"/>
         <source>Allan deviation (overlapping)</source>
         <translation>Девиация Аллана (с перекрытием)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="60"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="185"/>
         <source>τ, s</source>
         <translation>τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="61"/>
         <source>σ(τ), V</source>
         <translation>σ(τ), В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="67"/>
         <source>confidence interval</source>
         <translation>доверительный интервал</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="73"/>
         <source>σ(τ)</source>
         <translation>σ(τ)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="76"/>
         <source>Noise terms read off (IEEE 952)</source>
         <translation>Составляющие шума (IEEE 952)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="77"/>
         <source>Allan deviation values</source>
         <translation>Значения девиации Аллана</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="99"/>
         <source>No Allan deviation in this result (it was not asked for).</source>
         <translation>В этом результате нет девиации Аллана (её не запрашивали).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="104"/>
         <source>{0} % confidence interval</source>
         <translation>Доверительный интервал {0} %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="113"/>
         <source>{0} of {1} samples in {2} gap-free run(s) (no difference spans a gap); {3} τ; intervals from the equivalent degrees of freedom of NIST SP 1065 for the noise type found at each τ.</source>
         <translation>{0} из {1} отсчётов в {2} участках без пропусков (ни одна разность не проходит через пропуск); {3} τ; интервалы — по эквивалентным степеням свободы NIST SP 1065 для типа шума, найденного при каждом τ.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="120"/>
         <source>octave</source>
         <translation>октавные</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="122"/>
         <source>dense</source>
         <translation>плотные</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="133"/>
         <source>quantisation Q</source>
         <translation>квантование Q</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="134"/>
         <source>velocity random walk N</source>
         <translation>случайное блуждание скорости N</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="135"/>
         <source>bias instability B</source>
         <translation>нестабильность смещения B</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="136"/>
         <source>acceleration random walk K</source>
         <translation>случайное блуждание ускорения K</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="143"/>
         <source>Term</source>
         <translation>Составляющая</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="143"/>
         <source>Value</source>
         <translation>Значение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="143"/>
         <source>Unit</source>
         <translation>Единица</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="144"/>
         <source>in {0}</source>
         <translation>в {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="146"/>
         <source>Slope</source>
         <translation>Наклон</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="147"/>
         <source>Read at τ, s</source>
         <translation>Снято при τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="148"/>
         <source>From τ, s</source>
         <translation>От τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="149"/>
         <source>To τ, s</source>
         <translation>До τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="150"/>
         <source>Points</source>
         <translation>Точек</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="186"/>
         <source>m</source>
         <translation>m</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="187"/>
         <source>σ, V</source>
         <translation>σ, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="188"/>
         <source>low, V</source>
         <translation>нижняя, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="189"/>
         <source>high, V</source>
         <translation>верхняя, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="190"/>
         <source>EDF</source>
         <translation>ЭЧСС</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="191"/>
         <source>noise α</source>
         <translation>шум α</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="192"/>
         <source>differences</source>
         <translation>разностей</translation>
     </message>
@@ -187,104 +151,82 @@
 <context>
     <name>AxesDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="35"/>
         <source>Axes</source>
         <translation>Оси</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="39"/>
         <source>All data</source>
         <translation>Все данные</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="40"/>
         <source>Follow the latest</source>
         <translation>Следить за последними</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="41"/>
         <source>Fixed, from</source>
         <translation>Фиксированная, от</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="48"/>
         <source>Scale automatically</source>
         <translation>Масштабировать автоматически</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="57"/>
         <source>Time axis</source>
         <translation>Ось времени</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="62"/>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="67"/>
         <source>s</source>
         <translation>с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="65"/>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="73"/>
         <source>to</source>
         <translation>до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="68"/>
         <source>Value axis</source>
         <translation>Ось значений</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="71"/>
         <source>From</source>
         <translation>От</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="75"/>
         <source>V</source>
         <translation>В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="103"/>
         <source>{0}: “{1}” is not a number.</source>
         <translation>{0}: «{1}» — не число.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="117"/>
         <source>Follow</source>
         <translation>Следить</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="119"/>
         <source>The time window must be longer than 0 s.</source>
         <translation>Окно времени должно быть длиннее 0 с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="121"/>
         <source>Time from</source>
         <translation>Время от</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="122"/>
         <source>Time to</source>
         <translation>Время до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="124"/>
         <source>The time axis must end after it begins.</source>
         <translation>Ось времени должна заканчиваться после начала.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="126"/>
         <source>Value from</source>
         <translation>Значение от</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="127"/>
         <source>Value to</source>
         <translation>Значение до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="129"/>
         <source>The value axis must end above where it begins.</source>
         <translation>Ось значений должна заканчиваться выше своего начала.</translation>
     </message>
@@ -292,22 +234,18 @@
 <context>
     <name>BandwidthFigure</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="66"/>
         <source>Dashed: the ratio 1/√2 and the required frequency; solid: the −3 dB frequency found.</source>
         <translation>Штриховые: отношение 1/√2 и требуемая частота; сплошная: найденная частота −3 дБ.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="74"/>
         <source>Amplitude against frequency</source>
         <translation>Амплитуда в зависимости от частоты</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="75"/>
         <source>Frequency, Hz</source>
         <translation>Частота, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="76"/>
         <source>Ratio to the reference</source>
         <translation>Отношение к опорной</translation>
     </message>
@@ -315,253 +253,202 @@
 <context>
     <name>BandwidthPage</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="80"/>
         <source>Record at each generator frequency</source>
         <translation>Записать на каждой частоте генератора</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="81"/>
         <source>The session&apos;s recordings</source>
         <translation>Записи сеанса</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="82"/>
         <source>A CSV of f_Hz, amplitude_V</source>
         <translation>CSV с f_Hz, amplitude_V</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="87"/>
         <source>Generator frequencies in Hz, in the order they are set</source>
         <translation>Частоты генератора в Гц, в порядке установки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="89"/>
         <source>The simulator&apos;s generator; on the bench, set it on the generator</source>
         <translation>Генератор симулятора; на стенде установите частоту на генераторе</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="91"/>
         <source>Start</source>
         <translation>Пуск</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="95"/>
         <source>Frequencies (Hz):</source>
         <translation>Частоты (Гц):</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="96"/>
         <source>Amplitude:</source>
         <translation>Амплитуда:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="97"/>
         <source>Length at each frequency:</source>
         <translation>Длительность на каждой частоте:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="100"/>
         <source>Fit the sines</source>
         <translation>Аппроксимировать синусоиды</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="106"/>
         <source>Recordings that say their generator frequency: a generator event, f_Hz=… in the notes, or a name such as “50 Hz”.</source>
         <translation>Записи, в которых указана частота генератора: событие генератора, f_Hz=… в примечаниях или имя вида «50 Гц».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="115"/>
         <source>Open a CSV of f_Hz, amplitude_V…</source>
         <translation>Открыть CSV с f_Hz, amplitude_V…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="120"/>
         <source>Left out after the generator changes inside a recording</source>
         <translation>Отбрасывается после смены частоты генератора внутри записи</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="127"/>
         <source>Amplitudes</source>
         <translation>Амплитуды</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="129"/>
         <source>From:</source>
         <translation>Источник:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="131"/>
         <source>Channel:</source>
         <translation>Канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="132"/>
         <source>Settle after a change:</source>
         <translation>Установление после смены:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="133"/>
         <source>Reference:</source>
         <translation>Опорная:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="134"/>
         <source>Required −3 dB:</source>
         <translation>Требуемая −3 дБ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="147"/>
         <source>Nothing to set: start the check.</source>
         <translation>Нечего устанавливать: начните проверку.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="161"/>
         <source>Save picture…</source>
         <translation>Сохранить изображение…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="162"/>
         <source>Export table…</source>
         <translation>Экспортировать таблицу…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="164"/>
         <source>Kept:</source>
         <translation>Сохранено:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="208"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="459"/>
         <source>No frequency check yet.</source>
         <translation>Частотной проверки ещё нет.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="227"/>
         <source>Give at least two frequencies in Hz, separated by commas: “20, 50, 100”.</source>
         <translation>Задайте не менее двух частот в Гц через запятую: «20, 50, 100».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="233"/>
         <source>Sample rate {0:g} S/s (Settings: Step and Points).</source>
         <translation>Частота дискретизации {0:g} отсч./с (Параметры: Шаг и Точки).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="240"/>
         <source>It cannot show {0:g} Hz: raise it above {1:g} S/s.</source>
         <translation>Она не может показать {0:g} Гц: поднимите её выше {1:g} отсч./с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="265"/>
         <source>A recording is going on: stop it before starting the check.</source>
         <translation>Идёт запись: остановите её, прежде чем начать проверку.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="285"/>
         <source>Frequency {0} of {1}</source>
         <translation>Частота {0} из {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="287"/>
         <source>Set the generator to this frequency, then press Enter.</source>
         <translation>Установите генератор на эту частоту, затем нажмите Enter.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="289"/>
         <source>The simulator&apos;s generator is set by the program.</source>
         <translation>Генератор симулятора устанавливает программа.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="291"/>
         <source>f = {0:g} Hz</source>
         <translation>f = {0:g} Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="294"/>
         <source>Recording {0:g} s…</source>
         <translation>Запись {0:g} с…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="312"/>
         <source>Every frequency is recorded.</source>
         <translation>Все частоты записаны.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="312"/>
         <source>Done</source>
         <translation>Готово</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="315"/>
         <source>Check stopped ({0}).</source>
         <translation>Проверка остановлена ({0}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="315"/>
         <source>stopped</source>
         <translation>остановлено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="337"/>
         <source>Fitting the sines…</source>
         <translation>Аппроксимация синусоид…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="373"/>
         <source>−3 dB at {0:.1f} Hz: {1} (required ≥ {2:g} Hz)</source>
         <translation>−3 дБ на {0:.1f} Гц: {1} (требуется ≥ {2:g} Гц)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="380"/>
         <source>Above {0:g} Hz, the highest measured: {1} (required ≥ {2:g} Hz)</source>
         <translation>Выше {0:g} Гц, наибольшей измеренной: {1} (требуется ≥ {2:g} Гц)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="405"/>
         <source>f, Hz</source>
         <translation>f, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="406"/>
         <source>fitted f, Hz</source>
         <translation>аппроксимированная f, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="407"/>
         <source>amplitude, V</source>
         <translation>амплитуда, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="409"/>
         <source>ratio</source>
         <translation>отношение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="411"/>
         <source>phase, °</source>
         <translation>фаза, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="412"/>
         <source>source</source>
         <translation>источник</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="420"/>
         <source>Frequency check — {0:%Y-%m-%d %H:%M}</source>
         <translation>Частотная проверка — {0:%Y-%m-%d %H:%M}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="422"/>
         <source>Kept in the session as “{0}”.</source>
         <translation>Сохранено в сеансе как «{0}».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="478"/>
         <source>Save picture</source>
         <translation>Сохранить изображение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="487"/>
         <source>Export the table</source>
         <translation>Экспортировать таблицу</translation>
     </message>
@@ -569,381 +456,300 @@
 <context>
     <name>Calibration</name>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/apply.py" line="68"/>
         <source>This calibration leaves the bias Δa undetermined, so it gives no offset to apply; calibrate with positions at two tilts h.</source>
         <translation>Эта калибровка не определяет смещение Δa, поэтому не даёт поправки нуля; калибруйте с положениями при двух наклонах h.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/apply.py" line="78"/>
         <source>The scale factor is zero or not a number.</source>
         <translation>Масштабный коэффициент равен нулю или не является числом.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/bandwidth.py" line="66"/>
         <source>{f:g} Hz cannot be measured at {rate:g} samples/s: the frequency must be below half the sample rate.</source>
         <translation>{f:g} Гц нельзя измерить при {rate:g} отсч./с: частота должна быть ниже половины частоты дискретизации.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/bandwidth.py" line="79"/>
         <source>The recording at {f:g} Hz holds fewer than {cycles} cycles of the sine.</source>
         <translation>Запись на {f:g} Гц содержит меньше {cycles} периодов синусоиды.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/bandwidth.py" line="169"/>
         <source>The frequency check needs amplitudes at two frequencies at least (got {n}).</source>
         <translation>Частотной проверке нужны амплитуды не менее чем на двух частотах (получено {n}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/bandwidth.py" line="179"/>
         <source>Two recordings are at the same frequency; keep one of them.</source>
         <translation>Две записи имеют одинаковую частоту; оставьте одну из них.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/bandwidth.py" line="186"/>
         <source>Frequencies and amplitudes must be positive numbers.</source>
         <translation>Частоты и амплитуды должны быть положительными числами.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/bandwidth.py" line="198"/>
         <source>No amplitude at {ref:g} Hz: ratios are to the lowest frequency, {low:g} Hz.</source>
         <translation>Нет амплитуды на {ref:g} Гц: отношения взяты к наименьшей частоте, {low:g} Гц.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/bandwidth.py" line="220"/>
         <source>The amplitude did not fall by 3 dB up to {high:g} Hz: the −3 dB frequency is higher.</source>
         <translation>Амплитуда не упала на 3 дБ до {high:g} Гц: частота −3 дБ выше.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/factory.py" line="127"/>
         <source>Position {number} has no readings.</source>
         <extracomment>(h, δ) of positions 1–4</extracomment>
         <translation>Положение {number} не имеет отсчётов.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/factory.py" line="133"/>
-        <location filename="../../gyrosoft/analysis/calibration/least_squares.py" line="186"/>
         <source>A reading is not a finite number.</source>
         <translation>Отсчёт не является конечным числом.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/factory.py" line="137"/>
         <source>Positions 1 and 2 read the same: the scale factor is zero.</source>
         <translation>Положения 1 и 2 дают одинаковые отсчёты: масштабный коэффициент равен нулю.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/factory.py" line="145"/>
         <source>Positions {positions} have a single reading: no spread, so no uncertainties.</source>
         <translation>Положения {positions} имеют по одному отсчёту: разброса нет, поэтому нет и неопределённостей.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/factory.py" line="155"/>
         <source>U1 is below U2: the sensor reads −g with its axis up (mounted or wired the other way round); Ku is negative.</source>
         <translation>U1 меньше U2: датчик показывает −g осью чувствительности вверх (установлен или подключён наоборот); Ku отрицателен.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/fourier.py" line="86"/>
         <source>The Fourier reduction needs a full turn in equal steps: {n} positions should be {step:g}° apart.</source>
         <translation>Фурье-обработке нужен полный оборот равными шагами: {n} положений должны быть через {step:g}°.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/fourier.py" line="107"/>
         <source>The Fourier reduction needs at least {needed} positions of a full turn (got {n}).</source>
         <translation>Фурье-обработке нужно не менее {needed} положений полного оборота (получено {n}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/fourier.py" line="119"/>
         <source>At h = 90° turning the table does not change the input.</source>
         <translation>При h = 90° поворот стола не меняет входного воздействия.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/fourier.py" line="158"/>
         <source>The output does not follow the turn: K1 is zero.</source>
         <translation>Выход не следует за поворотом: K1 равен нулю.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/fourier.py" line="163"/>
         <source>At h = {h:g}° the constant input sin h on the y axis adds its own terms to the DC coefficient (and Kzy·sin h to the first harmonic).</source>
         <translation>При h = {h:g}° постоянное входное воздействие sin h по оси y добавляет свои члены к постоянному коэффициенту (и Kzy·sin h к первой гармонике).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/fourier.py" line="173"/>
         <source>One turn gives K0 + (K2 + Kxx)·c²/2 and K2 − Kxx, not K0, K2 and Kxx apart.</source>
         <translation>Один оборот даёт K0 + (K2 + Kxx)·c²/2 и K2 − Kxx, а не K0, K2 и Kxx по отдельности.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/least_squares.py" line="180"/>
         <source>Least squares needs positions, each with h, δ and a reading.</source>
         <translation>Методу наименьших квадратов нужны положения, каждое с h, δ и отсчётом.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/least_squares.py" line="189"/>
         <source>The nominal scale factor must be a non-zero number.</source>
         <translation>Номинальный масштабный коэффициент должен быть ненулевым числом.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/least_squares.py" line="195"/>
         <source>These positions do not determine the scale factor K (cos δ cos h does not vary independently of the other columns); no parameter can be given.</source>
         <translation>Эти положения не определяют масштабный коэффициент K (cos δ cos h не меняется независимо от других столбцов); ни один параметр не может быть дан.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/least_squares.py" line="224"/>
         <source>The residuals scatter {ratio:.1f} times more than the readings do: the model misses something (angle errors, terms not modelled, a disturbed position).</source>
         <translation>Остатки разбросаны в {ratio:.1f} раза больше, чем отсчёты: модель что-то упускает (погрешности углов, неучтённые члены, нарушенное положение).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/least_squares.py" line="236"/>
         <source>Uncertainties come from the readings&apos; spread, as no position is to spare.</source>
         <translation>Неопределённости взяты из разброса отсчётов, так как лишних положений нет.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/least_squares.py" line="297"/>
         <source>Positions at (h, δ) = {positions} stand out from the fit (externally studentized residual beyond the 5 % Bonferroni limit): measure them again.</source>
         <translation>Положения (h, δ) = {positions} выпадают из аппроксимации (внешне стьюдентизированный остаток за границей Бонферрони 5 %): измерьте их снова.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="54"/>
         <source>Unknown model term {term} (known: {known}).</source>
         <extracomment>IEEE Std 1293 terms in the table&apos;s axes (input z, cross axes x and y), as functions of (a_z, a_x, a_y)</extracomment>
         <translation>Неизвестный член модели {term} (известны: {known}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="210"/>
         <source>The manual&apos;s first two columns are identical (cos δ cos h): Kz and Kz·δM enter only as K = Kz(1 + δM); no plan can determine them apart, only K.</source>
         <translation>Первые два столбца методички одинаковы (cos δ cos h): Kz и Kz·δM входят только как K = Kz(1 + δM); никакой план не определит их по отдельности, только K.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="220"/>
         <source>δM is given against the nominal scale factor: δM = K/Kz_nom − 1.</source>
         <translation>δM задан относительно номинального масштабного коэффициента: δM = K/Kz_nom − 1.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="228"/>
         <source>δM needs a nominal (passport) scale factor to compare K with; none was given.</source>
         <translation>Для δM нужен номинальный (паспортный) масштабный коэффициент, с которым сравнить K; он не задан.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="240"/>
         <source>All positions are at h = 0°, where the −sin h column is zero: μ34 does not affect any reading and stays undetermined (Δa is determined). Add positions at a second tilt h.</source>
         <translation>Все положения при h = 0°, где столбец −sin h нулевой: μ34 не влияет ни на один отсчёт и остаётся неопределённым (Δa определено). Добавьте положения при втором наклоне h.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="251"/>
         <source>All positions are at one tilt h = {h:g}°: the constant and −sin h columns are proportional, so Δa and μ34 are confounded (only Δa − μ34·sin h is determined). Add positions at a second tilt h.</source>
         <translation>Все положения при одном наклоне h = {h:g}°: столбцы постоянной и −sin h пропорциональны, поэтому Δa и μ34 смешаны (определено только Δa − μ34·sin h). Добавьте положения при втором наклоне h.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="263"/>
         <source>{parameter} does not affect any reading at these positions.</source>
         <translation>{parameter} не влияет ни на один отсчёт в этих положениях.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="272"/>
         <source>{parameters} cannot be told apart by these positions: they enter only together.</source>
         <translation>{parameters} не различить по этим положениям: они входят только вместе.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="282"/>
         <source>K is not determined, so neither are Δa, μ33, μ34 and the other terms, which are ratios to it.</source>
         <translation>K не определён, значит, не определены и Δa, μ33, μ34 и другие члены, являющиеся отношениями к нему.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="292"/>
         <source>No position to spare (positions {n} ≤ rank {rank}): the fit passes through every reading and cannot check itself; add positions.</source>
         <translation>Лишних положений нет (положений {n} ≤ ранга {rank}): аппроксимация проходит через каждый отсчёт и не может себя проверить; добавьте положения.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="312"/>
         <source>A plan needs positions, each with its h and δ.</source>
         <translation>Плану нужны положения, каждое с h и δ.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="323"/>
         <source>a_z² + a_x² + a_y² = 1 at every position: K2, Kxx, Kyy and Δa can never all be separated; leave one of the three terms out.</source>
         <translation>a_z² + a_x² + a_y² = 1 в каждом положении: K2, Kxx, Kyy и Δa никогда не разделить все; исключите один из трёх членов.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="334"/>
         <source>The plan is ill-conditioned (condition number {cond:.3g}): the positions barely separate some parameters, whose uncertainties will be large.</source>
         <translation>План плохо обусловлен (число обусловленности {cond:.3g}): положения едва разделяют некоторые параметры, их неопределённости будут большими.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plans.py" line="23"/>
         <source>The step must divide {span:g}° into whole steps (got {step:g}°).</source>
         <translation>Шаг должен делить {span:g}° на целое число шагов (получено {step:g}°).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plans.py" line="46"/>
         <source>A full turn needs at least {needed} steps (got {n}).</source>
         <translation>Полному обороту нужно не менее {needed} шагов (получено {n}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/static_fit.py" line="162"/>
         <source>The static characteristic needs at least 3 positions (got {n}).</source>
         <translation>Статической характеристике нужно не менее 3 положений (получено {n}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/static_fit.py" line="174"/>
         <source>All positions give the same input ({input:g} g): no characteristic to fit.</source>
         <translation>Все положения дают одинаковое входное воздействие ({input:g} g): нет характеристики для аппроксимации.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/static_fit.py" line="195"/>
         <source>Only {distinct} distinct inputs: the line&apos;s residuals say little about nonlinearity.</source>
         <translation>Только {distinct} различных входных воздействий: остатки прямой мало говорят о нелинейности.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/static_fit.py" line="216"/>
         <source>K2 needs at least {needed} distinct inputs and 4 positions; this plan has {distinct} and {n}.</source>
         <translation>Для K2 нужно не менее {needed} различных входных воздействий и 4 положений; в этом плане {distinct} и {n}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/static_fit.py" line="229"/>
         <source>Misalignment is not in this model: its share of each reading (−μ33·sin δ cos h − μ34·sin h) shows in the residuals, the nonlinearity and K2; the least-squares calibration separates it.</source>
         <translation>Несоосность не входит в эту модель: её доля в каждом отсчёте (−μ33·sin δ cos h − μ34·sin h) видна в остатках, нелинейности и K2; калибровка методом наименьших квадратов её отделяет.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/bandwidth.py" line="132"/>
         <source>Recording {name!r} does not say its generator frequency (no generator event, no f_Hz=… in its notes, its name not “50 Hz”): left out.</source>
         <translation>Запись {name!r} не указывает частоту генератора (нет события генератора, нет f_Hz=… в примечаниях, имя не «50 Гц»): отброшена.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/bandwidth.py" line="146"/>
         <source>Recording {name!r}: {reason} Left out.</source>
         <translation>Запись {name!r}: {reason} Отброшена.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/bandwidth.py" line="167"/>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="86"/>
-        <location filename="../../gyrosoft/studies/positions_csv.py" line="46"/>
         <source>It cannot be read ({reason}).</source>
         <translation>Его не удаётся прочитать ({reason}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/bandwidth.py" line="173"/>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="96"/>
-        <location filename="../../gyrosoft/studies/positions_csv.py" line="56"/>
         <source>The file is empty.</source>
         <translation>Файл пуст.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/bandwidth.py" line="181"/>
         <source>The header has no column {column} (the frequency table needs f_Hz, amplitude_V).</source>
         <translation>В заголовке нет столбца {column} (таблице частот нужны f_Hz, amplitude_V).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/bandwidth.py" line="199"/>
         <source>Row {row}: f_Hz and amplitude_V must be numbers.</source>
         <translation>Строка {row}: f_Hz и amplitude_V должны быть числами.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="109"/>
         <source>Position {number} (h = {h:g}°, δ = {delta:g}°): codes clipped, left out.</source>
         <translation>Положение {number} (h = {h:g}°, δ = {delta:g}°): коды упёрлись в край диапазона, отброшено.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="117"/>
         <source>Position {number} (h = {h:g}°, δ = {delta:g}°): left out.</source>
         <translation>Положение {number} (h = {h:g}°, δ = {delta:g}°): отброшено.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="130"/>
         <source>Position {number} (h = {h:g}°, δ = {delta:g}°): {lost} samples were lost.</source>
         <translation>Положение {number} (h = {h:g}°, δ = {delta:g}°): потеряно {lost} отсчётов.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="141"/>
         <source>Position {number} (h = {h:g}°, δ = {delta:g}°): its spread is far above the others&apos;; measure it again.</source>
         <translation>Положение {number} (h = {h:g}°, δ = {delta:g}°): его разброс намного больше, чем у других; измерьте его снова.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="156"/>
         <source>Too few positions: {n} usable, at least {needed} needed.</source>
         <translation>Слишком мало положений: пригодных {n}, нужно не менее {needed}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="193"/>
         <source>The factory method needs positions 1–4 (h = 0°; δ = 0°, 180°, 90°, 270°); missing: {missing}.</source>
         <translation>Заводской методике нужны положения 1–4 (h = 0°; δ = 0°, 180°, 90°, 270°); не хватает: {missing}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="214"/>
         <source>The Fourier reduction needs every position at one tilt h.</source>
         <translation>Фурье-обработке нужны все положения при одном наклоне h.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="241"/>
         <source>All positions are at the same angles: there is nothing to calibrate by.</source>
         <translation>Все положения при одинаковых углах: калибровать не по чему.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="28"/>
         <source>Line {line}: an angle is not a number.</source>
         <translation>Строка {line}: угол не является числом.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="33"/>
         <source>Line {line}: the tilt h must be 0…90° (got {h:g}°).</source>
         <translation>Строка {line}: наклон h должен быть 0…90° (получено {h:g}°).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="58"/>
         <source>Line {line}: expected two numbers, h and δ (got {text!r}).</source>
         <translation>Строка {line}: ожидались два числа, h и δ (получено {text!r}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="67"/>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="129"/>
         <source>The plan has no positions.</source>
         <translation>В плане нет положений.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="78"/>
-        <location filename="../../gyrosoft/studies/positions_csv.py" line="38"/>
         <source>The file is larger than {mb} MB.</source>
         <translation>Файл больше {mb} МБ.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="104"/>
         <source>The header has no column {column} (a plan needs h_deg and delta_deg).</source>
         <translation>В заголовке нет столбца {column} (плану нужны h_deg и delta_deg).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="121"/>
         <source>Line {line}: h_deg and delta_deg must be numbers.</source>
         <translation>Строка {line}: h_deg и delta_deg должны быть числами.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/positions.py" line="248"/>
         <source>Recording {name!r} has no channel {channel}.</source>
         <translation>В записи {name!r} нет канала {channel}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/positions.py" line="258"/>
         <source>Recording {name!r} says nothing of the head&apos;s angles (no head events, no h_deg=…, delta_deg=… in its name or notes): left out.</source>
         <translation>Запись {name!r} ничего не говорит об углах головки (нет событий головки, нет h_deg=…, delta_deg=… в имени или примечаниях): отброшена.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/positions.py" line="271"/>
         <source>Recording {name!r} is shorter than one measurement: left out.</source>
         <translation>Запись {name!r} короче одного измерения: отброшена.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/positions_csv.py" line="64"/>
         <source>The header has no column {column} (a positions CSV needs h_deg, delta_deg, U_V).</source>
         <translation>В заголовке нет столбца {column} (CSV положений нужны h_deg, delta_deg, U_V).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/positions_csv.py" line="87"/>
         <source>Row {row}: {column} is not a number ({text!r}).</source>
         <translation>Строка {row}: {column} не является числом ({text!r}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/positions_csv.py" line="96"/>
         <source>The file has a header but no rows.</source>
         <translation>В файле есть заголовок, но нет строк.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/still_spans.py" line="122"/>
         <source>Found {found} still segments in the recording, but {given} positions&apos; angles given.</source>
         <translation>В записи найдено {found} неподвижных участков, но заданы углы {given} положений.</translation>
     </message>
@@ -951,37 +757,30 @@
 <context>
     <name>CalibrationFigure</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="21"/>
         <source>Residuals: dashed ±2σ, outliers in red. Output: the positions and the fitted line.</source>
         <translation>Остатки: штриховые ±2σ, выбросы красным. Выход: положения и аппроксимирующая прямая.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="27"/>
         <source>Residuals per position</source>
         <translation>Остатки по положениям</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="28"/>
         <source>Position</source>
         <translation>Положение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="28"/>
         <source>Residual, mV</source>
         <translation>Остаток, мВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="29"/>
         <source>Output against input</source>
         <translation>Выход в зависимости от входа</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="30"/>
         <source>a = cos δ cos h, g</source>
         <translation>a = cos δ cos h, g</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="30"/>
         <source>U, V</source>
         <translation>U, В</translation>
     </message>
@@ -989,57 +788,46 @@
 <context>
     <name>CalibrationTab</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/tab.py" line="26"/>
         <source>Positions and results</source>
         <translation>Положения и результаты</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/tab.py" line="27"/>
         <source>Frequency check</source>
         <translation>Частотная проверка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/tables.py" line="70"/>
         <source>Export the table</source>
         <translation>Экспортировать таблицу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/tables.py" line="72"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/tables.py" line="83"/>
         <source>Save picture</source>
         <translation>Сохранить изображение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/tables.py" line="85"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Изображение PNG (*.png);;Рисунок SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="54"/>
         <source>not determined</source>
         <translation>не определено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="62"/>
         <source>pass</source>
         <translation>соответствует</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="63"/>
         <source>fail</source>
         <translation>не соответствует</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="64"/>
         <source>inconclusive</source>
         <translation>неопределённо</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="70"/>
         <source>h = {0:g}°, δ = {1:g}°</source>
         <translation>h = {0:g}°, δ = {1:g}°</translation>
     </message>
@@ -1047,28 +835,23 @@
 <context>
     <name>Channels</name>
     <message>
-        <location filename="../../gyrosoft/channels.py" line="77"/>
         <source>The name must be 1 to {0} characters.</source>
         <extracomment>AT-1104 datasheet: a current output of 1 mA/g (± 15 %), made a voltage by the load resistor. AT-1104 temperature output: −2.7 V at normal conditions (20 °C), 8 mV/°C. Where scale and offset come from (&quot;&quot;, &quot;nominal …&quot;, &quot;calibration …&quot;), for the exports&apos; metadata.</extracomment>
         <translation>Имя должно содержать от 1 до {0} символов.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/channels.py" line="81"/>
         <source>The unit must be at most {0} characters.</source>
         <translation>Единица должна содержать не более {0} символов.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/channels.py" line="85"/>
         <source>The scale must be a number from 1e-12 to 1e12, not 0.</source>
         <translation>Масштаб должен быть числом от 1e-12 до 1e12, не 0.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/channels.py" line="88"/>
         <source>The offset must be a number within ±1e12.</source>
         <translation>Смещение должно быть числом в пределах ±1e12.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/channels.py" line="92"/>
         <source>The range&apos;s top must be above its bottom.</source>
         <translation>Верх диапазона должен быть выше низа.</translation>
     </message>
@@ -1076,98 +859,78 @@
 <context>
     <name>ChannelsDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="46"/>
         <source>Channels</source>
         <translation>Каналы</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="52"/>
         <source>Shown</source>
         <translation>Показан</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="53"/>
         <source>Name</source>
         <translation>Имя</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="54"/>
         <source>Unit</source>
         <translation>Единица</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="55"/>
         <source>Scale, unit/V</source>
         <translation>Масштаб, ед./В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="56"/>
         <source>Offset, unit</source>
         <translation>Смещение, ед.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="57"/>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="147"/>
         <source>Colour</source>
         <translation>Цвет</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="58"/>
         <source>Auto range</source>
         <translation>Автодиапазон</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="59"/>
         <source>Range from</source>
         <translation>Диапазон от</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="60"/>
         <source>Range to</source>
         <translation>Диапазон до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="79"/>
         <source>The load resistor that makes the AT-1104&apos;s current a voltage</source>
         <translation>Нагрузочный резистор, превращающий ток AT-1104 в напряжение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="80"/>
         <source>In g (1 mA/g over R)</source>
         <translation>В g (1 мА/g на R)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="82"/>
         <source>In °C (temperature output)</source>
         <translation>В °C (температурный выход)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="84"/>
         <source>In volts</source>
         <translation>В вольтах</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="87"/>
         <source>Selected channel:</source>
         <translation>Выбранный канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="89"/>
         <source>R =</source>
         <translation>R =</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="107"/>
         <source>value = scale × volts + offset. Codes and volts are always kept; the unit is how plots, statistics and exports show them.</source>
         <translation>значение = масштаб × вольты + смещение. Коды и вольты сохраняются всегда; единица — это то, как их показывают графики, статистика и экспорт.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="139"/>
         <source>Double-click to choose the colour</source>
         <translation>Дважды щёлкните, чтобы выбрать цвет</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="185"/>
         <source>Channel {0}: {1}</source>
         <translation>Канал {0}: {1}</translation>
     </message>
@@ -1175,52 +938,42 @@
 <context>
     <name>CorrelationView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="30"/>
         <source>Autocorrelation (task 9)</source>
         <translation>Автокорреляция (задание 9)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="30"/>
         <source>lag, s</source>
         <translation>сдвиг, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="30"/>
         <source>K(τ), V²</source>
         <translation>K(τ), В²</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="33"/>
         <source>Biased: sums / N</source>
         <translation>Смещённая: суммы / N</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="34"/>
         <source>Unbiased: sums / (N − k)</source>
         <translation>Несмещённая: суммы / (N − k)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="37"/>
         <source>measured</source>
         <translation>измеренная</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="38"/>
         <source>model</source>
         <translation>модель</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="58"/>
         <source>No autocorrelation in this result (spectra were not asked for).</source>
         <translation>В этом результате нет автокорреляции (спектры не запрашивали).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="68"/>
         <source>{0}, fitted to the ACF</source>
         <translation>{0}, аппроксимированная по АКФ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="72"/>
         <source>Products within each of {0} gap-free segment(s), {1} samples, about their mean {2} V; lags 0 … {3} s ({4} lags).</source>
         <translation>Произведения внутри каждого из {0} участков без пропусков, {1} отсчётов, относительно их среднего {2} В; сдвиги 0 … {3} с ({4} сдвигов).</translation>
     </message>
@@ -1228,22 +981,18 @@
 <context>
     <name>CsvSource</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="151"/>
         <source>Open a positions CSV…</source>
         <translation>Открыть CSV положений…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="159"/>
         <source>A header with h_deg, delta_deg and U_V (other columns ignored), one row per measurement; consecutive rows at the same angles are one position.</source>
         <translation>Заголовок с h_deg, delta_deg и U_V (прочие столбцы игнорируются), одна строка на измерение; идущие подряд строки с одинаковыми углами — одно положение.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="171"/>
         <source>Open a positions CSV</source>
         <translation>Открыть CSV положений</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="171"/>
         <source>CSV files (*.csv *.txt);;All files (*)</source>
         <translation>Файлы CSV (*.csv *.txt);;Все файлы (*)</translation>
     </message>
@@ -1251,178 +1000,143 @@
 <context>
     <name>DevicePanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="73"/>
         <source>Simulator of the bench</source>
         <translation>Симулятор стенда</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="74"/>
         <source>Serial port (ADC board)</source>
         <translation>Последовательный порт (плата АЦП)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="75"/>
         <source>Replay a recorded file</source>
         <translation>Воспроизвести записанный файл</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="85"/>
         <source>e.g. seed=3, white_v=0.002 (empty: defaults)</source>
         <extracomment>Each field&apos;s message line, by field: &quot;sim_options&quot;, &quot;port&quot;, &quot;baud&quot;, &quot;replay_file&quot;, and &quot;device&quot; for what belongs to no field shown (an option kept from a typed spec).</extracomment>
         <translation>напр., seed=3, white_v=0.002 (пусто: по умолчанию)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="88"/>
         <source>Options:</source>
         <translation>Параметры:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="93"/>
         <source>A port, or any pyserial URL: socket://host:port, rfc2217://…, loop://</source>
         <translation>Порт или любой URL pyserial: socket://host:port, rfc2217://…, loop://</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="94"/>
         <source>Refresh</source>
         <translation>Обновить</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="106"/>
         <source>Binary frames (every lost sample detected)</source>
         <translation>Двоичные кадры (обнаруживается каждый потерянный отсчёт)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="107"/>
         <source>ASCII lines (cannot detect a lost line)</source>
         <translation>Строки ASCII (потерянную строку не обнаружить)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="109"/>
         <source>ADC codes</source>
         <translation>Коды АЦП</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="110"/>
         <source>Volts</source>
         <translation>Вольты</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="113"/>
         <source>Reconnect automatically</source>
         <translation>Переподключаться автоматически</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="114"/>
         <source>When the port vanishes, wait for it and resume as a new segment</source>
         <translation>Когда порт пропадает, ждать его и продолжить новым сегментом</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="117"/>
         <source>Port:</source>
         <translation>Порт:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="118"/>
         <source>Baud rate:</source>
         <translation>Скорость, бод:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="119"/>
         <source>DTR:</source>
         <translation>DTR:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="120"/>
         <source>RTS:</source>
         <translation>RTS:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="121"/>
         <source>Stream:</source>
         <translation>Поток:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="122"/>
         <source>ASCII values are:</source>
         <translation>Значения ASCII — это:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="123"/>
         <source>ADC resolution, bits:</source>
         <translation>Разрядность АЦП, бит:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="128"/>
         <source>Browse…</source>
         <translation>Обзор…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="135"/>
         <source>File:</source>
         <translation>Файл:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="172"/>
         <source>As the driver sets it</source>
         <translation>Как устанавливает драйвер</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="173"/>
         <source>On</source>
         <translation>Вкл.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="174"/>
         <source>Off</source>
         <translation>Выкл.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="240"/>
         <source>Replay a recording</source>
         <translation>Воспроизвести запись</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="242"/>
         <source>Recordings (*.txt *.tsv *.xlsx)</source>
         <translation>Записи (*.txt *.tsv *.xlsx)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="288"/>
         <source>Choose the file to replay.</source>
         <translation>Выберите файл для воспроизведения.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="291"/>
         <source>There is no file “{0}”: choose the file to replay.</source>
         <translation>Файла «{0}» нет: выберите файл для воспроизведения.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="296"/>
         <source>Choose the port the board is connected to.</source>
         <translation>Выберите порт, к которому подключена плата.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="299"/>
         <source>No serial port was found: connect the board and press Refresh, or type the port&apos;s name.</source>
         <translation>Последовательный порт не найден: подключите плату и нажмите «Обновить» или введите имя порта.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="306"/>
         <source>“{0}” is not a baud rate: choose one from the list, or type a whole number from {1} to {2}.</source>
         <translation>«{0}» — не скорость передачи: выберите из списка или введите целое число от {1} до {2}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="320"/>
         <source>These simulator options cannot be used: {0}.</source>
         <translation>Эти параметры симулятора нельзя использовать: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="323"/>
         <source>These port options cannot be used: {0}.</source>
         <translation>Эти параметры порта нельзя использовать: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="340"/>
         <source>Binary frames always carry ADC codes: this is for ASCII lines.</source>
         <translation>Двоичные кадры всегда несут коды АЦП: это для строк ASCII.</translation>
     </message>
@@ -1430,37 +1144,30 @@
 <context>
     <name>Engine</name>
     <message>
-        <location filename="../../gyrosoft/acquisition/engine.py" line="44"/>
         <source>stopped by the user</source>
         <translation>остановлено пользователем</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/acquisition/engine.py" line="45"/>
         <source>recording length reached</source>
         <translation>достигнута длительность записи</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/acquisition/engine.py" line="46"/>
         <source>end of the device&apos;s data</source>
         <translation>конец данных устройства</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/acquisition/engine.py" line="47"/>
         <source>the recording filled the memory set aside for it: export it, then start again</source>
         <translation>запись заполнила выделенную для неё память: экспортируйте её, затем начните снова</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/acquisition/engine.py" line="51"/>
         <source>write error: {0}</source>
         <translation>ошибка записи: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/acquisition/engine.py" line="52"/>
         <source>device error: {0}: not back by the end of the recording length ({1:g} s)</source>
         <translation>ошибка устройства: {0}: не восстановилось до конца длительности записи ({1:g} с)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/acquisition/engine.py" line="55"/>
         <source>device error: the device sent nothing in the last {0:g} s of the recording length</source>
         <translation>ошибка устройства: устройство ничего не присылало в последние {0:g} с длительности записи</translation>
     </message>
@@ -1468,108 +1175,86 @@
 <context>
     <name>ExportDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="48"/>
         <source>Text, tab-separated (*.txt)</source>
         <translation>Текст, разделённый табуляцией (*.txt)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="49"/>
         <source>CSV, comma-separated (*.csv)</source>
         <translation>CSV, разделённый запятыми (*.csv)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="50"/>
         <source>MATLAB / Octave (*.mat)</source>
         <translation>MATLAB / Octave (*.mat)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="72"/>
         <source>Export to Excel</source>
         <translation>Экспорт в Excel</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="72"/>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="127"/>
         <source>Export</source>
         <translation>Экспорт</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="75"/>
         <source>Browse…</source>
         <translation>Обзор…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="86"/>
         <source>Time and one column per channel</source>
         <translation>Время и по столбцу на канал</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="87"/>
         <source>Old Gyrosoft: channels in rows (up to 16,383 samples)</source>
         <translation>Старый Gyrosoft: каналы в строках (до 16 383 отсчётов)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="93"/>
         <source>Only the span shown in the plot: {0:.6g} … {1:.6g} s</source>
         <translation>Только участок, показанный на графике: {0:.6g} … {1:.6g} с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="97"/>
         <source>This recording</source>
         <translation>Эта запись</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="100"/>
         <source>The whole session: {0} recordings, a sheet each, and a summary</source>
         <translation>Весь сеанс: {0} записей, по листу на каждую, и сводка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="107"/>
         <source>Point: 0.994 (English Excel, numpy, MATLAB)</source>
         <translation>Точка: 0.994 (английский Excel, numpy, MATLAB)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="108"/>
         <source>Comma: 0,994 (Ukrainian and Russian Excel)</source>
         <translation>Запятая: 0,994 (украинский и русский Excel)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="111"/>
         <source>Open the file when done</source>
         <translation>Открыть файл по завершении</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="114"/>
         <source>File:</source>
         <translation>Файл:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="117"/>
         <source>What:</source>
         <translation>Что:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="118"/>
         <source>Layout:</source>
         <translation>Компоновка:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="120"/>
         <source>Format:</source>
         <translation>Формат:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="121"/>
         <source>Decimal mark:</source>
         <translation>Десятичный знак:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="154"/>
         <source>Excel workbook (*.xlsx)</source>
         <translation>Книга Excel (*.xlsx)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="163"/>
         <source>Choose a file in an existing folder.</source>
         <translation>Выберите файл в существующей папке.</translation>
     </message>
@@ -1577,39 +1262,31 @@
 <context>
     <name>HeadPanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="47"/>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="87"/>
         <source>Set</source>
         <extracomment>The factory method&apos;s four positions, in order: (label, δ in degrees) with h = 0.</extracomment>
         <translation>Установить</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="54"/>
         <source>Tilt h:</source>
         <translation>Наклон h:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="55"/>
         <source>Rotation δ:</source>
         <translation>Поворот δ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="58"/>
         <source>Position {0}</source>
         <translation>Положение {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="59"/>
         <source>h = 0°, δ = {0:g}°</source>
         <translation>h = 0°, δ = {0:g}°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="87"/>
         <source>Record these angles</source>
         <translation>Записать эти углы</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="92"/>
         <source>Turn the dividing head by hand, then enter the angles it was set to: they are recorded with the data (nothing is moved).</source>
         <translation>Поверните делительную головку вручную, затем введите углы, на которые она установлена: они записываются вместе с данными (ничто не перемещается).</translation>
     </message>
@@ -1617,7 +1294,6 @@
 <context>
     <name>Job</name>
     <message>
-        <location filename="../../gyrosoft/ui/jobs.py" line="79"/>
         <source>Cancel</source>
         <extracomment>The work ended: its result (None when cancelled or failed), the error sentence (&quot;&quot; if none) and whether it was cancelled.</extracomment>
         <translation>Отмена</translation>
@@ -1626,7 +1302,6 @@
 <context>
     <name>LivePlots</name>
     <message>
-        <location filename="../../gyrosoft/ui/plots.py" line="239"/>
         <source>Time</source>
         <extracomment>The user panned or zoomed the time axis by hand (so following the latest data stopped). A cursor moved (its times in seconds, or None when the cursors are off).</extracomment>
         <translation>Время</translation>
@@ -1635,18 +1310,15 @@
 <context>
     <name>LiveSpectrum</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="93"/>
         <source>Live: waiting for a recording to start (Start, or Record and analyse).</source>
         <extracomment>A new live estimate (a Spectrum, or None to hide it) and the sentence saying what it used.</extracomment>
         <translation>В реальном времени: ожидание начала записи (Пуск или «Записать и анализировать»).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="115"/>
         <source>Live: {0}</source>
         <translation>В реальном времени: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="122"/>
         <source>Live: the last {0} s up to {1} s — {2} samples, {3} frames of {4}.</source>
         <translation>В реальном времени: последние {0} с до {1} с — {2} отсчётов, {3} кадров из {4}.</translation>
     </message>
@@ -1654,27 +1326,22 @@
 <context>
     <name>LocalGravity</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="27"/>
         <source>The lab&apos;s site (Kyiv, 50.45° N, 180 m)</source>
         <translation>Место лаборатории (Киев, 50,45° с. ш., 180 м)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="28"/>
         <source>g =</source>
         <translation>g =</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="29"/>
         <source>At latitude</source>
         <translation>На широте</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="45"/>
         <source>height</source>
         <translation>высота</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="74"/>
         <source>Local g: {0:.5f} m/s²</source>
         <translation>Местное g: {0:.5f} м/с²</translation>
     </message>
@@ -1682,209 +1349,166 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="114"/>
         <source>Stored device unusable ({0}); using the simulator.</source>
         <translation>Сохранённое устройство непригодно ({0}); используется симулятор.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="131"/>
         <source>Start</source>
         <translation>Пуск</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="134"/>
         <source>Stop</source>
         <translation>Стоп</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="138"/>
         <source>Next position</source>
         <translation>Следующее положение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="145"/>
         <source>Settings…</source>
         <translation>Параметры…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="152"/>
         <source>Channels…</source>
         <translation>Каналы…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="159"/>
         <source>Axes…</source>
         <translation>Оси…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="164"/>
         <source>Follow the latest data</source>
         <translation>Следить за последними данными</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="167"/>
         <source>Cursors</source>
         <translation>Курсоры</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="171"/>
         <source>All channels in one plot</source>
         <translation>Все каналы на одном графике</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="174"/>
         <source>Table of values</source>
         <translation>Таблица значений</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="176"/>
         <source>Statistics</source>
         <translation>Статистика</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="180"/>
         <source>Save picture…</source>
         <translation>Сохранить изображение…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="187"/>
         <source>Export to Excel…</source>
         <translation>Экспорт в Excel…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="194"/>
         <source>Export to text…</source>
         <translation>Экспорт в текст…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="200"/>
         <source>New session</source>
         <translation>Новый сеанс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="207"/>
         <source>Open session…</source>
         <translation>Открыть сеанс…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="214"/>
         <source>Save session as…</source>
         <translation>Сохранить сеанс как…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="221"/>
         <source>Import a table…</source>
         <translation>Импортировать таблицу…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="228"/>
         <source>Quit</source>
         <translation>Выход</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="230"/>
-        <location filename="../../gyrosoft/ui/main_window.py" line="842"/>
         <source>About Gyrosoft</source>
         <translation>О программе Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="236"/>
         <source>Acquisition</source>
         <translation>Сбор данных</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="238"/>
         <source>Calibration</source>
         <translation>Калибровка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="240"/>
         <source>Spectra &amp;&amp; noise</source>
         <translation>Спектры и шум</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="260"/>
         <source>Dividing head</source>
         <translation>Делительная головка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="269"/>
         <source>Recordings</source>
         <translation>Записи</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="275"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="277"/>
         <source>Open recent</source>
         <translation>Недавние</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="287"/>
         <source>&amp;Acquisition</source>
         <translation>&amp;Сбор данных</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="291"/>
         <source>&amp;View</source>
         <translation>&amp;Вид</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="303"/>
         <source>Language</source>
         <translation>Язык</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="313"/>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="315"/>
         <source>Main</source>
         <translation>Основная</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="441"/>
         <source>Cannot start</source>
         <translation>Не удаётся начать</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="460"/>
         <source>Starting…</source>
         <translation>Запуск…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="487"/>
         <source>Stopping…</source>
         <translation>Остановка…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="527"/>
         <source>Recording</source>
         <translation>Запись</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="542"/>
-        <location filename="../../gyrosoft/ui/main_window.py" line="545"/>
         <source>Stopped: {0}</source>
         <translation>Остановлено: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="543"/>
         <source>Acquisition stopped</source>
         <translation>Сбор данных остановлен</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="552"/>
         <source>write error</source>
         <translation>ошибка записи</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="555"/>
         <source>{0}
 
 The {1} samples recorded before this are kept.</source>
@@ -1893,78 +1517,62 @@ The {1} samples recorded before this are kept.</source>
 {1} отсчётов, записанных до этого, сохранены.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="582"/>
         <source>Simulator</source>
         <translation>Симулятор</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="615"/>
         <source>Gyrosoft</source>
         <translation>Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="617"/>
         <source>Scratch session — Gyrosoft</source>
         <translation>Черновой сеанс — Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="619"/>
         <source>{0} — Gyrosoft</source>
         <translation>{0} — Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="694"/>
         <source>Dividing head: h = {0:g}°, δ = {1:g}°</source>
         <translation>Делительная головка: h = {0:g}°, δ = {1:g}°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="714"/>
-        <location filename="../../gyrosoft/ui/main_window.py" line="736"/>
         <source>Save picture</source>
         <translation>Сохранить изображение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="716"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Изображение PNG (*.png);;Рисунок SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="738"/>
         <source>Saved the picture as {0}</source>
         <translation>Изображение сохранено как {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="775"/>
         <source>Replace file?</source>
         <translation>Заменить файл?</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="775"/>
         <source>{0} exists. Replace it?</source>
         <translation>{0} существует. Заменить его?</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="806"/>
         <source>Writing {0}…</source>
         <translation>Запись {0}…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="817"/>
         <source>Exported {0} samples to {1}</source>
         <translation>Экспортировано {0} отсчётов в {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="822"/>
         <source>Export cancelled; no file was written.</source>
         <translation>Экспорт отменён; файл не записан.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="824"/>
         <source>Export failed</source>
         <translation>Экспорт не удался</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="845"/>
         <source>Gyrosoft {0}
 
 The lab program for the AT-1104 accelerometer on an optical dividing head: acquisition, statistics and export today, calibration and noise analysis next.</source>
@@ -1973,12 +1581,10 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 Лабораторная программа для акселерометра AT-1104 на оптической делительной головке: сбор данных, статистика и экспорт, калибровка и анализ шума.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="896"/>
         <source>Imported as a new recording of the session</source>
         <translation>Импортировано как новая запись сеанса</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="937"/>
         <source>(none yet)</source>
         <translation>(пока нет)</translation>
     </message>
@@ -1986,57 +1592,46 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>MethodBox</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="43"/>
         <source>Factory method</source>
         <translation>Заводская методика</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="44"/>
         <source>Static characteristic</source>
         <translation>Статическая характеристика</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="45"/>
         <source>Least squares on the manual&apos;s model</source>
         <translation>Наименьшие квадраты по модели методички</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="46"/>
         <source>Full turn by Fourier coefficients</source>
         <translation>Полный оборот по коэффициентам Фурье</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="51"/>
         <source>Load resistor R:</source>
         <translation>Нагрузочный резистор R:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="58"/>
         <source>Gives Ki = Ku/R, judged against the datasheet&apos;s 1 mA/g ± 15 %</source>
         <translation>Даёт Ki = Ku/R, в сравнении с паспортными 1 мА/g ± 15 %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="59"/>
         <source>Nominal K:</source>
         <translation>Номинальный K:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="65"/>
         <source>The passport scale factor: δM = K/K_nominal − 1</source>
         <translation>Паспортный масштабный коэффициент: δM = K/K_nominal − 1</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="69"/>
         <source>IEEE Std 1293 term: offered where the plan identifies it</source>
         <translation>Член по IEEE Std 1293: предлагается, где план его идентифицирует</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="81"/>
         <source>Method:</source>
         <translation>Метод:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="84"/>
         <source>Extra terms:</source>
         <translation>Дополнительные члены:</translation>
     </message>
@@ -2044,88 +1639,71 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>ModelsView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="53"/>
         <source>Models fitted (tasks 11–12)</source>
         <extracomment>The user chose the model to draw (its name).</extracomment>
         <translation>Аппроксимированные модели (задания 11–12)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="57"/>
         <source>The PSD fits (Whittle likelihood on the Welch estimate, with a white floor) choose the model: the fewest parameters among those within 2 of the lowest AIC; a searched frequency counts 2·ln(bins). The ACF fits (least squares on the unbiased ACF) are the manual&apos;s task 11; their AIC compares them with one another only.</source>
         <translation>Аппроксимации СПМ (правдоподобие Уиттла по оценке Уэлча, с белым уровнем) выбирают модель: наименьшее число параметров среди тех, что в пределах 2 от наименьшего AIC; искомая частота считается как 2·ln(бинов). Аппроксимации АКФ (наименьшие квадраты по несмещённой АКФ) — это задание 11 методички; их AIC сравнивает их только между собой.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="66"/>
         <source>Model drawn:</source>
         <translation>Показанная модель:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="90"/>
         <source>No models in this result (spectra were not asked for).</source>
         <translation>В этом результате нет моделей (спектры не запрашивали).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="97"/>
         <source>chosen by AIC: {0}</source>
         <translation>выбрано по AIC: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="99"/>
         <source>no model could be fitted</source>
         <translation>ни одну модель не удалось аппроксимировать</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="109"/>
         <source>PSD</source>
         <translation>СПМ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="111"/>
         <source>ACF</source>
         <translation>АКФ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="114"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="115"/>
         <source>Fitted to</source>
         <translation>Аппроксимировано по</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="116"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="117"/>
         <source>ΔAIC</source>
         <translation>ΔAIC</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="118"/>
         <source>Residual RMS</source>
         <translation>СКЗ остатков</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="119"/>
         <source>unit</source>
         <translation>единица</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="120"/>
         <source>White floor a, V²/Hz</source>
         <translation>Белый уровень a, В²/Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="121"/>
         <source>Parameters ± standard errors</source>
         <translation>Параметры ± стандартные ошибки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="136"/>
         <source>{0}: {1};  one-sided {2}.</source>
         <translation>{0}: {1};  односторонний {2}.</translation>
     </message>
@@ -2133,98 +1711,78 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>Noise</name>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/allan.py" line="354"/>
         <source>the confidence must be between 0 and 1, got {confidence}</source>
         <translation>доверительная вероятность должна быть между 0 и 1, получено {confidence}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/allan.py" line="374"/>
         <source>too few samples for an Allan deviation: the longest gap-free run has {n}</source>
         <translation>слишком мало отсчётов для девиации Аллана: самый длинный участок без пропусков содержит {n}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/fitting.py" line="458"/>
         <source>too few spectral bins ({bins}) to fit {params} parameters</source>
         <translation>слишком мало спектральных бинов ({bins}), чтобы аппроксимировать {params} параметров</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/fitting.py" line="485"/>
-        <location filename="../../gyrosoft/analysis/noise/fitting.py" line="608"/>
         <source>the fit did not converge</source>
         <translation>аппроксимация не сошлась</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/fitting.py" line="590"/>
         <source>too few lags ({lags}) to fit {params} parameters</source>
         <translation>слишком мало сдвигов ({lags}), чтобы аппроксимировать {params} параметров</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/shaping.py" line="122"/>
         <source>no shaping filter: σ and μ must be positive (σ = {sigma}, μ = {mu})</source>
         <translation>нет формирующего фильтра: σ и μ должны быть положительными (σ = {sigma}, μ = {mu})</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/shaping.py" line="137"/>
         <source>not a valid correlation function: |c|·ω0 = {cw0:.4g} exceeds b·μ = {bmu:.4g} (its spectral density would be negative), so no shaping filter exists</source>
         <translation>недопустимая корреляционная функция: |c|·ω0 = {cw0:.4g} превышает b·μ = {bmu:.4g} (её спектральная плотность была бы отрицательной), поэтому формирующего фильтра не существует</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/spectrum.py" line="125"/>
         <source>unknown window {window!r}</source>
         <translation>неизвестное окно {window!r}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/spectrum.py" line="163"/>
         <source>the Welch segment must be at least 2 samples</source>
         <translation>сегмент Уэлча должен содержать не менее 2 отсчётов</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/spectrum.py" line="166"/>
         <source>the overlap must be from 0 up to (not including) 1, got {overlap}</source>
         <translation>перекрытие должно быть от 0 до 1 (не включая), получено {overlap}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/spectrum.py" line="172"/>
         <source>no gap-free stretch is as long as one Welch segment ({length} samples; the longest has {longest})</source>
         <translation>ни один участок без пропусков не длиннее одного сегмента Уэлча ({length} отсчётов; самый длинный содержит {longest})</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/stats.py" line="179"/>
         <source>too few samples: {n} (at least {minimum} are needed)</source>
         <translation>слишком мало отсчётов: {n} (нужно не менее {minimum})</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/stats.py" line="184"/>
         <source>the signal holds values that are not finite numbers</source>
         <translation>сигнал содержит значения, не являющиеся конечными числами</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/stats.py" line="189"/>
         <source>the signal is constant ({value} V): it has no random component</source>
         <translation>сигнал постоянен ({value} В): в нём нет случайной составляющей</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/noise.py" line="271"/>
         <source>the Allan deviation used {used} of {total} samples (runs too short for 2τ0)</source>
         <translation>девиация Аллана использовала {used} из {total} отсчётов (участки слишком коротки для 2τ0)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/noise.py" line="315"/>
         <source>too few samples for spectra: the longest gap-free run has {n}</source>
         <translation>слишком мало отсчётов для спектров: самый длинный участок без пропусков содержит {n}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/noise.py" line="327"/>
         <source>Welch&apos;s estimate used {used} of {total} samples (stretches shorter than a frame)</source>
         <translation>оценка Уэлча использовала {used} из {total} отсчётов (участки короче кадра)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/noise.py" line="341"/>
         <source>the periodogram is left out: {n} samples are more than {limit} (Welch&apos;s stands)</source>
         <translation>периодограмма пропущена: {n} отсчётов больше {limit} (оценка Уэлча остаётся)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/noise.py" line="376"/>
         <source>no valid shaping filter to simulate</source>
         <translation>нет допустимого формирующего фильтра для моделирования</translation>
     </message>
@@ -2232,144 +1790,115 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>NoiseForm</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="71"/>
         <source>Only the span selected</source>
         <extracomment>The periodogram of a longer span is left out (Welch&apos;s stands): its bins, hundreds of thousands of numbers, would make the result kept in the session megabytes of JSON, which cannot be written or read without holding up the window.</extracomment>
         <translation>Только выбранный участок</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="73"/>
         <source>The span selected on the Acquisition tab&apos;s plot: between the cursors, or in view</source>
         <translation>Участок, выбранный на графике вкладки «Сбор данных»: между курсорами или в видимой области</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="77"/>
         <source>Analyse</source>
         <translation>Анализировать</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="79"/>
         <source>Cancel</source>
         <translation>Отмена</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="81"/>
         <source>Data</source>
         <translation>Данные</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="83"/>
         <source>Channel:</source>
         <translation>Канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="87"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="94"/>
         <source>automatic</source>
         <translation>автоматически</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="96"/>
         <source>octave</source>
         <translation>октавные</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="97"/>
         <source>dense, 10 a decade</source>
         <translation>плотные, 10 на декаду</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="98"/>
         <source>Octave: τ of 1, 2, 4 … samples; dense: 10 τ per decade</source>
         <translation>Октавные: τ из 1, 2, 4 … отсчётов; плотные: 10 τ на декаду</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="100"/>
         <source>Settings</source>
         <translation>Параметры</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="102"/>
         <source>Welch frame:</source>
         <translation>Кадр Уэлча:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="103"/>
         <source>Window:</source>
         <translation>Окно:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="104"/>
         <source>Overlap:</source>
         <translation>Перекрытие:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="105"/>
         <source>ACF lags up to:</source>
         <translation>Сдвиги АКФ до:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="106"/>
         <source>Allan τ:</source>
         <translation>τ Аллана:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="107"/>
         <source>Confidence:</source>
         <translation>Доверительная вероятность:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="111"/>
         <source>Record and analyse</source>
         <translation>Записать и анализировать</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="112"/>
         <source>Record for the task</source>
         <translation>Запись для задания</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="114"/>
         <source>Length:</source>
         <translation>Длительность:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="115"/>
         <source>Sample period:</source>
         <translation>Период дискретизации:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="118"/>
         <source>At the head&apos;s current position; your acquisition settings come back afterwards.</source>
         <translation>В текущем положении головки; ваши параметры сбора данных вернутся после этого.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="124"/>
         <source>Follow the recording</source>
         <translation>Следить за записью</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="125"/>
         <source>Welch&apos;s estimate of the last seconds of the recording being made</source>
         <translation>Оценка Уэлча по последним секундам идущей записи</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="127"/>
         <source>Live spectrum</source>
         <translation>Спектр в реальном времени</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="130"/>
         <source>The last:</source>
         <translation>Последние:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="133"/>
         <source>Delete</source>
         <translation>Удалить</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="134"/>
         <source>Kept in the session</source>
         <translation>Сохранено в сеансе</translation>
     </message>
@@ -2377,148 +1906,119 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>NoiseTab</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="96"/>
         <source>Statistics</source>
         <extracomment>A result is shown (a NoiseResult): analysed, chosen from those kept, or restored. The simulated component (task 14) is drawn.</extracomment>
         <translation>Статистика</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="97"/>
         <source>Correlation</source>
         <translation>Корреляция</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="98"/>
         <source>Spectrum</source>
         <translation>Спектр</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="99"/>
         <source>Models</source>
         <translation>Модели</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="100"/>
         <source>Shaping &amp;&amp; simulation</source>
         <translation>Формирование и моделирование</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="101"/>
         <source>Allan deviation</source>
         <translation>Девиация Аллана</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="159"/>
         <source>Channel {0}</source>
         <translation>Канал {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="176"/>
         <source>No recording shown: choose one in Recordings, or record.</source>
         <translation>Запись не показана: выберите её в «Записях» или запишите.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="178"/>
         <source>“{0}”, all of it.</source>
         <translation>«{0}», целиком.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="181"/>
         <source>“{0}”, selected: {1} s … {2} s.</source>
         <translation>«{0}», выбрано: {1} с … {2} с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="198"/>
         <source>Nothing to analyse: choose a recording in Recordings, or record one.</source>
         <translation>Нечего анализировать: выберите запись в «Записях» или запишите её.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="222"/>
         <source>Analysing the random component…</source>
         <translation>Анализ случайной составляющей…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="227"/>
         <source>Analysing “{0}”…</source>
         <translation>Анализ «{0}»…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="241"/>
         <source>all</source>
         <translation>все</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="248"/>
         <source>Cancelled; nothing was kept.</source>
         <translation>Отменено; ничего не сохранено.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="251"/>
         <source>Could not analyse: {0}</source>
         <translation>Не удалось проанализировать: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="261"/>
         <source>Analysed {0} samples.</source>
         <translation>Проанализировано {0} отсчётов.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="263"/>
         <source>Kept in the session.</source>
         <translation>Сохранено в сеансе.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="265"/>
         <source>Not kept in the session: {0}</source>
         <translation>Не сохранено в сеансе: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="275"/>
         <source>No result yet: choose a recording and a span, then Analyse.</source>
         <translation>Результата ещё нет: выберите запись и участок, затем «Анализировать».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="316"/>
         <source>&lt;b&gt;{0}&lt;/b&gt;, channel {1} ({2}): {3} s … {4} s, {5} samples at {6} S/s.</source>
         <translation>&lt;b&gt;{0}&lt;/b&gt;, канал {1} ({2}): {3} с … {4} с, {5} отсчётов при {6} отсч./с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="373"/>
         <source>Simulating {0} samples…</source>
         <translation>Моделирование {0} отсчётов…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="386"/>
         <source>Could not simulate: {0}</source>
         <translation>Не удалось смоделировать: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="412"/>
         <source>Recording {0} s at {1} ms for the task; it is analysed when it ends.</source>
         <translation>Запись {0} с с шагом {1} мс для задания; она будет проанализирована по завершении.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="420"/>
         <source>The task&apos;s recording failed: {0}</source>
         <translation>Запись для задания не удалась: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="456"/>
         <source>The results kept in the session could not be read: {0}</source>
         <translation>Результаты, сохранённые в сеансе, не удалось прочитать: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="462"/>
         <source>{0} (unreadable)</source>
         <translation>{0} (нечитаемый)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="473"/>
         <source>That result cannot be read by this version of Gyrosoft.</source>
         <translation>Этот результат не может прочитать эта версия Gyrosoft.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="476"/>
         <source>Shown as kept in the session.</source>
         <translation>Показано как сохранено в сеансе.</translation>
     </message>
@@ -2526,70 +2026,55 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>PlanBox</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="63"/>
         <source>Factory: positions 1–4</source>
         <extracomment>the method each plan is made for (the operator may choose another)</extracomment>
         <translation>Заводская: положения 1–4</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="64"/>
         <source>Static: δ 0° → 180° → 0°</source>
         <translation>Статическая: δ 0° → 180° → 0°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="65"/>
         <source>Least squares: turns at tilts</source>
         <translation>Наименьшие квадраты: обороты при наклонах</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="66"/>
         <source>Full turn in N steps</source>
         <translation>Полный оборот за N шагов</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="67"/>
         <source>Custom plan</source>
         <translation>Свой план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="72"/>
         <source>h = 0°; δ = 0°, 180°, 90°, 270°</source>
         <translation>h = 0°; δ = 0°, 180°, 90°, 270°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="76"/>
         <source>and back (hysteresis)</source>
         <translation>и обратно (гистерезис)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="80"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="90"/>
         <source>Step of δ:</source>
         <translation>Шаг δ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="81"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="97"/>
         <source>Tilt h:</source>
         <translation>Наклон h:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="88"/>
         <source>At least two tilts of different sin h separate Δa from μ34</source>
         <translation>Не менее двух наклонов с различным sin h отделяют Δa от μ34</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="90"/>
         <source>Tilts h (°):</source>
         <translation>Наклоны h (°):</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="97"/>
         <source>Steps N:</source>
         <translation>Шагов N:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="100"/>
         <source>One position a line: h δ (degrees)
 0 0
 0 90
@@ -2600,57 +2085,46 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 45 180</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="103"/>
         <source>Load a CSV…</source>
         <translation>Загрузить CSV…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="104"/>
         <source>A CSV with the columns h_deg and delta_deg (a positions CSV serves)</source>
         <translation>CSV со столбцами h_deg и delta_deg (подходит CSV положений)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="117"/>
         <source>One measurement is the mean of one Step of Points samples</source>
         <translation>Одно измерение — среднее одного Шага из Точек отсчётов</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="119"/>
         <source>How long the head is left to settle after a turn before recording</source>
         <translation>Сколько головка успокаивается после поворота перед записью</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="125"/>
         <source>Plan:</source>
         <translation>План:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="127"/>
         <source>Measurements per position:</source>
         <translation>Измерений в положении:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="128"/>
         <source>Settle after a turn:</source>
         <translation>Успокоение после поворота:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="180"/>
         <source>Tilts must be numbers from 0 to 90°, separated by commas: “0, 45”.</source>
         <translation>Наклоны должны быть числами от 0 до 90° через запятую: «0, 45».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="191"/>
         <source>{0} positions</source>
         <translation>{0} положений</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="196"/>
         <source>Load a plan</source>
         <translation>Загрузить план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="196"/>
         <source>CSV files (*.csv *.txt);;All files (*)</source>
         <translation>Файлы CSV (*.csv *.txt);;Все файлы (*)</translation>
     </message>
@@ -2658,27 +2132,22 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>PlotPanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="86"/>
         <source>Save…</source>
         <translation>Сохранить…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="87"/>
         <source>Save the picture as PNG or SVG</source>
         <translation>Сохранить изображение как PNG или SVG</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="222"/>
         <source>Save picture</source>
         <translation>Сохранить изображение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="224"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Изображение PNG (*.png);;Рисунок SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="234"/>
         <source>Could not save {0}: {1}</source>
         <translation>Не удалось сохранить {0}: {1}</translation>
     </message>
@@ -2686,34 +2155,28 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>PositionDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="122"/>
         <source>Next position</source>
         <translation>Следующее положение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="123"/>
         <source>Turn the dividing head to
 h = {0:g}°,  δ = {1:g}°</source>
         <translation>Поверните делительную головку на
 h = {0:g}°,  δ = {1:g}°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="130"/>
         <source>Tilt h as set:</source>
         <translation>Установленный наклон h:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="131"/>
         <source>Rotation δ as set:</source>
         <translation>Установленный поворот δ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="135"/>
         <source>Record here</source>
         <translation>Записать здесь</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="142"/>
         <source>then press Enter. Correct the angles if the head stands elsewhere.</source>
         <translation>затем нажмите Enter. Исправьте углы, если головка стоит иначе.</translation>
     </message>
@@ -2721,83 +2184,67 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>PositionsModel</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="31"/>
         <source>Use</source>
         <extracomment>the operator included or left out a position (its row)</extracomment>
         <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="32"/>
         <source>h, °</source>
         <translation>h, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="33"/>
         <source>δ, °</source>
         <translation>δ, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="34"/>
         <source>Visit</source>
         <translation>Проход</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="35"/>
         <source>Measurements</source>
         <translation>Измерения</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="36"/>
         <source>Mean U, V</source>
         <translation>Среднее U, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="37"/>
         <source>± SE, mV</source>
         <translation>± СО, мВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="38"/>
         <source>Spread, mV</source>
         <translation>Разброс, мВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="39"/>
         <source>Flags</source>
         <translation>Отметки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="40"/>
         <source>Source</source>
         <translation>Источник</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="70"/>
         <source>clipped ({0} codes at the range&apos;s end)</source>
         <translation>ограничено ({0} кодов на краю диапазона)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="71"/>
         <source>{0} samples lost</source>
         <translation>потеряно {0} отсчётов</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="72"/>
         <source>spread far above the others&apos;</source>
         <translation>разброс намного больше, чем у других</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="80"/>
         <source>yes</source>
         <translation>да</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="80"/>
         <source>no</source>
         <translation>нет</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="107"/>
         <source>Flagged: {0}. Select the row and measure it again.</source>
         <translation>Отмечено: {0}. Выберите строку и измерьте её снова.</translation>
     </message>
@@ -2805,255 +2252,202 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>PositionsPage</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="106"/>
         <source>A guided plan on the dividing head</source>
         <translation>Управляемый план на делительной головке</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="107"/>
         <source>The session&apos;s recordings</source>
         <translation>Записи сеанса</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="108"/>
         <source>Still segments of a recording</source>
         <translation>Неподвижные участки записи</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="109"/>
         <source>A positions CSV</source>
         <translation>CSV положений</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="113"/>
         <source>Start the plan</source>
         <translation>Начать план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="114"/>
         <source>Continue the plan</source>
         <translation>Продолжить план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="130"/>
         <source>The channel the accelerometer&apos;s output is on</source>
         <translation>Канал, на котором выход акселерометра</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="131"/>
         <source>Positions</source>
         <translation>Положения</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="133"/>
         <source>From:</source>
         <translation>Источник:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="135"/>
         <source>Channel:</source>
         <translation>Канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="137"/>
         <source>Method</source>
         <translation>Метод</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="142"/>
         <source>What these positions determine (least squares)</source>
         <translation>Что определяют эти положения (наименьшие квадраты)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="168"/>
         <source>Measure again</source>
         <translation>Измерить снова</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="169"/>
         <source>Record the selected positions again, replacing them</source>
         <translation>Записать выбранные положения снова, заменив их</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="170"/>
         <source>Remove</source>
         <translation>Убрать</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="171"/>
         <source>Export…</source>
         <translation>Экспорт…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="177"/>
         <source>Positions measured</source>
         <translation>Измеренные положения</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="189"/>
         <source>Name</source>
         <translation>Имя</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="190"/>
         <source>Keep in the session</source>
         <translation>Сохранить в сеансе</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="195"/>
         <source>Apply to channel</source>
         <translation>Применить к каналу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="196"/>
         <source>The channel table shows this channel in g or m/s² from now on</source>
         <translation>Отныне таблица каналов показывает этот канал в g или м/с²</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="198"/>
         <source>Kept:</source>
         <translation>Сохранено:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="206"/>
         <source>in</source>
         <translation>в</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="347"/>
         <source>{0}, {1} positions</source>
         <translation>{0}, {1} положений</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="362"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="451"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="596"/>
         <source>Calibration</source>
         <translation>Калибровка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="375"/>
         <source>A recording is going on: stop it before starting a plan.</source>
         <translation>Идёт запись: остановите её, прежде чем начать план.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="386"/>
         <source>Measuring position {0} again</source>
         <translation>Повторное измерение положения {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="388"/>
         <source>Position {0} of {1}</source>
         <translation>Положение {0} из {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="394"/>
         <source>Turn the dividing head to these angles, correct them below if it stands elsewhere, then press Enter.</source>
         <translation>Поверните делительную головку на эти углы, исправьте их ниже, если она стоит иначе, затем нажмите Enter.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="398"/>
         <source>The simulated head turns by itself.</source>
         <translation>Моделируемая головка поворачивается сама.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="403"/>
         <source>Settling for {0:g} s…</source>
         <translation>Успокоение {0:g} с…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="407"/>
         <source>Recording {0} measurements ({1:g} s)…</source>
         <translation>Запись {0} измерений ({1:g} с)…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="432"/>
         <source>The recording at {0} is shorter than one measurement.</source>
         <translation>Запись в {0} короче одного измерения.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="450"/>
         <source>Plan done: every position is measured.</source>
         <translation>План выполнен: каждое положение измерено.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="450"/>
         <source>Done</source>
         <translation>Готово</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="454"/>
         <source>stopped</source>
         <translation>остановлено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="457"/>
         <source>Plan paused ({0}); {1} positions to go. Continue when ready.</source>
         <translation>План приостановлен ({0}); осталось {1} положений. Продолжите, когда будете готовы.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="468"/>
         <source>{0}: {1}</source>
         <translation>{0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="477"/>
         <source>{0} positions from {1}.</source>
         <translation>{0} положений из {1}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="486"/>
         <source>Reading positions…</source>
         <translation>Чтение положений…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="500"/>
         <source>the session&apos;s recordings</source>
         <translation>записи сеанса</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="513"/>
         <source>still segments</source>
         <translation>неподвижные участки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="526"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="569"/>
         <source>No positions yet.</source>
         <translation>Положений ещё нет.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="601"/>
         <source>Could not keep it: {0}</source>
         <translation>Не удалось сохранить: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="603"/>
         <source>Kept in the session as “{0}”.</source>
         <translation>Сохранено в сеансе как «{0}».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="652"/>
         <source>Its positions no longer give a result.</source>
         <translation>Его положения больше не дают результата.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="660"/>
         <source>Nothing to set: start a plan.</source>
         <translation>Нечего устанавливать: начните план.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="684"/>
         <source>There is no channel {0} in the channel table.</source>
         <translation>В таблице каналов нет канала {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="703"/>
         <source>Channel {0} now shows {1}: (U − {2:.6g} V) / {3:.6g} V/g.</source>
         <translation>Канал {0} теперь показывает {1}: (U − {2:.6g} В) / {3:.6g} В/g.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="722"/>
         <source>Export the table</source>
         <translation>Экспортировать таблицу</translation>
     </message>
@@ -3061,32 +2455,26 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>PromptPanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/prompt.py" line="34"/>
         <source>Record here (Enter)</source>
         <translation>Записать здесь (Enter)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/prompt.py" line="36"/>
         <source>Skip</source>
         <translation>Пропустить</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/prompt.py" line="37"/>
         <source>Stop</source>
         <translation>Стоп</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/prompt.py" line="52"/>
         <source>As set: h</source>
         <translation>Установлено: h</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/prompt.py" line="54"/>
         <source>δ</source>
         <translation>δ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/prompt.py" line="70"/>
         <source>Nothing to set: start a plan.</source>
         <translation>Нечего устанавливать: начните план.</translation>
     </message>
@@ -3094,92 +2482,74 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>Readout</name>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="59"/>
         <source>Channel</source>
         <translation>Канал</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="60"/>
         <source>Mean</source>
         <translation>Среднее</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="61"/>
         <source>Std dev</source>
         <translation>СКО</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="62"/>
         <source>Min</source>
         <translation>Мин.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="63"/>
         <source>Max</source>
         <translation>Макс.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="64"/>
         <source>Peak-to-peak</source>
         <translation>Размах</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="65"/>
         <source>n</source>
         <translation>n</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="66"/>
         <source>At T1</source>
         <translation>При T1</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="67"/>
         <source>At T2</source>
         <translation>При T2</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="68"/>
         <source>1 code</source>
         <translation>1 код</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="69"/>
         <source>Mean, codes</source>
         <translation>Среднее, коды</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="70"/>
         <source>Std dev, codes</source>
         <translation>СКО, коды</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="71"/>
         <source>P-p, codes</source>
         <translation>Размах, коды</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="103"/>
         <source>No data yet.</source>
         <translation>Данных ещё нет.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="106"/>
         <source>Between the cursors</source>
         <translation>Между курсорами</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="106"/>
         <source>In view</source>
         <translation>В видимой области</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="110"/>
         <source>{0}: T1 = {1:.4f} s, T2 = {2:.4f} s, ΔT = {3:.4f} s, {4} samples</source>
         <translation>{0}: T1 = {1:.4f} с, T2 = {2:.4f} с, ΔT = {3:.4f} с, {4} отсчётов</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="159"/>
         <source>volts as recorded</source>
         <translation>вольты, как записано</translation>
     </message>
@@ -3187,104 +2557,84 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>RecordingBrowser</name>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="67"/>
         <source>Name</source>
         <translation>Имя</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="68"/>
         <source>Length</source>
         <translation>Длительность</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="69"/>
         <source>h, °</source>
         <translation>h, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="70"/>
         <source>δ, °</source>
         <translation>δ, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="71"/>
         <source>Mean</source>
         <translation>Среднее</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="72"/>
         <source>State</source>
         <translation>Состояние</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="94"/>
         <source>Delete…</source>
         <translation>Удалить…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="100"/>
         <source>Notes: position, conditions, anything worth keeping</source>
         <translation>Примечания: положение, условия, всё, что стоит сохранить</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="106"/>
         <source>Operator:</source>
         <translation>Оператор:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="107"/>
         <source>Sensor serial:</source>
         <translation>Серийный номер датчика:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="159"/>
         <source>recording</source>
         <translation>записывается</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="160"/>
         <source>complete</source>
         <translation>завершена</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="161"/>
         <source>recovered after a crash</source>
         <translation>восстановлена после сбоя</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="164"/>
         <source>, {0} lost</source>
         <translation>, потеряно {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="166"/>
         <source>Started {0} · {1} channels at {2:g} S/s · {3} samples
 {4}</source>
         <translation>Начата {0} · {1} каналов при {2:g} отсч./с · {3} отсчётов
 {4}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="174"/>
         <source>Imported from {0}</source>
         <translation>Импортировано из {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="298"/>
         <source>Delete recording?</source>
         <translation>Удалить запись?</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="299"/>
         <source>Delete “{0}” and all its samples from the session? This cannot be undone.</source>
         <translation>Удалить «{0}» и все её отсчёты из сеанса? Это нельзя отменить.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="305"/>
         <source>Cannot delete</source>
         <translation>Не удаётся удалить</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="320"/>
         <source>{0:.1f} s</source>
         <translation>{0:.1f} с</translation>
     </message>
@@ -3292,32 +2642,26 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>RecordingsSource</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="76"/>
         <source>Left out after every turn of the head inside a recording</source>
         <translation>Отбрасывается после каждого поворота головки внутри записи</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="77"/>
         <source>Take positions from these recordings</source>
         <translation>Взять положения из этих записей</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="83"/>
         <source>One position per recording (its head event, or h=…, δ=… in its name or notes), or one per turn of the head inside a recording:</source>
         <translation>Одно положение на запись (её событие головки или h=…, δ=… в имени или примечаниях) или по одному на каждый поворот головки внутри записи:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="91"/>
         <source>All</source>
         <translation>Все</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="92"/>
         <source>None</source>
         <translation>Ни одной</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="100"/>
         <source>Settle after a turn:</source>
         <translation>Успокоение после поворота:</translation>
     </message>
@@ -3325,187 +2669,146 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>ResultText</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="79"/>
         <source>Quantity</source>
         <translation>Величина</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="80"/>
         <source>Value</source>
         <translation>Значение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="81"/>
         <source>± 1σ</source>
         <translation>± 1σ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="82"/>
         <source>Unit</source>
         <translation>Единица</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="85"/>
         <source>Verdict / 95 % interval</source>
         <translation>Вывод / интервал 95 %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="92"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="151"/>
         <source>not determined</source>
         <translation>не определено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="105"/>
         <source>U{0} (δ = {1:g}°)</source>
         <translation>U{0} (δ = {1:g}°)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="124"/>
         <source>bias K0/K1</source>
         <translation>смещение K0/K1</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="128"/>
         <source>nonlinearity</source>
         <translation>нелинейность</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="130"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="133"/>
         <source>% of full scale</source>
         <translation>% от полной шкалы</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="132"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="144"/>
         <source>residual std</source>
         <translation>СКО остатков</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="133"/>
         <source>hysteresis</source>
         <translation>гистерезис</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="151"/>
         <source>not estimable</source>
         <translation>не оценивается</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="153"/>
         <source>95 %: ± {0}</source>
         <translation>95 %: ± {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="158"/>
         <source>Δa − μ34·sin h (h = {0:g}°)</source>
         <translation>Δa − μ34·sin h (h = {0:g}°)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="167"/>
         <source>Factory method on positions 1–4: Ku = {0}; A0 = {1} ({2}); H = {3} ({4}).</source>
         <translation>Заводская методика по положениям 1–4: Ku = {0}; A0 = {1} ({2}); H = {3} ({4}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="177"/>
         <source>Static characteristic, {0} positions: K1 = {1}; bias = {2}; nonlinearity {3} % of full scale.</source>
         <translation>Статическая характеристика, {0} положений: K1 = {1}; смещение = {2}; нелинейность {3} % от полной шкалы.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="187"/>
         <source>Full turn, {0} positions at h = {1:g}°: K1 = {2}; μ33 = {3}.</source>
         <translation>Полный оборот, {0} положений при h = {1:g}°: K1 = {2}; μ33 = {3}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="196"/>
         <source>from the residuals</source>
         <translation>по остаткам</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="197"/>
         <source>from the readings&apos; spread</source>
         <translation>по разбросу отсчётов</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="198"/>
         <source>unknown</source>
         <translation>неизвестно</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="201"/>
         <source>Least squares, {0} positions: rank {1} of {2} columns, condition number {3}; residual rms {4} mV; σ {5}.</source>
         <translation>Наименьшие квадраты, {0} положений: ранг {1} из {2} столбцов, число обусловленности {3}; СКЗ остатков {4} мВ; σ {5}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="220"/>
         <source>{0} positions: rank {1} of {2} columns, condition number {3}, {4} to spare.</source>
         <translation>{0} положений: ранг {1} из {2} столбцов, число обусловленности {3}, лишних {4}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="227"/>
         <source>Determined: {0}.</source>
         <translation>Определено: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="227"/>
         <source>nothing</source>
         <translation>ничего</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="230"/>
         <source>Not determined: {0}.</source>
         <translation>Не определено: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="233"/>
         <source>The plan also identifies: {0}.</source>
         <translation>План также идентифицирует: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="259"/>
         <source>fitted, V</source>
         <translation>аппроксимированное, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="260"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="281"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="300"/>
         <source>residual, mV</source>
         <translation>остаток, мВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="261"/>
         <source>studentized</source>
         <translation>стьюдентизированный</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="262"/>
         <source>outlier</source>
         <translation>выброс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="273"/>
         <source>yes</source>
         <translation>да</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="281"/>
         <source>a, g</source>
         <translation>a, g</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="281"/>
         <source>visit</source>
         <translation>проход</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="310"/>
         <source>position</source>
         <translation>положение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="310"/>
         <source>from U0 + Ku·a, mV</source>
         <translation>от U0 + Ku·a, мВ</translation>
     </message>
@@ -3513,47 +2816,38 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>ResultView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="48"/>
         <source>Plots</source>
         <translation>Графики</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="49"/>
         <source>Residuals</source>
         <translation>Остатки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="50"/>
         <source>Correlations</source>
         <translation>Корреляции</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="57"/>
         <source>Save picture…</source>
         <translation>Сохранить изображение…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="58"/>
         <source>Export parameters…</source>
         <translation>Экспортировать параметры…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="60"/>
         <source>Export residuals…</source>
         <translation>Экспортировать остатки…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="77"/>
         <source>No result yet: measure or load positions.</source>
         <translation>Результата ещё нет: измерьте или загрузите положения.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="126"/>
         <source>Save picture</source>
         <translation>Сохранить изображение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="135"/>
         <source>Export the table</source>
         <translation>Экспортировать таблицу</translation>
     </message>
@@ -3561,12 +2855,10 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>SamplesTableModel</name>
     <message>
-        <location filename="../../gyrosoft/ui/table_model.py" line="151"/>
         <source>Time, s (first {0} samples)</source>
         <translation>Время, с (первые {0} отсчётов)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/table_model.py" line="152"/>
         <source>Time, s</source>
         <translation>Время, с</translation>
     </message>
@@ -3574,12 +2866,10 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>Sequencer</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sequencer.py" line="115"/>
         <source>A recording is going on already; stop it first.</source>
         <translation>Запись уже идёт; сначала остановите её.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sequencer.py" line="126"/>
         <source>The recording could not start.</source>
         <translation>Запись не удалось начать.</translation>
     </message>
@@ -3587,70 +2877,56 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>SessionManager</name>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="59"/>
         <source>Could not reopen the last session ({0}); working in the scratch session.</source>
         <translation>Не удалось снова открыть последний сеанс ({0}); работа в черновом сеансе.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="79"/>
         <source>Recordings recovered</source>
         <translation>Записи восстановлены</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="82"/>
         <source>{0} recording(s) in {1} were left unfinished when Gyrosoft ended unexpectedly. Everything written up to the last second before that is kept; they are marked “recovered after a crash”.</source>
         <translation>{0} запис(ей) в {1} остались незавершёнными, когда Gyrosoft неожиданно завершился. Всё, что записано до последней секунды перед этим, сохранено; они отмечены «восстановлена после сбоя».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="101"/>
         <source>Open session</source>
         <translation>Открыть сеанс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="101"/>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="121"/>
         <source>Gyrosoft sessions (*.gyro)</source>
         <translation>Сеансы Gyrosoft (*.gyro)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="110"/>
         <source>Cannot open the session</source>
         <translation>Не удаётся открыть сеанс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="119"/>
         <source>Save session as</source>
         <translation>Сохранить сеанс как</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="134"/>
         <source>Cannot save the session</source>
         <translation>Не удаётся сохранить сеанс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="148"/>
         <source>Import a table</source>
         <translation>Импортировать таблицу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="150"/>
         <source>Tables (*.txt *.tsv *.csv *.xlsx *.xls);;All files (*)</source>
         <translation>Таблицы (*.txt *.tsv *.csv *.xlsx *.xls);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="164"/>
         <source>Sample rate</source>
         <translation>Частота дискретизации</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="166"/>
         <source>{0} does not say how fast it was sampled.
 Samples per second per channel:</source>
         <translation>{0} не указывает, с какой частотой он дискретизирован.
 Отсчётов в секунду на канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="175"/>
         <source>Cannot import</source>
         <translation>Не удаётся импортировать</translation>
     </message>
@@ -3658,53 +2934,43 @@ Samples per second per channel:</source>
 <context>
     <name>Settings</name>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="102"/>
         <source>Step must be from 1 to {max:g} ms (got {value}).</source>
         <extracomment>ADC input ranges offered in the settings dialog (volts at the ADC input, before the gain).</extracomment>
         <translation>Шаг должен быть от 1 до {max:g} мс (получено {value}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="109"/>
         <source>Points must be a whole number from 1 to {max} (got {value}).</source>
         <translation>Точки должны быть целым числом от 1 до {max} (получено {value}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="119"/>
         <source>Step/Points gives a sample period of {period:.3g} µs; the shortest is {min:g} µs ({rate:g} samples/s per channel).</source>
         <translation>Шаг/Точки дают период дискретизации {period:.3g} мкс; наименьший — {min:g} мкс ({rate:g} отсчётов/с на канал).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="131"/>
         <source>Channels must be from 1 to {max} (got {value}).</source>
         <translation>Каналов должно быть от 1 до {max} (получено {value}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="138"/>
         <source>Gain must be from {min:g} to {max:g} (got {value}).</source>
         <translation>Коэффициент усиления должен быть от {min:g} до {max:g} (получено {value}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="148"/>
         <source>Input range ends must be within ±{max:g} V (got {value}).</source>
         <translation>Границы входного диапазона должны быть в пределах ±{max:g} В (получено {value}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="157"/>
         <source>The input range&apos;s upper end ({vmax} V) must be above its lower end ({vmin} V).</source>
         <translation>Верхняя граница входного диапазона ({vmax} В) должна быть выше нижней ({vmin} В).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="167"/>
         <source>The input range ({vmin} V to {vmax} V) must be at least {min:g} V wide.</source>
         <translation>Входной диапазон (от {vmin} В до {vmax} В) должен быть шириной не менее {min:g} В.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="177"/>
         <source>Recording length must be from 0 (until Stop) to {max:g} s (got {value}).</source>
         <translation>Длительность записи должна быть от 0 (до Стоп) до {max:g} с (получено {value}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="186"/>
         <source>Recording length {value:g} s is shorter than one sample period ({period:g} s).</source>
         <translation>Длительность записи {value:g} с короче одного периода дискретизации ({period:g} с).</translation>
     </message>
@@ -3712,108 +2978,87 @@ Samples per second per channel:</source>
 <context>
     <name>SettingsDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="60"/>
         <source>Acquisition settings</source>
         <translation>Параметры сбора данных</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="73"/>
         <source>{0:g} … {1:g} V</source>
         <translation>{0:g} … {1:g} В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="74"/>
         <source>Custom</source>
         <translation>Свой</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="87"/>
         <source>Step, ms:</source>
         <translation>Шаг, мс:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="88"/>
         <source>Points per step:</source>
         <translation>Точек на шаг:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="89"/>
         <source>Sampling:</source>
         <translation>Дискретизация:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="90"/>
         <source>Channels:</source>
         <translation>Каналы:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="91"/>
         <source>Gain:</source>
         <translation>Коэффициент усиления:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="96"/>
         <source>V</source>
         <translation>В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="100"/>
         <source>ADC input range:</source>
         <translation>Входной диапазон АЦП:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="102"/>
         <source>Recording length, s:</source>
         <translation>Длительность записи, с:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="105"/>
         <source>0 records until Stop. The gain is divided out: values are sensor volts. A replayed file brings its own channels and rate, and plays to its end.</source>
         <translation>0 — запись до Стоп. Усиление исключается: значения — это вольты датчика. Воспроизводимый файл имеет свои каналы и частоту и играет до конца.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="117"/>
         <source>Device</source>
         <translation>Устройство</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="119"/>
         <source>Sampling</source>
         <translation>Дискретизация</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="173"/>
         <source>A replayed file brings its own channels and rate, and plays to its end.</source>
         <extracomment>What a replayed file decides itself (disabled while Replay is chosen).</extracomment>
         <translation>Воспроизводимый файл имеет свои каналы и частоту и играет до конца.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="198"/>
         <source>a whole number</source>
         <translation>целое число</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="198"/>
         <source>a number</source>
         <translation>число</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="200"/>
         <source>“{0}” is not {1}.</source>
         <translation>«{0}» — не {1}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="202"/>
         <source>Enter {0}.</source>
         <translation>Введите {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="225"/>
         <source>As recorded in the file</source>
         <translation>Как записано в файле</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="230"/>
         <source>{0} samples/s per channel, one every {1}; {2} samples/s in all</source>
         <translation>{0} отсчётов/с на канал, один каждые {1}; всего {2} отсчётов/с</translation>
     </message>
@@ -3821,122 +3066,98 @@ Samples per second per channel:</source>
 <context>
     <name>SimulationView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="29"/>
         <source>Simulate again</source>
         <translation>Смоделировать снова</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="33"/>
         <source>Measured and simulated (task 14)</source>
         <translation>Измеренный и смоделированный (задание 14)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="34"/>
         <source>time from the first sample, s</source>
         <translation>время от первого отсчёта, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="35"/>
         <source>signal − mean, V</source>
         <translation>сигнал − среднее, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="39"/>
         <source>Their ACFs</source>
         <translation>Их АКФ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="39"/>
         <source>lag, s</source>
         <translation>сдвиг, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="39"/>
         <source>K(τ), V²</source>
         <translation>K(τ), В²</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="43"/>
         <source>Their PSDs</source>
         <translation>Их СПМ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="44"/>
         <source>frequency, Hz</source>
         <translation>частота, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="45"/>
         <source>PSD, V²/Hz</source>
         <translation>СПМ, В²/Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="51"/>
         <source>measured</source>
         <translation>измеренная</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="52"/>
         <source>simulated</source>
         <translation>смоделированный</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="53"/>
         <source>model (exact)</source>
         <translation>модель (точная)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="54"/>
         <source>model (expected Welch)</source>
         <translation>модель (ожидаемая оценка Уэлча)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="83"/>
         <source>Shaping filter: no model to shape.</source>
         <translation>Формирующий фильтр: нет модели для формирования.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="86"/>
         <source>no dynamics</source>
         <translation>без динамики</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="86"/>
         <source>first order</source>
         <translation>первого порядка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="86"/>
         <source>second order</source>
         <translation>второго порядка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="89"/>
         <source>&lt;b&gt;Shaping filter of {0}: invalid.&lt;/b&gt; {1}</source>
         <translation>&lt;b&gt;Формирующий фильтр {0}: недопустим.&lt;/b&gt; {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="91"/>
         <source>no finite-order filter</source>
         <translation>нет фильтра конечного порядка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="94"/>
         <source>&lt;b&gt;Shaping filter of {0}&lt;/b&gt; ({1}; w(t) white noise of unit intensity):&lt;br&gt;{2}</source>
         <translation>&lt;b&gt;Формирующий фильтр {0}&lt;/b&gt; ({1}; w(t) — белый шум единичной интенсивности):&lt;br&gt;{2}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="136"/>
         <source>{0} samples simulated (seed {1}) by the exact discrete equivalent of the {2} filter; ACF and Welch PSD computed as the measured ones (biased ACF; {3}-sample frames).</source>
         <translation>{0} отсчётов смоделировано (seed {1}) точным дискретным эквивалентом фильтра {2}; АКФ и СПМ Уэлча вычислены так же, как для измеренных (смещённая АКФ; кадры по {3} отсчётов).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="146"/>
         <source>The first {0} samples of each.</source>
         <translation>Первые {0} отсчётов каждого.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="149"/>
         <source>The first {0} simulated samples (the measured recording is not available).</source>
         <translation>Первые {0} смоделированных отсчётов (измеренная запись недоступна).</translation>
     </message>
@@ -3944,98 +3165,74 @@ Samples per second per channel:</source>
 <context>
     <name>SpectrumView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="93"/>
         <source>Power spectral density (task 10)</source>
         <translation>Спектральная плотность мощности (задание 10)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="94"/>
         <source>frequency, Hz</source>
         <translation>частота, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="95"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="101"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="156"/>
         <source>PSD, V²/Hz</source>
         <translation>СПМ, В²/Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="102"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="148"/>
         <source>ASD, V/√Hz</source>
         <translation>АСП, В/√Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="103"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="111"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="225"/>
         <source>Welch</source>
         <translation>Уэлч</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="104"/>
         <source>Periodogram</source>
         <translation>Периодограмма</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="110"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="225"/>
         <source>periodogram</source>
         <translation>периодограмма</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="112"/>
         <source>model</source>
         <translation>модель</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="113"/>
         <source>live</source>
         <translation>в реальном времени</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="151"/>
         <source>Amplitude spectral density: the square root of the one-sided PSD, in V/√Hz (for white noise the Allan deviation at τ = 1 s is ASD/√2).</source>
         <translation>Амплитудная спектральная плотность: квадратный корень из односторонней СПМ, в В/√Гц (для белого шума девиация Аллана при τ = 1 с равна АСП/√2).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="159"/>
         <source>One-sided power spectral density in V²/Hz on 0 … fs/2: its integral is the variance (the two-sided density is half of it on −fs/2 … fs/2).</source>
         <translation>Односторонняя спектральная плотность мощности в В²/Гц на 0 … fs/2: её интеграл — дисперсия (двусторонняя плотность — её половина на −fs/2 … fs/2).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="178"/>
         <source>No spectrum in this result (spectra were not asked for).</source>
         <translation>В этом результате нет спектра (спектры не запрашивали).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="189"/>
         <source>{0}, fitted (expected Welch estimate)</source>
         <translation>{0}, аппроксимированная (ожидаемая оценка Уэлча)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="198"/>
         <source>Welch: {0} frames of {1} samples ({2} window, {3} % overlap) from {4} of {5} samples in {6} gap-free segment(s); ν ≈ {7} degrees of freedom; resolution {8} Hz.</source>
         <translation>Уэлч: {0} кадров по {1} отсчётов (окно {2}, перекрытие {3} %) из {4} из {5} отсчётов в {6} участках без пропусков; ν ≈ {7} степеней свободы; разрешение {8} Гц.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="212"/>
         <source>Periodogram: left out for so long a record (Welch&apos;s stands).</source>
         <translation>Периодограмма: пропущена для такой длинной записи (оценка Уэлча остаётся).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="217"/>
         <source>Periodogram: {0} samples, pooled over {1} segment(s).</source>
         <translation>Периодограмма: {0} отсчётов, объединено по {1} участкам.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="229"/>
         <source>{0}: area {1} V², variance {2} V², ratio {3}</source>
         <translation>{0}: площадь {1} В², дисперсия {2} В², отношение {3}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="236"/>
         <source>Parseval check (area = variance): </source>
         <translation>Проверка Парсеваля (площадь = дисперсия): </translation>
     </message>
@@ -4043,112 +3240,90 @@ Samples per second per channel:</source>
 <context>
     <name>StatsView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="47"/>
         <source>Statistics (tasks 6–8)</source>
         <translation>Статистика (задания 6–8)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="52"/>
         <source>Histogram of the error (task 8)</source>
         <translation>Гистограмма ошибки (задание 8)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="53"/>
         <source>error (signal − mean), V</source>
         <translation>ошибка (сигнал − среднее), В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="54"/>
         <source>probability density, 1/V</source>
         <translation>плотность вероятности, 1/В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="57"/>
         <source>measured</source>
         <translation>измеренная</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="58"/>
         <source>normal density</source>
         <translation>нормальная плотность</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="77"/>
         <source>value</source>
         <translation>значение</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="81"/>
         <source>Mean</source>
         <translation>Среднее</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="82"/>
         <source>Standard deviation (N − 1)</source>
         <translation>Среднеквадратическое отклонение (N − 1)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="83"/>
         <source>RMS instability (N)</source>
         <translation>СКЗ нестабильности (N)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="84"/>
         <source>Minimum</source>
         <translation>Минимум</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="85"/>
         <source>Maximum</source>
         <translation>Максимум</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="88"/>
         <source>Figure</source>
         <translation>Рисунок</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="96"/>
         <source>normal, mean 0, σ = {0} V</source>
         <translation>нормальное, среднее 0, σ = {0} В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="101"/>
         <source>All {0} samples of the span, {1} bins.</source>
         <translation>Все {0} отсчётов участка, {1} интервалов.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="110"/>
         <source>{0} samples from {1} s to {2} s at {3} S/s; {4} lost in gaps; {5} gap-free segment(s), the longest {6} samples.</source>
         <translation>{0} отсчётов от {1} с до {2} с при {3} отсч./с; {4} потеряно в пропусках; {5} участков без пропусков, самый длинный {6} отсчётов.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="124"/>
         <source>Normality: not tested (fewer than 20 samples).</source>
         <translation>Нормальность: не проверена (меньше 20 отсчётов).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="127"/>
         <source>not rejected at the {0} % level</source>
         <translation>не отвергается на уровне {0} %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="129"/>
         <source>rejected at the {0} % level</source>
         <translation>отвергается на уровне {0} %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="134"/>
         <source>Normality ({0}): statistic {1}, p = {2}: {3}; skewness {4}, excess kurtosis {5}. The test assumes independent samples: correlated noise and the ADC&apos;s steps make it reject more readily.</source>
         <translation>Нормальность ({0}): статистика {1}, p = {2}: {3}; асимметрия {4}, эксцесс {5}. Критерий предполагает независимые отсчёты: коррелированный шум и шаги АЦП заставляют его отвергать легче.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="148"/>
         <source>g, mg and m/s² need a scale factor: set the channel&apos;s unit to g (Channels…).</source>
         <translation>Для g, mg и м/с² нужен масштабный коэффициент: задайте единицу канала g (Каналы…).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="153"/>
         <source>In g with K = {0} V/g and local g = {1} m/s² (no bias removed).</source>
         <translation>В g с K = {0} В/g и местным g = {1} м/с² (смещение не исключено).</translation>
     </message>
@@ -4156,42 +3331,34 @@ Samples per second per channel:</source>
 <context>
     <name>StatusFields</name>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="36"/>
         <source>{0} S/s × {1} ch</source>
         <translation>{0} отсч./с × {1} кан.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="37"/>
         <source>Recorded: {0}</source>
         <translation>Записано: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="38"/>
         <source>Lost: {0}</source>
         <translation>Потеряно: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="42"/>
         <source>ch {0}: {1}</source>
         <translation>кан. {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="44"/>
         <source>Clipped: {0}</source>
         <translation>Ограничено: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="47"/>
         <source>Codes at the ends of the ADC range: lower the gain or widen the range.</source>
         <translation>Коды на краях диапазона АЦП: уменьшите усиление или расширьте диапазон.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="58"/>
         <source>Frames {0} · CRC errors {1} · bytes dropped {2} · lines skipped {3}</source>
         <translation>Кадры {0} · ошибки CRC {1} · отброшено байтов {2} · пропущено строк {3}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="66"/>
         <source> · values between codes {0}</source>
         <translation> · значений между кодами {0}</translation>
     </message>
@@ -4199,7 +3366,6 @@ Samples per second per channel:</source>
 <context>
     <name>StillSource</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="116"/>
         <source>The angles of each still segment in order, one a line: h δ
 0 0
 0 180</source>
@@ -4208,22 +3374,18 @@ Samples per second per channel:</source>
 0 180</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="120"/>
         <source>Find the still segments</source>
         <translation>Найти неподвижные участки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="124"/>
         <source>Recording:</source>
         <translation>Запись:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="125"/>
         <source>Angles:</source>
         <translation>Углы:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="126"/>
         <source>Settle after a change:</source>
         <translation>Установление после смены:</translation>
     </message>
@@ -4231,27 +3393,22 @@ Samples per second per channel:</source>
 <context>
     <name>TablePanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="48"/>
         <source>Export…</source>
         <translation>Экспорт…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="49"/>
         <source>Export the table as CSV</source>
         <translation>Экспортировать таблицу как CSV</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="110"/>
         <source>Export table</source>
         <translation>Экспортировать таблицу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="110"/>
         <source>CSV table (*.csv)</source>
         <translation>Таблица CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="118"/>
         <source>Could not write {0}: {1}</source>
         <translation>Не удалось записать {0}: {1}</translation>
     </message>
@@ -4259,18 +3416,15 @@ Samples per second per channel:</source>
 <context>
     <name>TaskRecorder</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="71"/>
         <source>A recording is being made: stop it first.</source>
         <extracomment>The task&apos;s run ended: the recording made (the window shows it now). It failed or could not start: the sentence why.</extracomment>
         <translation>Идёт запись: сначала остановите её.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="82"/>
         <source>The recording could not be started (see the window&apos;s message).</source>
         <translation>Запись не удалось начать (см. сообщение в окне).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="98"/>
         <source>The task&apos;s recording holds no samples.</source>
         <translation>Запись для задания не содержит отсчётов.</translation>
     </message>

@@ -4,18 +4,15 @@
 <context>
     <name>AcquisitionTab</name>
     <message>
-        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="214"/>
         <source>Summing {0} samples…</source>
         <extracomment>The span the readout describes changed (seconds; None: nothing shown).</extracomment>
         <translation>Підсумовування {0} відліків…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="243"/>
         <source>restart</source>
         <translation>перезапуск</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/acquisition_tab.py" line="250"/>
         <source>gap: {0} lost</source>
         <translation>пропуск: втрачено {0}</translation>
     </message>
@@ -23,163 +20,130 @@
 <context>
     <name>AllanView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="59"/>
         <source>Allan deviation (overlapping)</source>
         <translation>Девіація Аллана (з перекриттям)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="60"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="185"/>
         <source>τ, s</source>
         <translation>τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="61"/>
         <source>σ(τ), V</source>
         <translation>σ(τ), В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="67"/>
         <source>confidence interval</source>
         <translation>довірчий інтервал</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="73"/>
         <source>σ(τ)</source>
         <translation>σ(τ)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="76"/>
         <source>Noise terms read off (IEEE 952)</source>
         <translation>Складові шуму (IEEE 952)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="77"/>
         <source>Allan deviation values</source>
         <translation>Значення девіації Аллана</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="99"/>
         <source>No Allan deviation in this result (it was not asked for).</source>
         <translation>У цьому результаті немає девіації Аллана (її не замовляли).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="104"/>
         <source>{0} % confidence interval</source>
         <translation>Довірчий інтервал {0} %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="113"/>
         <source>{0} of {1} samples in {2} gap-free run(s) (no difference spans a gap); {3} τ; intervals from the equivalent degrees of freedom of NIST SP 1065 for the noise type found at each τ.</source>
         <translation>{0} з {1} відліків у {2} відрізках без пропусків (жодна різниця не перетинає пропуск); {3} τ; інтервали — за еквівалентними ступенями вільності NIST SP 1065 для типу шуму, знайденого при кожному τ.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="120"/>
         <source>octave</source>
         <translation>октавні</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="122"/>
         <source>dense</source>
         <translation>щільні</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="133"/>
         <source>quantisation Q</source>
         <translation>квантування Q</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="134"/>
         <source>velocity random walk N</source>
         <translation>випадкове блукання швидкості N</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="135"/>
         <source>bias instability B</source>
         <translation>нестабільність зміщення B</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="136"/>
         <source>acceleration random walk K</source>
         <translation>випадкове блукання прискорення K</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="143"/>
         <source>Term</source>
         <translation>Складова</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="143"/>
         <source>Value</source>
         <translation>Значення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="143"/>
         <source>Unit</source>
         <translation>Одиниця</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="144"/>
         <source>in {0}</source>
         <translation>в {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="146"/>
         <source>Slope</source>
         <translation>Нахил</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="147"/>
         <source>Read at τ, s</source>
         <translation>Зчитано при τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="148"/>
         <source>From τ, s</source>
         <translation>Від τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="149"/>
         <source>To τ, s</source>
         <translation>До τ, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="150"/>
         <source>Points</source>
         <translation>Точок</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="186"/>
         <source>m</source>
         <translation>m</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="187"/>
         <source>σ, V</source>
         <translation>σ, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="188"/>
         <source>low, V</source>
         <translation>нижня, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="189"/>
         <source>high, V</source>
         <translation>верхня, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="190"/>
         <source>EDF</source>
         <translation>ЕСС</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="191"/>
         <source>noise α</source>
         <translation>шум α</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/allan_view.py" line="192"/>
         <source>differences</source>
         <translation>різниць</translation>
     </message>
@@ -187,104 +151,82 @@
 <context>
     <name>AxesDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="35"/>
         <source>Axes</source>
         <translation>Осі</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="39"/>
         <source>All data</source>
         <translation>Усі дані</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="40"/>
         <source>Follow the latest</source>
         <translation>Стежити за останніми</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="41"/>
         <source>Fixed, from</source>
         <translation>Фіксована, від</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="48"/>
         <source>Scale automatically</source>
         <translation>Масштабувати автоматично</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="57"/>
         <source>Time axis</source>
         <translation>Вісь часу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="62"/>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="67"/>
         <source>s</source>
         <translation>с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="65"/>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="73"/>
         <source>to</source>
         <translation>до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="68"/>
         <source>Value axis</source>
         <translation>Вісь значень</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="71"/>
         <source>From</source>
         <translation>Від</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="75"/>
         <source>V</source>
         <translation>В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="103"/>
         <source>{0}: “{1}” is not a number.</source>
         <translation>{0}: «{1}» — не число.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="117"/>
         <source>Follow</source>
         <translation>Стежити</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="119"/>
         <source>The time window must be longer than 0 s.</source>
         <translation>Вікно часу має бути довшим за 0 с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="121"/>
         <source>Time from</source>
         <translation>Час від</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="122"/>
         <source>Time to</source>
         <translation>Час до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="124"/>
         <source>The time axis must end after it begins.</source>
         <translation>Вісь часу має закінчуватися після початку.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="126"/>
         <source>Value from</source>
         <translation>Значення від</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="127"/>
         <source>Value to</source>
         <translation>Значення до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/axes_dialog.py" line="129"/>
         <source>The value axis must end above where it begins.</source>
         <translation>Вісь значень має закінчуватися вище за свій початок.</translation>
     </message>
@@ -292,22 +234,18 @@
 <context>
     <name>BandwidthFigure</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="66"/>
         <source>Dashed: the ratio 1/√2 and the required frequency; solid: the −3 dB frequency found.</source>
         <translation>Штрихові: відношення 1/√2 і потрібна частота; суцільна: знайдена частота −3 дБ.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="74"/>
         <source>Amplitude against frequency</source>
         <translation>Амплітуда залежно від частоти</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="75"/>
         <source>Frequency, Hz</source>
         <translation>Частота, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="76"/>
         <source>Ratio to the reference</source>
         <translation>Відношення до опорної</translation>
     </message>
@@ -315,253 +253,202 @@
 <context>
     <name>BandwidthPage</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="80"/>
         <source>Record at each generator frequency</source>
         <translation>Записати на кожній частоті генератора</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="81"/>
         <source>The session&apos;s recordings</source>
         <translation>Записи сеансу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="82"/>
         <source>A CSV of f_Hz, amplitude_V</source>
         <translation>CSV з f_Hz, amplitude_V</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="87"/>
         <source>Generator frequencies in Hz, in the order they are set</source>
         <translation>Частоти генератора в Гц, у порядку встановлення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="89"/>
         <source>The simulator&apos;s generator; on the bench, set it on the generator</source>
         <translation>Генератор симулятора; на стенді встановіть частоту на генераторі</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="91"/>
         <source>Start</source>
         <translation>Пуск</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="95"/>
         <source>Frequencies (Hz):</source>
         <translation>Частоти (Гц):</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="96"/>
         <source>Amplitude:</source>
         <translation>Амплітуда:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="97"/>
         <source>Length at each frequency:</source>
         <translation>Тривалість на кожній частоті:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="100"/>
         <source>Fit the sines</source>
         <translation>Апроксимувати синусоїди</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="106"/>
         <source>Recordings that say their generator frequency: a generator event, f_Hz=… in the notes, or a name such as “50 Hz”.</source>
         <translation>Записи, що вказують частоту генератора: подія генератора, f_Hz=… у примітках або назва на кшталт «50 Гц».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="115"/>
         <source>Open a CSV of f_Hz, amplitude_V…</source>
         <translation>Відкрити CSV з f_Hz, amplitude_V…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="120"/>
         <source>Left out after the generator changes inside a recording</source>
         <translation>Відкидається після зміни частоти генератора всередині запису</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="127"/>
         <source>Amplitudes</source>
         <translation>Амплітуди</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="129"/>
         <source>From:</source>
         <translation>Джерело:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="131"/>
         <source>Channel:</source>
         <translation>Канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="132"/>
         <source>Settle after a change:</source>
         <translation>Усталення після зміни:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="133"/>
         <source>Reference:</source>
         <translation>Опорна:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="134"/>
         <source>Required −3 dB:</source>
         <translation>Потрібна −3 дБ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="147"/>
         <source>Nothing to set: start the check.</source>
         <translation>Нічого встановлювати: почніть перевірку.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="161"/>
         <source>Save picture…</source>
         <translation>Зберегти зображення…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="162"/>
         <source>Export table…</source>
         <translation>Експортувати таблицю…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="164"/>
         <source>Kept:</source>
         <translation>Збережено:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="208"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="459"/>
         <source>No frequency check yet.</source>
         <translation>Частотної перевірки ще немає.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="227"/>
         <source>Give at least two frequencies in Hz, separated by commas: “20, 50, 100”.</source>
         <translation>Задайте щонайменше дві частоти в Гц через кому: «20, 50, 100».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="233"/>
         <source>Sample rate {0:g} S/s (Settings: Step and Points).</source>
         <translation>Частота дискретизації {0:g} відл./с (Параметри: Крок і Точки).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="240"/>
         <source>It cannot show {0:g} Hz: raise it above {1:g} S/s.</source>
         <translation>Вона не може показати {0:g} Гц: підніміть її вище {1:g} відл./с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="265"/>
         <source>A recording is going on: stop it before starting the check.</source>
         <translation>Іде запис: зупиніть його, перш ніж почати перевірку.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="285"/>
         <source>Frequency {0} of {1}</source>
         <translation>Частота {0} з {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="287"/>
         <source>Set the generator to this frequency, then press Enter.</source>
         <translation>Встановіть генератор на цю частоту, потім натисніть Enter.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="289"/>
         <source>The simulator&apos;s generator is set by the program.</source>
         <translation>Генератор симулятора встановлює програма.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="291"/>
         <source>f = {0:g} Hz</source>
         <translation>f = {0:g} Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="294"/>
         <source>Recording {0:g} s…</source>
         <translation>Запис {0:g} с…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="312"/>
         <source>Every frequency is recorded.</source>
         <translation>Усі частоти записано.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="312"/>
         <source>Done</source>
         <translation>Готово</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="315"/>
         <source>Check stopped ({0}).</source>
         <translation>Перевірку зупинено ({0}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="315"/>
         <source>stopped</source>
         <translation>зупинено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="337"/>
         <source>Fitting the sines…</source>
         <translation>Апроксимація синусоїд…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="373"/>
         <source>−3 dB at {0:.1f} Hz: {1} (required ≥ {2:g} Hz)</source>
         <translation>−3 дБ на {0:.1f} Гц: {1} (потрібно ≥ {2:g} Гц)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="380"/>
         <source>Above {0:g} Hz, the highest measured: {1} (required ≥ {2:g} Hz)</source>
         <translation>Вище {0:g} Гц, найвищої виміряної: {1} (потрібно ≥ {2:g} Гц)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="405"/>
         <source>f, Hz</source>
         <translation>f, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="406"/>
         <source>fitted f, Hz</source>
         <translation>апроксимована f, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="407"/>
         <source>amplitude, V</source>
         <translation>амплітуда, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="409"/>
         <source>ratio</source>
         <translation>відношення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="411"/>
         <source>phase, °</source>
         <translation>фаза, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="412"/>
         <source>source</source>
         <translation>джерело</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="420"/>
         <source>Frequency check — {0:%Y-%m-%d %H:%M}</source>
         <translation>Частотна перевірка — {0:%Y-%m-%d %H:%M}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="422"/>
         <source>Kept in the session as “{0}”.</source>
         <translation>Збережено в сеансі як «{0}».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="478"/>
         <source>Save picture</source>
         <translation>Зберегти зображення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/bandwidth_page.py" line="487"/>
         <source>Export the table</source>
         <translation>Експортувати таблицю</translation>
     </message>
@@ -569,381 +456,300 @@
 <context>
     <name>Calibration</name>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/apply.py" line="68"/>
         <source>This calibration leaves the bias Δa undetermined, so it gives no offset to apply; calibrate with positions at two tilts h.</source>
         <translation>Ця калібровка не визначає зміщення Δa, тож не дає поправки нуля; калібруйте з положеннями при двох нахилах h.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/apply.py" line="78"/>
         <source>The scale factor is zero or not a number.</source>
         <translation>Масштабний коефіцієнт дорівнює нулю або не є числом.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/bandwidth.py" line="66"/>
         <source>{f:g} Hz cannot be measured at {rate:g} samples/s: the frequency must be below half the sample rate.</source>
         <translation>{f:g} Гц не можна виміряти при {rate:g} відл./с: частота має бути нижчою за половину частоти дискретизації.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/bandwidth.py" line="79"/>
         <source>The recording at {f:g} Hz holds fewer than {cycles} cycles of the sine.</source>
         <translation>Запис на {f:g} Гц містить менше ніж {cycles} періодів синусоїди.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/bandwidth.py" line="169"/>
         <source>The frequency check needs amplitudes at two frequencies at least (got {n}).</source>
         <translation>Частотній перевірці потрібні амплітуди щонайменше на двох частотах (отримано {n}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/bandwidth.py" line="179"/>
         <source>Two recordings are at the same frequency; keep one of them.</source>
         <translation>Два записи мають однакову частоту; залиште один із них.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/bandwidth.py" line="186"/>
         <source>Frequencies and amplitudes must be positive numbers.</source>
         <translation>Частоти й амплітуди мають бути додатними числами.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/bandwidth.py" line="198"/>
         <source>No amplitude at {ref:g} Hz: ratios are to the lowest frequency, {low:g} Hz.</source>
         <translation>Немає амплітуди на {ref:g} Гц: відношення взято до найнижчої частоти, {low:g} Гц.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/bandwidth.py" line="220"/>
         <source>The amplitude did not fall by 3 dB up to {high:g} Hz: the −3 dB frequency is higher.</source>
         <translation>Амплітуда не впала на 3 дБ до {high:g} Гц: частота −3 дБ вища.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/factory.py" line="127"/>
         <source>Position {number} has no readings.</source>
         <extracomment>(h, δ) of positions 1–4</extracomment>
         <translation>Положення {number} не має відліків.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/factory.py" line="133"/>
-        <location filename="../../gyrosoft/analysis/calibration/least_squares.py" line="186"/>
         <source>A reading is not a finite number.</source>
         <translation>Відлік не є скінченним числом.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/factory.py" line="137"/>
         <source>Positions 1 and 2 read the same: the scale factor is zero.</source>
         <translation>Положення 1 і 2 дають однакові відліки: масштабний коефіцієнт дорівнює нулю.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/factory.py" line="145"/>
         <source>Positions {positions} have a single reading: no spread, so no uncertainties.</source>
         <translation>Положення {positions} мають по одному відліку: розкиду немає, тож немає й невизначеностей.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/factory.py" line="155"/>
         <source>U1 is below U2: the sensor reads −g with its axis up (mounted or wired the other way round); Ku is negative.</source>
         <translation>U1 менше за U2: датчик показує −g віссю чутливості вгору (встановлений або підключений навпаки); Ku від&apos;ємний.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/fourier.py" line="86"/>
         <source>The Fourier reduction needs a full turn in equal steps: {n} positions should be {step:g}° apart.</source>
         <translation>Фур&apos;є-обробці потрібен повний оберт рівними кроками: {n} положень мають бути через {step:g}°.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/fourier.py" line="107"/>
         <source>The Fourier reduction needs at least {needed} positions of a full turn (got {n}).</source>
         <translation>Фур&apos;є-обробці потрібно щонайменше {needed} положень повного оберту (отримано {n}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/fourier.py" line="119"/>
         <source>At h = 90° turning the table does not change the input.</source>
         <translation>При h = 90° поворот стола не змінює вхідної дії.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/fourier.py" line="158"/>
         <source>The output does not follow the turn: K1 is zero.</source>
         <translation>Вихід не відстежує поворот: K1 дорівнює нулю.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/fourier.py" line="163"/>
         <source>At h = {h:g}° the constant input sin h on the y axis adds its own terms to the DC coefficient (and Kzy·sin h to the first harmonic).</source>
         <translation>При h = {h:g}° стала вхідна дія sin h по осі y додає власні члени до сталого коефіцієнта (і Kzy·sin h до першої гармоніки).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/fourier.py" line="173"/>
         <source>One turn gives K0 + (K2 + Kxx)·c²/2 and K2 − Kxx, not K0, K2 and Kxx apart.</source>
         <translation>Один оберт дає K0 + (K2 + Kxx)·c²/2 і K2 − Kxx, а не K0, K2 і Kxx окремо.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/least_squares.py" line="180"/>
         <source>Least squares needs positions, each with h, δ and a reading.</source>
         <translation>Методу найменших квадратів потрібні положення, кожне з h, δ і відліком.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/least_squares.py" line="189"/>
         <source>The nominal scale factor must be a non-zero number.</source>
         <translation>Номінальний масштабний коефіцієнт має бути ненульовим числом.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/least_squares.py" line="195"/>
         <source>These positions do not determine the scale factor K (cos δ cos h does not vary independently of the other columns); no parameter can be given.</source>
         <translation>Ці положення не визначають масштабний коефіцієнт K (cos δ cos h не змінюється незалежно від інших стовпців); жоден параметр не можна дати.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/least_squares.py" line="224"/>
         <source>The residuals scatter {ratio:.1f} times more than the readings do: the model misses something (angle errors, terms not modelled, a disturbed position).</source>
         <translation>Залишки розкидані в {ratio:.1f} раза більше, ніж відліки: модель щось пропускає (похибки кутів, незмодельовані члени, порушене положення).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/least_squares.py" line="236"/>
         <source>Uncertainties come from the readings&apos; spread, as no position is to spare.</source>
         <translation>Невизначеності взято з розкиду відліків, бо зайвих положень немає.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/least_squares.py" line="297"/>
         <source>Positions at (h, δ) = {positions} stand out from the fit (externally studentized residual beyond the 5 % Bonferroni limit): measure them again.</source>
         <translation>Положення (h, δ) = {positions} вибиваються з апроксимації (зовнішньо стьюдентизований залишок за межею Бонферроні 5 %): виміряйте їх знову.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="54"/>
         <source>Unknown model term {term} (known: {known}).</source>
         <extracomment>IEEE Std 1293 terms in the table&apos;s axes (input z, cross axes x and y), as functions of (a_z, a_x, a_y)</extracomment>
         <translation>Невідомий член моделі {term} (відомі: {known}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="210"/>
         <source>The manual&apos;s first two columns are identical (cos δ cos h): Kz and Kz·δM enter only as K = Kz(1 + δM); no plan can determine them apart, only K.</source>
         <translation>Перші два стовпці посібника однакові (cos δ cos h): Kz і Kz·δM входять лише як K = Kz(1 + δM); жоден план не визначить їх окремо, лише K.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="220"/>
         <source>δM is given against the nominal scale factor: δM = K/Kz_nom − 1.</source>
         <translation>δM задано відносно номінального масштабного коефіцієнта: δM = K/Kz_nom − 1.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="228"/>
         <source>δM needs a nominal (passport) scale factor to compare K with; none was given.</source>
         <translation>Для δM потрібен номінальний (паспортний) масштабний коефіцієнт, з яким порівняти K; його не задано.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="240"/>
         <source>All positions are at h = 0°, where the −sin h column is zero: μ34 does not affect any reading and stays undetermined (Δa is determined). Add positions at a second tilt h.</source>
         <translation>Усі положення при h = 0°, де стовпець −sin h нульовий: μ34 не впливає на жоден відлік і лишається невизначеним (Δa визначено). Додайте положення при другому нахилі h.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="251"/>
         <source>All positions are at one tilt h = {h:g}°: the constant and −sin h columns are proportional, so Δa and μ34 are confounded (only Δa − μ34·sin h is determined). Add positions at a second tilt h.</source>
         <translation>Усі положення при одному нахилі h = {h:g}°: стовпці сталої і −sin h пропорційні, тож Δa і μ34 змішані (визначено лише Δa − μ34·sin h). Додайте положення при другому нахилі h.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="263"/>
         <source>{parameter} does not affect any reading at these positions.</source>
         <translation>{parameter} не впливає на жоден відлік у цих положеннях.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="272"/>
         <source>{parameters} cannot be told apart by these positions: they enter only together.</source>
         <translation>{parameters} не розрізнити за цими положеннями: вони входять лише разом.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="282"/>
         <source>K is not determined, so neither are Δa, μ33, μ34 and the other terms, which are ratios to it.</source>
         <translation>K не визначено, отже, не визначено й Δa, μ33, μ34 та інші члени, які є відношеннями до нього.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="292"/>
         <source>No position to spare (positions {n} ≤ rank {rank}): the fit passes through every reading and cannot check itself; add positions.</source>
         <translation>Зайвих положень немає (положень {n} ≤ рангу {rank}): апроксимація проходить через кожен відлік і не може себе перевірити; додайте положення.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="312"/>
         <source>A plan needs positions, each with its h and δ.</source>
         <translation>Планові потрібні положення, кожне з h і δ.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="323"/>
         <source>a_z² + a_x² + a_y² = 1 at every position: K2, Kxx, Kyy and Δa can never all be separated; leave one of the three terms out.</source>
         <translation>a_z² + a_x² + a_y² = 1 у кожному положенні: K2, Kxx, Kyy і Δa ніколи не розділити всі; вилучіть один із трьох членів.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plan.py" line="334"/>
         <source>The plan is ill-conditioned (condition number {cond:.3g}): the positions barely separate some parameters, whose uncertainties will be large.</source>
         <translation>План погано обумовлений (число обумовленості {cond:.3g}): положення ледве розділяють деякі параметри, їхні невизначеності будуть великими.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plans.py" line="23"/>
         <source>The step must divide {span:g}° into whole steps (got {step:g}°).</source>
         <translation>Крок має ділити {span:g}° на цілу кількість кроків (отримано {step:g}°).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/plans.py" line="46"/>
         <source>A full turn needs at least {needed} steps (got {n}).</source>
         <translation>Повному оберту потрібно щонайменше {needed} кроків (отримано {n}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/static_fit.py" line="162"/>
         <source>The static characteristic needs at least 3 positions (got {n}).</source>
         <translation>Статичній характеристиці потрібно щонайменше 3 положення (отримано {n}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/static_fit.py" line="174"/>
         <source>All positions give the same input ({input:g} g): no characteristic to fit.</source>
         <translation>Усі положення дають однакову вхідну дію ({input:g} g): немає характеристики для апроксимації.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/static_fit.py" line="195"/>
         <source>Only {distinct} distinct inputs: the line&apos;s residuals say little about nonlinearity.</source>
         <translation>Лише {distinct} різних вхідних дій: залишки прямої мало кажуть про нелінійність.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/static_fit.py" line="216"/>
         <source>K2 needs at least {needed} distinct inputs and 4 positions; this plan has {distinct} and {n}.</source>
         <translation>Для K2 потрібно щонайменше {needed} різних вхідних дій і 4 положення; у цьому плані {distinct} і {n}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/calibration/static_fit.py" line="229"/>
         <source>Misalignment is not in this model: its share of each reading (−μ33·sin δ cos h − μ34·sin h) shows in the residuals, the nonlinearity and K2; the least-squares calibration separates it.</source>
         <translation>Неспіввісність не входить у цю модель: її частка в кожному відліку (−μ33·sin δ cos h − μ34·sin h) видна в залишках, нелінійності й K2; калібровка методом найменших квадратів її відокремлює.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/bandwidth.py" line="132"/>
         <source>Recording {name!r} does not say its generator frequency (no generator event, no f_Hz=… in its notes, its name not “50 Hz”): left out.</source>
         <translation>Запис {name!r} не вказує частоти генератора (немає події генератора, немає f_Hz=… у примітках, назва не «50 Гц»): відкинуто.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/bandwidth.py" line="146"/>
         <source>Recording {name!r}: {reason} Left out.</source>
         <translation>Запис {name!r}: {reason} Відкинуто.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/bandwidth.py" line="167"/>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="86"/>
-        <location filename="../../gyrosoft/studies/positions_csv.py" line="46"/>
         <source>It cannot be read ({reason}).</source>
         <translation>Його не вдається прочитати ({reason}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/bandwidth.py" line="173"/>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="96"/>
-        <location filename="../../gyrosoft/studies/positions_csv.py" line="56"/>
         <source>The file is empty.</source>
         <translation>Файл порожній.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/bandwidth.py" line="181"/>
         <source>The header has no column {column} (the frequency table needs f_Hz, amplitude_V).</source>
         <translation>У заголовку немає стовпця {column} (таблиці частот потрібні f_Hz, amplitude_V).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/bandwidth.py" line="199"/>
         <source>Row {row}: f_Hz and amplitude_V must be numbers.</source>
         <translation>Рядок {row}: f_Hz і amplitude_V мають бути числами.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="109"/>
         <source>Position {number} (h = {h:g}°, δ = {delta:g}°): codes clipped, left out.</source>
         <translation>Положення {number} (h = {h:g}°, δ = {delta:g}°): коди обмежено краєм діапазону, відкинуто.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="117"/>
         <source>Position {number} (h = {h:g}°, δ = {delta:g}°): left out.</source>
         <translation>Положення {number} (h = {h:g}°, δ = {delta:g}°): відкинуто.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="130"/>
         <source>Position {number} (h = {h:g}°, δ = {delta:g}°): {lost} samples were lost.</source>
         <translation>Положення {number} (h = {h:g}°, δ = {delta:g}°): втрачено {lost} відліків.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="141"/>
         <source>Position {number} (h = {h:g}°, δ = {delta:g}°): its spread is far above the others&apos;; measure it again.</source>
         <translation>Положення {number} (h = {h:g}°, δ = {delta:g}°): його розкид значно більший, ніж в інших; виміряйте його знову.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="156"/>
         <source>Too few positions: {n} usable, at least {needed} needed.</source>
         <translation>Замало положень: придатних {n}, потрібно щонайменше {needed}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="193"/>
         <source>The factory method needs positions 1–4 (h = 0°; δ = 0°, 180°, 90°, 270°); missing: {missing}.</source>
         <translation>Заводській методиці потрібні положення 1–4 (h = 0°; δ = 0°, 180°, 90°, 270°); бракує: {missing}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="214"/>
         <source>The Fourier reduction needs every position at one tilt h.</source>
         <translation>Фур&apos;є-обробці потрібні всі положення при одному нахилі h.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/calibration.py" line="241"/>
         <source>All positions are at the same angles: there is nothing to calibrate by.</source>
         <translation>Усі положення при однакових кутах: калібрувати нема за чим.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="28"/>
         <source>Line {line}: an angle is not a number.</source>
         <translation>Рядок {line}: кут не є числом.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="33"/>
         <source>Line {line}: the tilt h must be 0…90° (got {h:g}°).</source>
         <translation>Рядок {line}: нахил h має бути 0…90° (отримано {h:g}°).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="58"/>
         <source>Line {line}: expected two numbers, h and δ (got {text!r}).</source>
         <translation>Рядок {line}: очікувалося два числа, h і δ (отримано {text!r}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="67"/>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="129"/>
         <source>The plan has no positions.</source>
         <translation>План не має положень.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="78"/>
-        <location filename="../../gyrosoft/studies/positions_csv.py" line="38"/>
         <source>The file is larger than {mb} MB.</source>
         <translation>Файл більший за {mb} МБ.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="104"/>
         <source>The header has no column {column} (a plan needs h_deg and delta_deg).</source>
         <translation>У заголовку немає стовпця {column} (планові потрібні h_deg і delta_deg).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/plan_text.py" line="121"/>
         <source>Line {line}: h_deg and delta_deg must be numbers.</source>
         <translation>Рядок {line}: h_deg і delta_deg мають бути числами.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/positions.py" line="248"/>
         <source>Recording {name!r} has no channel {channel}.</source>
         <translation>Запис {name!r} не має каналу {channel}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/positions.py" line="258"/>
         <source>Recording {name!r} says nothing of the head&apos;s angles (no head events, no h_deg=…, delta_deg=… in its name or notes): left out.</source>
         <translation>Запис {name!r} нічого не каже про кути головки (немає подій головки, немає h_deg=…, delta_deg=… у назві чи примітках): відкинуто.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/positions.py" line="271"/>
         <source>Recording {name!r} is shorter than one measurement: left out.</source>
         <translation>Запис {name!r} коротший за одне вимірювання: відкинуто.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/positions_csv.py" line="64"/>
         <source>The header has no column {column} (a positions CSV needs h_deg, delta_deg, U_V).</source>
         <translation>У заголовку немає стовпця {column} (CSV положень потрібні h_deg, delta_deg, U_V).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/positions_csv.py" line="87"/>
         <source>Row {row}: {column} is not a number ({text!r}).</source>
         <translation>Рядок {row}: {column} не є числом ({text!r}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/positions_csv.py" line="96"/>
         <source>The file has a header but no rows.</source>
         <translation>Файл має заголовок, але не має рядків.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/still_spans.py" line="122"/>
         <source>Found {found} still segments in the recording, but {given} positions&apos; angles given.</source>
         <translation>У записі знайдено {found} нерухомих ділянок, але задано кути {given} положень.</translation>
     </message>
@@ -951,37 +757,30 @@
 <context>
     <name>CalibrationFigure</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="21"/>
         <source>Residuals: dashed ±2σ, outliers in red. Output: the positions and the fitted line.</source>
         <translation>Залишки: штрихові ±2σ, викиди червоним. Вихід: положення й апроксимувальна пряма.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="27"/>
         <source>Residuals per position</source>
         <translation>Залишки за положеннями</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="28"/>
         <source>Position</source>
         <translation>Положення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="28"/>
         <source>Residual, mV</source>
         <translation>Залишок, мВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="29"/>
         <source>Output against input</source>
         <translation>Вихід залежно від входу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="30"/>
         <source>a = cos δ cos h, g</source>
         <translation>a = cos δ cos h, g</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_plots.py" line="30"/>
         <source>U, V</source>
         <translation>U, В</translation>
     </message>
@@ -989,57 +788,46 @@
 <context>
     <name>CalibrationTab</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/tab.py" line="26"/>
         <source>Positions and results</source>
         <translation>Положення й результати</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/tab.py" line="27"/>
         <source>Frequency check</source>
         <translation>Частотна перевірка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/tables.py" line="70"/>
         <source>Export the table</source>
         <translation>Експортувати таблицю</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/tables.py" line="72"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/tables.py" line="83"/>
         <source>Save picture</source>
         <translation>Зберегти зображення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/tables.py" line="85"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="54"/>
         <source>not determined</source>
         <translation>не визначено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="62"/>
         <source>pass</source>
         <translation>відповідає</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="63"/>
         <source>fail</source>
         <translation>не відповідає</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="64"/>
         <source>inconclusive</source>
         <translation>невизначено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/texts.py" line="70"/>
         <source>h = {0:g}°, δ = {1:g}°</source>
         <translation>h = {0:g}°, δ = {1:g}°</translation>
     </message>
@@ -1047,28 +835,23 @@
 <context>
     <name>Channels</name>
     <message>
-        <location filename="../../gyrosoft/channels.py" line="77"/>
         <source>The name must be 1 to {0} characters.</source>
         <extracomment>AT-1104 datasheet: a current output of 1 mA/g (± 15 %), made a voltage by the load resistor. AT-1104 temperature output: −2.7 V at normal conditions (20 °C), 8 mV/°C. Where scale and offset come from (&quot;&quot;, &quot;nominal …&quot;, &quot;calibration …&quot;), for the exports&apos; metadata.</extracomment>
         <translation>Назва має містити від 1 до {0} символів.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/channels.py" line="81"/>
         <source>The unit must be at most {0} characters.</source>
         <translation>Одиниця має містити не більше {0} символів.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/channels.py" line="85"/>
         <source>The scale must be a number from 1e-12 to 1e12, not 0.</source>
         <translation>Масштаб має бути числом від 1e-12 до 1e12, не 0.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/channels.py" line="88"/>
         <source>The offset must be a number within ±1e12.</source>
         <translation>Зсув має бути числом у межах ±1e12.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/channels.py" line="92"/>
         <source>The range&apos;s top must be above its bottom.</source>
         <translation>Верх діапазону має бути вищим за низ.</translation>
     </message>
@@ -1076,98 +859,78 @@
 <context>
     <name>ChannelsDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="46"/>
         <source>Channels</source>
         <translation>Канали</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="52"/>
         <source>Shown</source>
         <translation>Показано</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="53"/>
         <source>Name</source>
         <translation>Назва</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="54"/>
         <source>Unit</source>
         <translation>Одиниця</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="55"/>
         <source>Scale, unit/V</source>
         <translation>Масштаб, од./В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="56"/>
         <source>Offset, unit</source>
         <translation>Зсув, од.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="57"/>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="147"/>
         <source>Colour</source>
         <translation>Колір</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="58"/>
         <source>Auto range</source>
         <translation>Автодіапазон</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="59"/>
         <source>Range from</source>
         <translation>Діапазон від</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="60"/>
         <source>Range to</source>
         <translation>Діапазон до</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="79"/>
         <source>The load resistor that makes the AT-1104&apos;s current a voltage</source>
         <translation>Навантажувальний резистор, що перетворює струм AT-1104 на напругу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="80"/>
         <source>In g (1 mA/g over R)</source>
         <translation>У g (1 мА/g на R)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="82"/>
         <source>In °C (temperature output)</source>
         <translation>У °C (температурний вихід)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="84"/>
         <source>In volts</source>
         <translation>У вольтах</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="87"/>
         <source>Selected channel:</source>
         <translation>Вибраний канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="89"/>
         <source>R =</source>
         <translation>R =</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="107"/>
         <source>value = scale × volts + offset. Codes and volts are always kept; the unit is how plots, statistics and exports show them.</source>
         <translation>значення = масштаб × вольти + зсув. Коди й вольти зберігаються завжди; одиниця — це те, як їх показують графіки, статистика й експорт.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="139"/>
         <source>Double-click to choose the colour</source>
         <translation>Двічі клацніть, щоб вибрати колір</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/channels_dialog.py" line="185"/>
         <source>Channel {0}: {1}</source>
         <translation>Канал {0}: {1}</translation>
     </message>
@@ -1175,52 +938,42 @@
 <context>
     <name>CorrelationView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="30"/>
         <source>Autocorrelation (task 9)</source>
         <translation>Автокореляція (завдання 9)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="30"/>
         <source>lag, s</source>
         <translation>зсув, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="30"/>
         <source>K(τ), V²</source>
         <translation>K(τ), В²</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="33"/>
         <source>Biased: sums / N</source>
         <translation>Зміщена: суми / N</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="34"/>
         <source>Unbiased: sums / (N − k)</source>
         <translation>Незміщена: суми / (N − k)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="37"/>
         <source>measured</source>
         <translation>виміряна</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="38"/>
         <source>model</source>
         <translation>модель</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="58"/>
         <source>No autocorrelation in this result (spectra were not asked for).</source>
         <translation>У цьому результаті немає автокореляції (спектри не замовляли).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="68"/>
         <source>{0}, fitted to the ACF</source>
         <translation>{0}, апроксимована за АКФ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="72"/>
         <source>Products within each of {0} gap-free segment(s), {1} samples, about their mean {2} V; lags 0 … {3} s ({4} lags).</source>
         <translation>Добутки в межах кожного з {0} відрізків без пропусків, {1} відліків, відносно їхнього середнього {2} В; зсуви 0 … {3} с ({4} зсувів).</translation>
     </message>
@@ -1228,22 +981,18 @@
 <context>
     <name>CsvSource</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="151"/>
         <source>Open a positions CSV…</source>
         <translation>Відкрити CSV положень…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="159"/>
         <source>A header with h_deg, delta_deg and U_V (other columns ignored), one row per measurement; consecutive rows at the same angles are one position.</source>
         <translation>Заголовок з h_deg, delta_deg і U_V (інші стовпці ігноруються), один рядок на вимірювання; послідовні рядки з однаковими кутами — одне положення.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="171"/>
         <source>Open a positions CSV</source>
         <translation>Відкрити CSV положень</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="171"/>
         <source>CSV files (*.csv *.txt);;All files (*)</source>
         <translation>Файли CSV (*.csv *.txt);;Усі файли (*)</translation>
     </message>
@@ -1251,178 +1000,143 @@
 <context>
     <name>DevicePanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="73"/>
         <source>Simulator of the bench</source>
         <translation>Симулятор стенда</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="74"/>
         <source>Serial port (ADC board)</source>
         <translation>Послідовний порт (плата АЦП)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="75"/>
         <source>Replay a recorded file</source>
         <translation>Відтворити записаний файл</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="85"/>
         <source>e.g. seed=3, white_v=0.002 (empty: defaults)</source>
         <extracomment>Each field&apos;s message line, by field: &quot;sim_options&quot;, &quot;port&quot;, &quot;baud&quot;, &quot;replay_file&quot;, and &quot;device&quot; for what belongs to no field shown (an option kept from a typed spec).</extracomment>
         <translation>напр., seed=3, white_v=0.002 (порожньо: типові)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="88"/>
         <source>Options:</source>
         <translation>Параметри:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="93"/>
         <source>A port, or any pyserial URL: socket://host:port, rfc2217://…, loop://</source>
         <translation>Порт або будь-яка URL-адреса pyserial: socket://host:port, rfc2217://…, loop://</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="94"/>
         <source>Refresh</source>
         <translation>Оновити</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="106"/>
         <source>Binary frames (every lost sample detected)</source>
         <translation>Двійкові кадри (виявляється кожен втрачений відлік)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="107"/>
         <source>ASCII lines (cannot detect a lost line)</source>
         <translation>Рядки ASCII (втрачений рядок не виявити)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="109"/>
         <source>ADC codes</source>
         <translation>Коди АЦП</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="110"/>
         <source>Volts</source>
         <translation>Вольти</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="113"/>
         <source>Reconnect automatically</source>
         <translation>Перепідключатися автоматично</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="114"/>
         <source>When the port vanishes, wait for it and resume as a new segment</source>
         <translation>Коли порт зникає, чекати на нього й продовжити новим сегментом</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="117"/>
         <source>Port:</source>
         <translation>Порт:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="118"/>
         <source>Baud rate:</source>
         <translation>Швидкість, бод:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="119"/>
         <source>DTR:</source>
         <translation>DTR:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="120"/>
         <source>RTS:</source>
         <translation>RTS:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="121"/>
         <source>Stream:</source>
         <translation>Потік:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="122"/>
         <source>ASCII values are:</source>
         <translation>Значення ASCII — це:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="123"/>
         <source>ADC resolution, bits:</source>
         <translation>Розрядність АЦП, біт:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="128"/>
         <source>Browse…</source>
         <translation>Огляд…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="135"/>
         <source>File:</source>
         <translation>Файл:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="172"/>
         <source>As the driver sets it</source>
         <translation>Як встановлює драйвер</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="173"/>
         <source>On</source>
         <translation>Увімк.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="174"/>
         <source>Off</source>
         <translation>Вимк.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="240"/>
         <source>Replay a recording</source>
         <translation>Відтворити запис</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="242"/>
         <source>Recordings (*.txt *.tsv *.xlsx)</source>
         <translation>Записи (*.txt *.tsv *.xlsx)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="288"/>
         <source>Choose the file to replay.</source>
         <translation>Виберіть файл для відтворення.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="291"/>
         <source>There is no file “{0}”: choose the file to replay.</source>
         <translation>Файлу «{0}» немає: виберіть файл для відтворення.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="296"/>
         <source>Choose the port the board is connected to.</source>
         <translation>Виберіть порт, до якого підключено плату.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="299"/>
         <source>No serial port was found: connect the board and press Refresh, or type the port&apos;s name.</source>
         <translation>Послідовного порту не знайдено: підключіть плату й натисніть «Оновити» або введіть назву порту.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="306"/>
         <source>“{0}” is not a baud rate: choose one from the list, or type a whole number from {1} to {2}.</source>
         <translation>«{0}» — не швидкість передачі: виберіть зі списку або введіть ціле число від {1} до {2}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="320"/>
         <source>These simulator options cannot be used: {0}.</source>
         <translation>Ці параметри симулятора не можна використати: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="323"/>
         <source>These port options cannot be used: {0}.</source>
         <translation>Ці параметри порту не можна використати: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/device_panel.py" line="340"/>
         <source>Binary frames always carry ADC codes: this is for ASCII lines.</source>
         <translation>Двійкові кадри завжди несуть коди АЦП: це для рядків ASCII.</translation>
     </message>
@@ -1430,37 +1144,30 @@
 <context>
     <name>Engine</name>
     <message>
-        <location filename="../../gyrosoft/acquisition/engine.py" line="44"/>
         <source>stopped by the user</source>
         <translation>зупинено користувачем</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/acquisition/engine.py" line="45"/>
         <source>recording length reached</source>
         <translation>досягнуто тривалості запису</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/acquisition/engine.py" line="46"/>
         <source>end of the device&apos;s data</source>
         <translation>кінець даних пристрою</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/acquisition/engine.py" line="47"/>
         <source>the recording filled the memory set aside for it: export it, then start again</source>
         <translation>запис заповнив виділену для нього пам&apos;ять: експортуйте його, потім почніть знову</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/acquisition/engine.py" line="51"/>
         <source>write error: {0}</source>
         <translation>помилка запису: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/acquisition/engine.py" line="52"/>
         <source>device error: {0}: not back by the end of the recording length ({1:g} s)</source>
         <translation>помилка пристрою: {0}: не відновився до кінця тривалості запису ({1:g} с)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/acquisition/engine.py" line="55"/>
         <source>device error: the device sent nothing in the last {0:g} s of the recording length</source>
         <translation>помилка пристрою: пристрій нічого не надсилав в останні {0:g} с тривалості запису</translation>
     </message>
@@ -1468,108 +1175,86 @@
 <context>
     <name>ExportDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="48"/>
         <source>Text, tab-separated (*.txt)</source>
         <translation>Текст, розділений табуляцією (*.txt)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="49"/>
         <source>CSV, comma-separated (*.csv)</source>
         <translation>CSV, розділений комами (*.csv)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="50"/>
         <source>MATLAB / Octave (*.mat)</source>
         <translation>MATLAB / Octave (*.mat)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="72"/>
         <source>Export to Excel</source>
         <translation>Експорт в Excel</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="72"/>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="127"/>
         <source>Export</source>
         <translation>Експорт</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="75"/>
         <source>Browse…</source>
         <translation>Огляд…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="86"/>
         <source>Time and one column per channel</source>
         <translation>Час і по стовпцю на канал</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="87"/>
         <source>Old Gyrosoft: channels in rows (up to 16,383 samples)</source>
         <translation>Старий Gyrosoft: канали в рядках (до 16 383 відліків)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="93"/>
         <source>Only the span shown in the plot: {0:.6g} … {1:.6g} s</source>
         <translation>Лише ділянка, показана на графіку: {0:.6g} … {1:.6g} с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="97"/>
         <source>This recording</source>
         <translation>Цей запис</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="100"/>
         <source>The whole session: {0} recordings, a sheet each, and a summary</source>
         <translation>Увесь сеанс: {0} записів, по аркушу на кожен, і зведення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="107"/>
         <source>Point: 0.994 (English Excel, numpy, MATLAB)</source>
         <translation>Крапка: 0.994 (англійський Excel, numpy, MATLAB)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="108"/>
         <source>Comma: 0,994 (Ukrainian and Russian Excel)</source>
         <translation>Кома: 0,994 (український і російський Excel)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="111"/>
         <source>Open the file when done</source>
         <translation>Відкрити файл після завершення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="114"/>
         <source>File:</source>
         <translation>Файл:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="117"/>
         <source>What:</source>
         <translation>Що:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="118"/>
         <source>Layout:</source>
         <translation>Компонування:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="120"/>
         <source>Format:</source>
         <translation>Формат:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="121"/>
         <source>Decimal mark:</source>
         <translation>Десятковий знак:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="154"/>
         <source>Excel workbook (*.xlsx)</source>
         <translation>Книга Excel (*.xlsx)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/export_flow.py" line="163"/>
         <source>Choose a file in an existing folder.</source>
         <translation>Виберіть файл в існуючій теці.</translation>
     </message>
@@ -1577,39 +1262,31 @@
 <context>
     <name>HeadPanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="47"/>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="87"/>
         <source>Set</source>
         <extracomment>The factory method&apos;s four positions, in order: (label, δ in degrees) with h = 0.</extracomment>
         <translation>Встановити</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="54"/>
         <source>Tilt h:</source>
         <translation>Нахил h:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="55"/>
         <source>Rotation δ:</source>
         <translation>Поворот δ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="58"/>
         <source>Position {0}</source>
         <translation>Положення {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="59"/>
         <source>h = 0°, δ = {0:g}°</source>
         <translation>h = 0°, δ = {0:g}°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="87"/>
         <source>Record these angles</source>
         <translation>Записати ці кути</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="92"/>
         <source>Turn the dividing head by hand, then enter the angles it was set to: they are recorded with the data (nothing is moved).</source>
         <translation>Поверніть ділильну головку вручну, потім введіть кути, на які її встановлено: вони записуються разом із даними (нічого не рухається).</translation>
     </message>
@@ -1617,7 +1294,6 @@
 <context>
     <name>Job</name>
     <message>
-        <location filename="../../gyrosoft/ui/jobs.py" line="79"/>
         <source>Cancel</source>
         <extracomment>The work ended: its result (None when cancelled or failed), the error sentence (&quot;&quot; if none) and whether it was cancelled.</extracomment>
         <translation>Скасувати</translation>
@@ -1626,7 +1302,6 @@
 <context>
     <name>LivePlots</name>
     <message>
-        <location filename="../../gyrosoft/ui/plots.py" line="239"/>
         <source>Time</source>
         <extracomment>The user panned or zoomed the time axis by hand (so following the latest data stopped). A cursor moved (its times in seconds, or None when the cursors are off).</extracomment>
         <translation>Час</translation>
@@ -1635,18 +1310,15 @@
 <context>
     <name>LiveSpectrum</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="93"/>
         <source>Live: waiting for a recording to start (Start, or Record and analyse).</source>
         <extracomment>A new live estimate (a Spectrum, or None to hide it) and the sentence saying what it used.</extracomment>
         <translation>Наживо: очікування початку запису (Пуск або «Записати й аналізувати»).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="115"/>
         <source>Live: {0}</source>
         <translation>Наживо: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/live.py" line="122"/>
         <source>Live: the last {0} s up to {1} s — {2} samples, {3} frames of {4}.</source>
         <translation>Наживо: останні {0} с до {1} с — {2} відліків, {3} кадрів з {4}.</translation>
     </message>
@@ -1654,27 +1326,22 @@
 <context>
     <name>LocalGravity</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="27"/>
         <source>The lab&apos;s site (Kyiv, 50.45° N, 180 m)</source>
         <translation>Місце лабораторії (Київ, 50,45° пн. ш., 180 м)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="28"/>
         <source>g =</source>
         <translation>g =</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="29"/>
         <source>At latitude</source>
         <translation>На широті</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="45"/>
         <source>height</source>
         <translation>висота</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/gravity.py" line="74"/>
         <source>Local g: {0:.5f} m/s²</source>
         <translation>Місцеве g: {0:.5f} м/с²</translation>
     </message>
@@ -1682,209 +1349,166 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="114"/>
         <source>Stored device unusable ({0}); using the simulator.</source>
         <translation>Збережений пристрій непридатний ({0}); використовується симулятор.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="131"/>
         <source>Start</source>
         <translation>Пуск</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="134"/>
         <source>Stop</source>
         <translation>Стоп</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="138"/>
         <source>Next position</source>
         <translation>Наступне положення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="145"/>
         <source>Settings…</source>
         <translation>Параметри…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="152"/>
         <source>Channels…</source>
         <translation>Канали…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="159"/>
         <source>Axes…</source>
         <translation>Осі…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="164"/>
         <source>Follow the latest data</source>
         <translation>Стежити за останніми даними</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="167"/>
         <source>Cursors</source>
         <translation>Курсори</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="171"/>
         <source>All channels in one plot</source>
         <translation>Усі канали на одному графіку</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="174"/>
         <source>Table of values</source>
         <translation>Таблиця значень</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="176"/>
         <source>Statistics</source>
         <translation>Статистика</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="180"/>
         <source>Save picture…</source>
         <translation>Зберегти зображення…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="187"/>
         <source>Export to Excel…</source>
         <translation>Експорт в Excel…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="194"/>
         <source>Export to text…</source>
         <translation>Експорт у текст…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="200"/>
         <source>New session</source>
         <translation>Новий сеанс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="207"/>
         <source>Open session…</source>
         <translation>Відкрити сеанс…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="214"/>
         <source>Save session as…</source>
         <translation>Зберегти сеанс як…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="221"/>
         <source>Import a table…</source>
         <translation>Імпортувати таблицю…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="228"/>
         <source>Quit</source>
         <translation>Вийти</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="230"/>
-        <location filename="../../gyrosoft/ui/main_window.py" line="842"/>
         <source>About Gyrosoft</source>
         <translation>Про Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="236"/>
         <source>Acquisition</source>
         <translation>Збирання даних</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="238"/>
         <source>Calibration</source>
         <translation>Калібровка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="240"/>
         <source>Spectra &amp;&amp; noise</source>
         <translation>Спектри та шум</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="260"/>
         <source>Dividing head</source>
         <translation>Ділильна головка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="269"/>
         <source>Recordings</source>
         <translation>Записи</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="275"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="277"/>
         <source>Open recent</source>
         <translation>Нещодавні</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="287"/>
         <source>&amp;Acquisition</source>
         <translation>&amp;Збирання</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="291"/>
         <source>&amp;View</source>
         <translation>&amp;Вигляд</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="303"/>
         <source>Language</source>
         <translation>Мова</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="313"/>
         <source>&amp;Help</source>
         <translation>&amp;Довідка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="315"/>
         <source>Main</source>
         <translation>Основна</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="441"/>
         <source>Cannot start</source>
         <translation>Не вдається почати</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="460"/>
         <source>Starting…</source>
         <translation>Запуск…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="487"/>
         <source>Stopping…</source>
         <translation>Зупинка…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="527"/>
         <source>Recording</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="542"/>
-        <location filename="../../gyrosoft/ui/main_window.py" line="545"/>
         <source>Stopped: {0}</source>
         <translation>Зупинено: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="543"/>
         <source>Acquisition stopped</source>
         <translation>Збирання даних зупинено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="552"/>
         <source>write error</source>
         <translation>помилка запису</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="555"/>
         <source>{0}
 
 The {1} samples recorded before this are kept.</source>
@@ -1893,78 +1517,62 @@ The {1} samples recorded before this are kept.</source>
 {1} відліків, записаних до цього, збережено.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="582"/>
         <source>Simulator</source>
         <translation>Симулятор</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="615"/>
         <source>Gyrosoft</source>
         <translation>Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="617"/>
         <source>Scratch session — Gyrosoft</source>
         <translation>Чернетковий сеанс — Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="619"/>
         <source>{0} — Gyrosoft</source>
         <translation>{0} — Gyrosoft</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="694"/>
         <source>Dividing head: h = {0:g}°, δ = {1:g}°</source>
         <translation>Ділильна головка: h = {0:g}°, δ = {1:g}°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="714"/>
-        <location filename="../../gyrosoft/ui/main_window.py" line="736"/>
         <source>Save picture</source>
         <translation>Зберегти зображення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="716"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="738"/>
         <source>Saved the picture as {0}</source>
         <translation>Зображення збережено як {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="775"/>
         <source>Replace file?</source>
         <translation>Замінити файл?</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="775"/>
         <source>{0} exists. Replace it?</source>
         <translation>{0} існує. Замінити його?</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="806"/>
         <source>Writing {0}…</source>
         <translation>Запис {0}…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="817"/>
         <source>Exported {0} samples to {1}</source>
         <translation>Експортовано {0} відліків у {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="822"/>
         <source>Export cancelled; no file was written.</source>
         <translation>Експорт скасовано; файл не записано.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="824"/>
         <source>Export failed</source>
         <translation>Експорт не вдався</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="845"/>
         <source>Gyrosoft {0}
 
 The lab program for the AT-1104 accelerometer on an optical dividing head: acquisition, statistics and export today, calibration and noise analysis next.</source>
@@ -1973,12 +1581,10 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 Лабораторна програма для акселерометра AT-1104 на оптичній ділильній головці: збирання даних, статистика й експорт, калібровка й аналіз шуму.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="896"/>
         <source>Imported as a new recording of the session</source>
         <translation>Імпортовано як новий запис сеансу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/main_window.py" line="937"/>
         <source>(none yet)</source>
         <translation>(поки немає)</translation>
     </message>
@@ -1986,57 +1592,46 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>MethodBox</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="43"/>
         <source>Factory method</source>
         <translation>Заводська методика</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="44"/>
         <source>Static characteristic</source>
         <translation>Статична характеристика</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="45"/>
         <source>Least squares on the manual&apos;s model</source>
         <translation>Найменші квадрати за моделлю посібника</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="46"/>
         <source>Full turn by Fourier coefficients</source>
         <translation>Повний оберт за коефіцієнтами Фур&apos;є</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="51"/>
         <source>Load resistor R:</source>
         <translation>Навантажувальний резистор R:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="58"/>
         <source>Gives Ki = Ku/R, judged against the datasheet&apos;s 1 mA/g ± 15 %</source>
         <translation>Дає Ki = Ku/R, порівняно з паспортними 1 мА/g ± 15 %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="59"/>
         <source>Nominal K:</source>
         <translation>Номінальний K:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="65"/>
         <source>The passport scale factor: δM = K/K_nominal − 1</source>
         <translation>Паспортний масштабний коефіцієнт: δM = K/K_nominal − 1</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="69"/>
         <source>IEEE Std 1293 term: offered where the plan identifies it</source>
         <translation>Член за IEEE Std 1293: пропонується, де план його ідентифікує</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="81"/>
         <source>Method:</source>
         <translation>Метод:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/method_box.py" line="84"/>
         <source>Extra terms:</source>
         <translation>Додаткові члени:</translation>
     </message>
@@ -2044,88 +1639,71 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>ModelsView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="53"/>
         <source>Models fitted (tasks 11–12)</source>
         <extracomment>The user chose the model to draw (its name).</extracomment>
         <translation>Апроксимовані моделі (завдання 11–12)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="57"/>
         <source>The PSD fits (Whittle likelihood on the Welch estimate, with a white floor) choose the model: the fewest parameters among those within 2 of the lowest AIC; a searched frequency counts 2·ln(bins). The ACF fits (least squares on the unbiased ACF) are the manual&apos;s task 11; their AIC compares them with one another only.</source>
         <translation>Апроксимації СГП (правдоподібність Віттла за оцінкою Велча, з білим рівнем) вибирають модель: найменше параметрів серед тих, що в межах 2 від найменшого AIC; шукана частота рахується як 2·ln(бінів). Апроксимації АКФ (найменші квадрати за незміщеною АКФ) — це завдання 11 посібника; їхній AIC порівнює їх лише між собою.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="66"/>
         <source>Model drawn:</source>
         <translation>Показана модель:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="90"/>
         <source>No models in this result (spectra were not asked for).</source>
         <translation>У цьому результаті немає моделей (спектри не замовляли).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="97"/>
         <source>chosen by AIC: {0}</source>
         <translation>вибрано за AIC: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="99"/>
         <source>no model could be fitted</source>
         <translation>жодну модель не вдалося апроксимувати</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="109"/>
         <source>PSD</source>
         <translation>СГП</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="111"/>
         <source>ACF</source>
         <translation>АКФ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="114"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="115"/>
         <source>Fitted to</source>
         <translation>Апроксимовано за</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="116"/>
         <source>AIC</source>
         <translation>AIC</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="117"/>
         <source>ΔAIC</source>
         <translation>ΔAIC</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="118"/>
         <source>Residual RMS</source>
         <translation>СКЗ залишків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="119"/>
         <source>unit</source>
         <translation>одиниця</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="120"/>
         <source>White floor a, V²/Hz</source>
         <translation>Білий рівень a, В²/Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="121"/>
         <source>Parameters ± standard errors</source>
         <translation>Параметри ± стандартні похибки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/models_view.py" line="136"/>
         <source>{0}: {1};  one-sided {2}.</source>
         <translation>{0}: {1};  однобічний {2}.</translation>
     </message>
@@ -2133,98 +1711,78 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>Noise</name>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/allan.py" line="354"/>
         <source>the confidence must be between 0 and 1, got {confidence}</source>
         <translation>довірча ймовірність має бути між 0 і 1, отримано {confidence}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/allan.py" line="374"/>
         <source>too few samples for an Allan deviation: the longest gap-free run has {n}</source>
         <translation>замало відліків для девіації Аллана: найдовший відрізок без пропусків має {n}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/fitting.py" line="458"/>
         <source>too few spectral bins ({bins}) to fit {params} parameters</source>
         <translation>замало спектральних бінів ({bins}), щоб апроксимувати {params} параметрів</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/fitting.py" line="485"/>
-        <location filename="../../gyrosoft/analysis/noise/fitting.py" line="608"/>
         <source>the fit did not converge</source>
         <translation>апроксимація не збіглася</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/fitting.py" line="590"/>
         <source>too few lags ({lags}) to fit {params} parameters</source>
         <translation>замало зсувів ({lags}), щоб апроксимувати {params} параметрів</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/shaping.py" line="122"/>
         <source>no shaping filter: σ and μ must be positive (σ = {sigma}, μ = {mu})</source>
         <translation>немає формувального фільтра: σ і μ мають бути додатними (σ = {sigma}, μ = {mu})</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/shaping.py" line="137"/>
         <source>not a valid correlation function: |c|·ω0 = {cw0:.4g} exceeds b·μ = {bmu:.4g} (its spectral density would be negative), so no shaping filter exists</source>
         <translation>недопустима кореляційна функція: |c|·ω0 = {cw0:.4g} перевищує b·μ = {bmu:.4g} (її спектральна густина була б від&apos;ємною), тож формувального фільтра не існує</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/spectrum.py" line="125"/>
         <source>unknown window {window!r}</source>
         <translation>невідоме вікно {window!r}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/spectrum.py" line="163"/>
         <source>the Welch segment must be at least 2 samples</source>
         <translation>сегмент Велча має містити щонайменше 2 відліки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/spectrum.py" line="166"/>
         <source>the overlap must be from 0 up to (not including) 1, got {overlap}</source>
         <translation>перекриття має бути від 0 до 1 (не включно), отримано {overlap}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/spectrum.py" line="172"/>
         <source>no gap-free stretch is as long as one Welch segment ({length} samples; the longest has {longest})</source>
         <translation>жоден відрізок без пропусків не довший за один сегмент Велча ({length} відліків; найдовший має {longest})</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/stats.py" line="179"/>
         <source>too few samples: {n} (at least {minimum} are needed)</source>
         <translation>замало відліків: {n} (потрібно щонайменше {minimum})</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/stats.py" line="184"/>
         <source>the signal holds values that are not finite numbers</source>
         <translation>сигнал містить значення, що не є скінченними числами</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/analysis/noise/stats.py" line="189"/>
         <source>the signal is constant ({value} V): it has no random component</source>
         <translation>сигнал сталий ({value} В): у ньому немає випадкової складової</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/noise.py" line="271"/>
         <source>the Allan deviation used {used} of {total} samples (runs too short for 2τ0)</source>
         <translation>девіація Аллана використала {used} з {total} відліків (відрізки закороткі для 2τ0)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/noise.py" line="315"/>
         <source>too few samples for spectra: the longest gap-free run has {n}</source>
         <translation>замало відліків для спектрів: найдовший відрізок без пропусків має {n}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/noise.py" line="327"/>
         <source>Welch&apos;s estimate used {used} of {total} samples (stretches shorter than a frame)</source>
         <translation>оцінка Велча використала {used} з {total} відліків (відрізки, коротші за кадр)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/noise.py" line="341"/>
         <source>the periodogram is left out: {n} samples are more than {limit} (Welch&apos;s stands)</source>
         <translation>періодограму пропущено: {n} відліків більше за {limit} (оцінка Велча лишається)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/studies/noise.py" line="376"/>
         <source>no valid shaping filter to simulate</source>
         <translation>немає допустимого формувального фільтра для моделювання</translation>
     </message>
@@ -2232,144 +1790,115 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>NoiseForm</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="71"/>
         <source>Only the span selected</source>
         <extracomment>The periodogram of a longer span is left out (Welch&apos;s stands): its bins, hundreds of thousands of numbers, would make the result kept in the session megabytes of JSON, which cannot be written or read without holding up the window.</extracomment>
         <translation>Лише вибрана ділянка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="73"/>
         <source>The span selected on the Acquisition tab&apos;s plot: between the cursors, or in view</source>
         <translation>Ділянка, вибрана на графіку вкладки «Збирання даних»: між курсорами або у видимій області</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="77"/>
         <source>Analyse</source>
         <translation>Аналізувати</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="79"/>
         <source>Cancel</source>
         <translation>Скасувати</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="81"/>
         <source>Data</source>
         <translation>Дані</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="83"/>
         <source>Channel:</source>
         <translation>Канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="87"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="94"/>
         <source>automatic</source>
         <translation>автоматично</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="96"/>
         <source>octave</source>
         <translation>октавні</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="97"/>
         <source>dense, 10 a decade</source>
         <translation>щільні, 10 на декаду</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="98"/>
         <source>Octave: τ of 1, 2, 4 … samples; dense: 10 τ per decade</source>
         <translation>Октавні: τ з 1, 2, 4 … відліків; щільні: 10 τ на декаду</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="100"/>
         <source>Settings</source>
         <translation>Параметри</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="102"/>
         <source>Welch frame:</source>
         <translation>Кадр Велча:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="103"/>
         <source>Window:</source>
         <translation>Вікно:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="104"/>
         <source>Overlap:</source>
         <translation>Перекриття:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="105"/>
         <source>ACF lags up to:</source>
         <translation>Зсуви АКФ до:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="106"/>
         <source>Allan τ:</source>
         <translation>τ Аллана:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="107"/>
         <source>Confidence:</source>
         <translation>Довірча ймовірність:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="111"/>
         <source>Record and analyse</source>
         <translation>Записати й аналізувати</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="112"/>
         <source>Record for the task</source>
         <translation>Запис для завдання</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="114"/>
         <source>Length:</source>
         <translation>Тривалість:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="115"/>
         <source>Sample period:</source>
         <translation>Період дискретизації:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="118"/>
         <source>At the head&apos;s current position; your acquisition settings come back afterwards.</source>
         <translation>У поточному положенні головки; ваші параметри збирання даних повернуться після цього.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="124"/>
         <source>Follow the recording</source>
         <translation>Стежити за записом</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="125"/>
         <source>Welch&apos;s estimate of the last seconds of the recording being made</source>
         <translation>Оцінка Велча за останні секунди запису, що триває</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="127"/>
         <source>Live spectrum</source>
         <translation>Живий спектр</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="130"/>
         <source>The last:</source>
         <translation>Останні:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="133"/>
         <source>Delete</source>
         <translation>Видалити</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/form.py" line="134"/>
         <source>Kept in the session</source>
         <translation>Збережено в сеансі</translation>
     </message>
@@ -2377,148 +1906,119 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>NoiseTab</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="96"/>
         <source>Statistics</source>
         <extracomment>A result is shown (a NoiseResult): analysed, chosen from those kept, or restored. The simulated component (task 14) is drawn.</extracomment>
         <translation>Статистика</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="97"/>
         <source>Correlation</source>
         <translation>Кореляція</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="98"/>
         <source>Spectrum</source>
         <translation>Спектр</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="99"/>
         <source>Models</source>
         <translation>Моделі</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="100"/>
         <source>Shaping &amp;&amp; simulation</source>
         <translation>Формування та моделювання</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="101"/>
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="159"/>
         <source>Channel {0}</source>
         <translation>Канал {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="176"/>
         <source>No recording shown: choose one in Recordings, or record.</source>
         <translation>Запис не показано: виберіть його в «Записах» або запишіть.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="178"/>
         <source>“{0}”, all of it.</source>
         <translation>«{0}», повністю.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="181"/>
         <source>“{0}”, selected: {1} s … {2} s.</source>
         <translation>«{0}», вибрано: {1} с … {2} с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="198"/>
         <source>Nothing to analyse: choose a recording in Recordings, or record one.</source>
         <translation>Нічого аналізувати: виберіть запис у «Записах» або запишіть його.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="222"/>
         <source>Analysing the random component…</source>
         <translation>Аналіз випадкової складової…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="227"/>
         <source>Analysing “{0}”…</source>
         <translation>Аналіз «{0}»…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="241"/>
         <source>all</source>
         <translation>усі</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="248"/>
         <source>Cancelled; nothing was kept.</source>
         <translation>Скасовано; нічого не збережено.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="251"/>
         <source>Could not analyse: {0}</source>
         <translation>Не вдалося проаналізувати: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="261"/>
         <source>Analysed {0} samples.</source>
         <translation>Проаналізовано {0} відліків.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="263"/>
         <source>Kept in the session.</source>
         <translation>Збережено в сеансі.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="265"/>
         <source>Not kept in the session: {0}</source>
         <translation>Не збережено в сеансі: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="275"/>
         <source>No result yet: choose a recording and a span, then Analyse.</source>
         <translation>Результату ще немає: виберіть запис і ділянку, потім «Аналізувати».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="316"/>
         <source>&lt;b&gt;{0}&lt;/b&gt;, channel {1} ({2}): {3} s … {4} s, {5} samples at {6} S/s.</source>
         <translation>&lt;b&gt;{0}&lt;/b&gt;, канал {1} ({2}): {3} с … {4} с, {5} відліків при {6} відл./с.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="373"/>
         <source>Simulating {0} samples…</source>
         <translation>Моделювання {0} відліків…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="386"/>
         <source>Could not simulate: {0}</source>
         <translation>Не вдалося змоделювати: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="412"/>
         <source>Recording {0} s at {1} ms for the task; it is analysed when it ends.</source>
         <translation>Запис {0} с з кроком {1} мс для завдання; його буде проаналізовано після завершення.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="420"/>
         <source>The task&apos;s recording failed: {0}</source>
         <translation>Запис для завдання не вдався: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="456"/>
         <source>The results kept in the session could not be read: {0}</source>
         <translation>Результати, збережені в сеансі, не вдалося прочитати: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="462"/>
         <source>{0} (unreadable)</source>
         <translation>{0} (нечитабельний)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="473"/>
         <source>That result cannot be read by this version of Gyrosoft.</source>
         <translation>Цей результат не може прочитати ця версія Gyrosoft.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tab.py" line="476"/>
         <source>Shown as kept in the session.</source>
         <translation>Показано як збережено в сеансі.</translation>
     </message>
@@ -2526,70 +2026,55 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>PlanBox</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="63"/>
         <source>Factory: positions 1–4</source>
         <extracomment>the method each plan is made for (the operator may choose another)</extracomment>
         <translation>Заводська: положення 1–4</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="64"/>
         <source>Static: δ 0° → 180° → 0°</source>
         <translation>Статична: δ 0° → 180° → 0°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="65"/>
         <source>Least squares: turns at tilts</source>
         <translation>Найменші квадрати: оберти при нахилах</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="66"/>
         <source>Full turn in N steps</source>
         <translation>Повний оберт за N кроків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="67"/>
         <source>Custom plan</source>
         <translation>Власний план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="72"/>
         <source>h = 0°; δ = 0°, 180°, 90°, 270°</source>
         <translation>h = 0°; δ = 0°, 180°, 90°, 270°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="76"/>
         <source>and back (hysteresis)</source>
         <translation>і назад (гістерезис)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="80"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="90"/>
         <source>Step of δ:</source>
         <translation>Крок δ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="81"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="97"/>
         <source>Tilt h:</source>
         <translation>Нахил h:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="88"/>
         <source>At least two tilts of different sin h separate Δa from μ34</source>
         <translation>Щонайменше два нахили з різним sin h відокремлюють Δa від μ34</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="90"/>
         <source>Tilts h (°):</source>
         <translation>Нахили h (°):</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="97"/>
         <source>Steps N:</source>
         <translation>Кроків N:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="100"/>
         <source>One position a line: h δ (degrees)
 0 0
 0 90
@@ -2600,57 +2085,46 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 45 180</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="103"/>
         <source>Load a CSV…</source>
         <translation>Завантажити CSV…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="104"/>
         <source>A CSV with the columns h_deg and delta_deg (a positions CSV serves)</source>
         <translation>CSV зі стовпцями h_deg і delta_deg (підходить CSV положень)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="117"/>
         <source>One measurement is the mean of one Step of Points samples</source>
         <translation>Одне вимірювання — середнє одного Кроку з Точок відліків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="119"/>
         <source>How long the head is left to settle after a turn before recording</source>
         <translation>Скільки головка усталюється після повороту перед записом</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="125"/>
         <source>Plan:</source>
         <translation>План:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="127"/>
         <source>Measurements per position:</source>
         <translation>Вимірювань у положенні:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="128"/>
         <source>Settle after a turn:</source>
         <translation>Усталення після повороту:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="180"/>
         <source>Tilts must be numbers from 0 to 90°, separated by commas: “0, 45”.</source>
         <translation>Нахили мають бути числами від 0 до 90° через кому: «0, 45».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="191"/>
         <source>{0} positions</source>
         <translation>{0} положень</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="196"/>
         <source>Load a plan</source>
         <translation>Завантажити план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/plan_box.py" line="196"/>
         <source>CSV files (*.csv *.txt);;All files (*)</source>
         <translation>Файли CSV (*.csv *.txt);;Усі файли (*)</translation>
     </message>
@@ -2658,27 +2132,22 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>PlotPanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="86"/>
         <source>Save…</source>
         <translation>Зберегти…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="87"/>
         <source>Save the picture as PNG or SVG</source>
         <translation>Зберегти зображення як PNG або SVG</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="222"/>
         <source>Save picture</source>
         <translation>Зберегти зображення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="224"/>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/figure.py" line="234"/>
         <source>Could not save {0}: {1}</source>
         <translation>Не вдалося зберегти {0}: {1}</translation>
     </message>
@@ -2686,34 +2155,28 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>PositionDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="122"/>
         <source>Next position</source>
         <translation>Наступне положення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="123"/>
         <source>Turn the dividing head to
 h = {0:g}°,  δ = {1:g}°</source>
         <translation>Поверніть ділильну головку на
 h = {0:g}°,  δ = {1:g}°</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="130"/>
         <source>Tilt h as set:</source>
         <translation>Встановлений нахил h:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="131"/>
         <source>Rotation δ as set:</source>
         <translation>Встановлений поворот δ:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="135"/>
         <source>Record here</source>
         <translation>Записати тут</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/head_panel.py" line="142"/>
         <source>then press Enter. Correct the angles if the head stands elsewhere.</source>
         <translation>потім натисніть Enter. Виправте кути, якщо головка стоїть інакше.</translation>
     </message>
@@ -2721,83 +2184,67 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>PositionsModel</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="31"/>
         <source>Use</source>
         <extracomment>the operator included or left out a position (its row)</extracomment>
         <translation>Вжити</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="32"/>
         <source>h, °</source>
         <translation>h, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="33"/>
         <source>δ, °</source>
         <translation>δ, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="34"/>
         <source>Visit</source>
         <translation>Прохід</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="35"/>
         <source>Measurements</source>
         <translation>Вимірювання</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="36"/>
         <source>Mean U, V</source>
         <translation>Середнє U, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="37"/>
         <source>± SE, mV</source>
         <translation>± СП, мВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="38"/>
         <source>Spread, mV</source>
         <translation>Розкид, мВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="39"/>
         <source>Flags</source>
         <translation>Позначки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="40"/>
         <source>Source</source>
         <translation>Джерело</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="70"/>
         <source>clipped ({0} codes at the range&apos;s end)</source>
         <translation>обмежено ({0} кодів на краю діапазону)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="71"/>
         <source>{0} samples lost</source>
         <translation>втрачено {0} відліків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="72"/>
         <source>spread far above the others&apos;</source>
         <translation>розкид значно більший, ніж в інших</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="80"/>
         <source>yes</source>
         <translation>так</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="80"/>
         <source>no</source>
         <translation>ні</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_model.py" line="107"/>
         <source>Flagged: {0}. Select the row and measure it again.</source>
         <translation>Позначено: {0}. Виберіть рядок і виміряйте його знову.</translation>
     </message>
@@ -2805,255 +2252,202 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>PositionsPage</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="106"/>
         <source>A guided plan on the dividing head</source>
         <translation>Керований план на ділильній головці</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="107"/>
         <source>The session&apos;s recordings</source>
         <translation>Записи сеансу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="108"/>
         <source>Still segments of a recording</source>
         <translation>Нерухомі ділянки запису</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="109"/>
         <source>A positions CSV</source>
         <translation>CSV положень</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="113"/>
         <source>Start the plan</source>
         <translation>Почати план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="114"/>
         <source>Continue the plan</source>
         <translation>Продовжити план</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="130"/>
         <source>The channel the accelerometer&apos;s output is on</source>
         <translation>Канал, на якому вихід акселерометра</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="131"/>
         <source>Positions</source>
         <translation>Положення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="133"/>
         <source>From:</source>
         <translation>Джерело:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="135"/>
         <source>Channel:</source>
         <translation>Канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="137"/>
         <source>Method</source>
         <translation>Метод</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="142"/>
         <source>What these positions determine (least squares)</source>
         <translation>Що визначають ці положення (найменші квадрати)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="168"/>
         <source>Measure again</source>
         <translation>Виміряти знову</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="169"/>
         <source>Record the selected positions again, replacing them</source>
         <translation>Записати вибрані положення знову, замінивши їх</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="170"/>
         <source>Remove</source>
         <translation>Вилучити</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="171"/>
         <source>Export…</source>
         <translation>Експорт…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="177"/>
         <source>Positions measured</source>
         <translation>Виміряні положення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="189"/>
         <source>Name</source>
         <translation>Назва</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="190"/>
         <source>Keep in the session</source>
         <translation>Зберегти в сеансі</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="195"/>
         <source>Apply to channel</source>
         <translation>Застосувати до каналу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="196"/>
         <source>The channel table shows this channel in g or m/s² from now on</source>
         <translation>Відтепер таблиця каналів показує цей канал у g або м/с²</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="198"/>
         <source>Kept:</source>
         <translation>Збережено:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="206"/>
         <source>in</source>
         <translation>в</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="347"/>
         <source>{0}, {1} positions</source>
         <translation>{0}, {1} положень</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="362"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="451"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="596"/>
         <source>Calibration</source>
         <translation>Калібровка</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="375"/>
         <source>A recording is going on: stop it before starting a plan.</source>
         <translation>Іде запис: зупиніть його, перш ніж почати план.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="386"/>
         <source>Measuring position {0} again</source>
         <translation>Повторне вимірювання положення {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="388"/>
         <source>Position {0} of {1}</source>
         <translation>Положення {0} з {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="394"/>
         <source>Turn the dividing head to these angles, correct them below if it stands elsewhere, then press Enter.</source>
         <translation>Поверніть ділильну головку на ці кути, виправте їх нижче, якщо вона стоїть інакше, потім натисніть Enter.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="398"/>
         <source>The simulated head turns by itself.</source>
         <translation>Змодельована головка повертається сама.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="403"/>
         <source>Settling for {0:g} s…</source>
         <translation>Усталення {0:g} с…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="407"/>
         <source>Recording {0} measurements ({1:g} s)…</source>
         <translation>Запис {0} вимірювань ({1:g} с)…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="432"/>
         <source>The recording at {0} is shorter than one measurement.</source>
         <translation>Запис у {0} коротший за одне вимірювання.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="450"/>
         <source>Plan done: every position is measured.</source>
         <translation>План виконано: кожне положення виміряно.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="450"/>
         <source>Done</source>
         <translation>Готово</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="454"/>
         <source>stopped</source>
         <translation>зупинено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="457"/>
         <source>Plan paused ({0}); {1} positions to go. Continue when ready.</source>
         <translation>План призупинено ({0}); лишилося {1} положень. Продовжте, коли будете готові.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="468"/>
         <source>{0}: {1}</source>
         <translation>{0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="477"/>
         <source>{0} positions from {1}.</source>
         <translation>{0} положень з {1}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="486"/>
         <source>Reading positions…</source>
         <translation>Читання положень…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="500"/>
         <source>the session&apos;s recordings</source>
         <translation>записи сеансу</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="513"/>
         <source>still segments</source>
         <translation>нерухомі ділянки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="526"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="569"/>
         <source>No positions yet.</source>
         <translation>Положень ще немає.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="601"/>
         <source>Could not keep it: {0}</source>
         <translation>Не вдалося зберегти: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="603"/>
         <source>Kept in the session as “{0}”.</source>
         <translation>Збережено в сеансі як «{0}».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="652"/>
         <source>Its positions no longer give a result.</source>
         <translation>Його положення більше не дають результату.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="660"/>
         <source>Nothing to set: start a plan.</source>
         <translation>Нічого встановлювати: почніть план.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="684"/>
         <source>There is no channel {0} in the channel table.</source>
         <translation>У таблиці каналів немає каналу {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="703"/>
         <source>Channel {0} now shows {1}: (U − {2:.6g} V) / {3:.6g} V/g.</source>
         <translation>Канал {0} тепер показує {1}: (U − {2:.6g} В) / {3:.6g} В/g.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/positions_page.py" line="722"/>
         <source>Export the table</source>
         <translation>Експортувати таблицю</translation>
     </message>
@@ -3061,32 +2455,26 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>PromptPanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/prompt.py" line="34"/>
         <source>Record here (Enter)</source>
         <translation>Записати тут (Enter)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/prompt.py" line="36"/>
         <source>Skip</source>
         <translation>Пропустити</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/prompt.py" line="37"/>
         <source>Stop</source>
         <translation>Стоп</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/prompt.py" line="52"/>
         <source>As set: h</source>
         <translation>Встановлено: h</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/prompt.py" line="54"/>
         <source>δ</source>
         <translation>δ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/prompt.py" line="70"/>
         <source>Nothing to set: start a plan.</source>
         <translation>Нічого встановлювати: почніть план.</translation>
     </message>
@@ -3094,92 +2482,74 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>Readout</name>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="59"/>
         <source>Channel</source>
         <translation>Канал</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="60"/>
         <source>Mean</source>
         <translation>Середнє</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="61"/>
         <source>Std dev</source>
         <translation>СКВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="62"/>
         <source>Min</source>
         <translation>Мін.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="63"/>
         <source>Max</source>
         <translation>Макс.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="64"/>
         <source>Peak-to-peak</source>
         <translation>Розмах</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="65"/>
         <source>n</source>
         <translation>n</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="66"/>
         <source>At T1</source>
         <translation>При T1</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="67"/>
         <source>At T2</source>
         <translation>При T2</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="68"/>
         <source>1 code</source>
         <translation>1 код</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="69"/>
         <source>Mean, codes</source>
         <translation>Середнє, коди</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="70"/>
         <source>Std dev, codes</source>
         <translation>СКВ, коди</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="71"/>
         <source>P-p, codes</source>
         <translation>Розмах, коди</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="103"/>
         <source>No data yet.</source>
         <translation>Даних ще немає.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="106"/>
         <source>Between the cursors</source>
         <translation>Між курсорами</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="106"/>
         <source>In view</source>
         <translation>У видимій області</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="110"/>
         <source>{0}: T1 = {1:.4f} s, T2 = {2:.4f} s, ΔT = {3:.4f} s, {4} samples</source>
         <translation>{0}: T1 = {1:.4f} с, T2 = {2:.4f} с, ΔT = {3:.4f} с, {4} відліків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/readout.py" line="159"/>
         <source>volts as recorded</source>
         <translation>вольти, як записано</translation>
     </message>
@@ -3187,104 +2557,84 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>RecordingBrowser</name>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="67"/>
         <source>Name</source>
         <translation>Назва</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="68"/>
         <source>Length</source>
         <translation>Тривалість</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="69"/>
         <source>h, °</source>
         <translation>h, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="70"/>
         <source>δ, °</source>
         <translation>δ, °</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="71"/>
         <source>Mean</source>
         <translation>Середнє</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="72"/>
         <source>State</source>
         <translation>Стан</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="94"/>
         <source>Delete…</source>
         <translation>Видалити…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="100"/>
         <source>Notes: position, conditions, anything worth keeping</source>
         <translation>Примітки: положення, умови, усе, що варто зберегти</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="106"/>
         <source>Operator:</source>
         <translation>Оператор:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="107"/>
         <source>Sensor serial:</source>
         <translation>Серійний номер датчика:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="159"/>
         <source>recording</source>
         <translation>записується</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="160"/>
         <source>complete</source>
         <translation>завершено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="161"/>
         <source>recovered after a crash</source>
         <translation>відновлено після збою</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="164"/>
         <source>, {0} lost</source>
         <translation>, втрачено {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="166"/>
         <source>Started {0} · {1} channels at {2:g} S/s · {3} samples
 {4}</source>
         <translation>Почато {0} · {1} каналів при {2:g} відл./с · {3} відліків
 {4}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="174"/>
         <source>Imported from {0}</source>
         <translation>Імпортовано з {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="298"/>
         <source>Delete recording?</source>
         <translation>Видалити запис?</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="299"/>
         <source>Delete “{0}” and all its samples from the session? This cannot be undone.</source>
         <translation>Видалити «{0}» і всі його відліки із сеансу? Це не можна скасувати.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="305"/>
         <source>Cannot delete</source>
         <translation>Не вдається видалити</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/recording_browser.py" line="320"/>
         <source>{0:.1f} s</source>
         <translation>{0:.1f} с</translation>
     </message>
@@ -3292,32 +2642,26 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>RecordingsSource</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="76"/>
         <source>Left out after every turn of the head inside a recording</source>
         <translation>Відкидається після кожного повороту головки всередині запису</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="77"/>
         <source>Take positions from these recordings</source>
         <translation>Взяти положення з цих записів</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="83"/>
         <source>One position per recording (its head event, or h=…, δ=… in its name or notes), or one per turn of the head inside a recording:</source>
         <translation>Одне положення на запис (його подія головки або h=…, δ=… у назві чи примітках) або по одному на кожен поворот головки всередині запису:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="91"/>
         <source>All</source>
         <translation>Усі</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="92"/>
         <source>None</source>
         <translation>Жодного</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="100"/>
         <source>Settle after a turn:</source>
         <translation>Усталення після повороту:</translation>
     </message>
@@ -3325,187 +2669,146 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>ResultText</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="79"/>
         <source>Quantity</source>
         <translation>Величина</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="80"/>
         <source>Value</source>
         <translation>Значення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="81"/>
         <source>± 1σ</source>
         <translation>± 1σ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="82"/>
         <source>Unit</source>
         <translation>Одиниця</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="85"/>
         <source>Verdict / 95 % interval</source>
         <translation>Висновок / інтервал 95 %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="92"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="151"/>
         <source>not determined</source>
         <translation>не визначено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="105"/>
         <source>U{0} (δ = {1:g}°)</source>
         <translation>U{0} (δ = {1:g}°)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="124"/>
         <source>bias K0/K1</source>
         <translation>зміщення K0/K1</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="128"/>
         <source>nonlinearity</source>
         <translation>нелінійність</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="130"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="133"/>
         <source>% of full scale</source>
         <translation>% від повної шкали</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="132"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="144"/>
         <source>residual std</source>
         <translation>СКВ залишків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="133"/>
         <source>hysteresis</source>
         <translation>гістерезис</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="151"/>
         <source>not estimable</source>
         <translation>не оцінюється</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="153"/>
         <source>95 %: ± {0}</source>
         <translation>95 %: ± {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="158"/>
         <source>Δa − μ34·sin h (h = {0:g}°)</source>
         <translation>Δa − μ34·sin h (h = {0:g}°)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="167"/>
         <source>Factory method on positions 1–4: Ku = {0}; A0 = {1} ({2}); H = {3} ({4}).</source>
         <translation>Заводська методика за положеннями 1–4: Ku = {0}; A0 = {1} ({2}); H = {3} ({4}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="177"/>
         <source>Static characteristic, {0} positions: K1 = {1}; bias = {2}; nonlinearity {3} % of full scale.</source>
         <translation>Статична характеристика, {0} положень: K1 = {1}; зміщення = {2}; нелінійність {3} % від повної шкали.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="187"/>
         <source>Full turn, {0} positions at h = {1:g}°: K1 = {2}; μ33 = {3}.</source>
         <translation>Повний оберт, {0} положень при h = {1:g}°: K1 = {2}; μ33 = {3}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="196"/>
         <source>from the residuals</source>
         <translation>із залишків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="197"/>
         <source>from the readings&apos; spread</source>
         <translation>з розкиду відліків</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="198"/>
         <source>unknown</source>
         <translation>невідомо</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="201"/>
         <source>Least squares, {0} positions: rank {1} of {2} columns, condition number {3}; residual rms {4} mV; σ {5}.</source>
         <translation>Найменші квадрати, {0} положень: ранг {1} з {2} стовпців, число обумовленості {3}; СКЗ залишків {4} мВ; σ {5}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="220"/>
         <source>{0} positions: rank {1} of {2} columns, condition number {3}, {4} to spare.</source>
         <translation>{0} положень: ранг {1} з {2} стовпців, число обумовленості {3}, зайвих {4}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="227"/>
         <source>Determined: {0}.</source>
         <translation>Визначено: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="227"/>
         <source>nothing</source>
         <translation>нічого</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="230"/>
         <source>Not determined: {0}.</source>
         <translation>Не визначено: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="233"/>
         <source>The plan also identifies: {0}.</source>
         <translation>План також ідентифікує: {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="259"/>
         <source>fitted, V</source>
         <translation>апроксимоване, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="260"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="281"/>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="300"/>
         <source>residual, mV</source>
         <translation>залишок, мВ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="261"/>
         <source>studentized</source>
         <translation>стьюдентизований</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="262"/>
         <source>outlier</source>
         <translation>викид</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="273"/>
         <source>yes</source>
         <translation>так</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="281"/>
         <source>a, g</source>
         <translation>a, g</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="281"/>
         <source>visit</source>
         <translation>прохід</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="310"/>
         <source>position</source>
         <translation>положення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_content.py" line="310"/>
         <source>from U0 + Ku·a, mV</source>
         <translation>від U0 + Ku·a, мВ</translation>
     </message>
@@ -3513,47 +2816,38 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>ResultView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="48"/>
         <source>Plots</source>
         <translation>Графіки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="49"/>
         <source>Residuals</source>
         <translation>Залишки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="50"/>
         <source>Correlations</source>
         <translation>Кореляції</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="57"/>
         <source>Save picture…</source>
         <translation>Зберегти зображення…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="58"/>
         <source>Export parameters…</source>
         <translation>Експортувати параметри…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="60"/>
         <source>Export residuals…</source>
         <translation>Експортувати залишки…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="77"/>
         <source>No result yet: measure or load positions.</source>
         <translation>Результату ще немає: виміряйте або завантажте положення.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="126"/>
         <source>Save picture</source>
         <translation>Зберегти зображення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/result_view.py" line="135"/>
         <source>Export the table</source>
         <translation>Експортувати таблицю</translation>
     </message>
@@ -3561,12 +2855,10 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>SamplesTableModel</name>
     <message>
-        <location filename="../../gyrosoft/ui/table_model.py" line="151"/>
         <source>Time, s (first {0} samples)</source>
         <translation>Час, с (перші {0} відліків)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/table_model.py" line="152"/>
         <source>Time, s</source>
         <translation>Час, с</translation>
     </message>
@@ -3574,12 +2866,10 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>Sequencer</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sequencer.py" line="115"/>
         <source>A recording is going on already; stop it first.</source>
         <translation>Запис уже йде; спочатку зупиніть його.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sequencer.py" line="126"/>
         <source>The recording could not start.</source>
         <translation>Запис не вдалося почати.</translation>
     </message>
@@ -3587,70 +2877,56 @@ h = {0:g}°,  δ = {1:g}°</translation>
 <context>
     <name>SessionManager</name>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="59"/>
         <source>Could not reopen the last session ({0}); working in the scratch session.</source>
         <translation>Не вдалося знову відкрити останній сеанс ({0}); робота в чернетковому сеансі.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="79"/>
         <source>Recordings recovered</source>
         <translation>Записи відновлено</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="82"/>
         <source>{0} recording(s) in {1} were left unfinished when Gyrosoft ended unexpectedly. Everything written up to the last second before that is kept; they are marked “recovered after a crash”.</source>
         <translation>{0} запис(ів) у {1} лишилися незавершеними, коли Gyrosoft несподівано завершився. Усе, що записано до останньої секунди перед цим, збережено; їх позначено «відновлено після збою».</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="101"/>
         <source>Open session</source>
         <translation>Відкрити сеанс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="101"/>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="121"/>
         <source>Gyrosoft sessions (*.gyro)</source>
         <translation>Сеанси Gyrosoft (*.gyro)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="110"/>
         <source>Cannot open the session</source>
         <translation>Не вдається відкрити сеанс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="119"/>
         <source>Save session as</source>
         <translation>Зберегти сеанс як</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="134"/>
         <source>Cannot save the session</source>
         <translation>Не вдається зберегти сеанс</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="148"/>
         <source>Import a table</source>
         <translation>Імпортувати таблицю</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="150"/>
         <source>Tables (*.txt *.tsv *.csv *.xlsx *.xls);;All files (*)</source>
         <translation>Таблиці (*.txt *.tsv *.csv *.xlsx *.xls);;Усі файли (*)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="164"/>
         <source>Sample rate</source>
         <translation>Частота дискретизації</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="166"/>
         <source>{0} does not say how fast it was sampled.
 Samples per second per channel:</source>
         <translation>{0} не вказує, з якою частотою його дискретизовано.
 Відліків за секунду на канал:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/session_manager.py" line="175"/>
         <source>Cannot import</source>
         <translation>Не вдається імпортувати</translation>
     </message>
@@ -3658,53 +2934,43 @@ Samples per second per channel:</source>
 <context>
     <name>Settings</name>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="102"/>
         <source>Step must be from 1 to {max:g} ms (got {value}).</source>
         <extracomment>ADC input ranges offered in the settings dialog (volts at the ADC input, before the gain).</extracomment>
         <translation>Крок має бути від 1 до {max:g} мс (отримано {value}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="109"/>
         <source>Points must be a whole number from 1 to {max} (got {value}).</source>
         <translation>Точки мають бути цілим числом від 1 до {max} (отримано {value}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="119"/>
         <source>Step/Points gives a sample period of {period:.3g} µs; the shortest is {min:g} µs ({rate:g} samples/s per channel).</source>
         <translation>Крок/Точки дають період дискретизації {period:.3g} мкс; найменший — {min:g} мкс ({rate:g} відліків/с на канал).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="131"/>
         <source>Channels must be from 1 to {max} (got {value}).</source>
         <translation>Каналів має бути від 1 до {max} (отримано {value}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="138"/>
         <source>Gain must be from {min:g} to {max:g} (got {value}).</source>
         <translation>Коефіцієнт підсилення має бути від {min:g} до {max:g} (отримано {value}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="148"/>
         <source>Input range ends must be within ±{max:g} V (got {value}).</source>
         <translation>Межі вхідного діапазону мають бути в межах ±{max:g} В (отримано {value}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="157"/>
         <source>The input range&apos;s upper end ({vmax} V) must be above its lower end ({vmin} V).</source>
         <translation>Верхня межа вхідного діапазону ({vmax} В) має бути вищою за нижню ({vmin} В).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="167"/>
         <source>The input range ({vmin} V to {vmax} V) must be at least {min:g} V wide.</source>
         <translation>Вхідний діапазон (від {vmin} В до {vmax} В) має бути завширшки щонайменше {min:g} В.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="177"/>
         <source>Recording length must be from 0 (until Stop) to {max:g} s (got {value}).</source>
         <translation>Тривалість запису має бути від 0 (до Стоп) до {max:g} с (отримано {value}).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/settings.py" line="186"/>
         <source>Recording length {value:g} s is shorter than one sample period ({period:g} s).</source>
         <translation>Тривалість запису {value:g} с коротша за один період дискретизації ({period:g} с).</translation>
     </message>
@@ -3712,108 +2978,87 @@ Samples per second per channel:</source>
 <context>
     <name>SettingsDialog</name>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="60"/>
         <source>Acquisition settings</source>
         <translation>Параметри збирання даних</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="73"/>
         <source>{0:g} … {1:g} V</source>
         <translation>{0:g} … {1:g} В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="74"/>
         <source>Custom</source>
         <translation>Власний</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="87"/>
         <source>Step, ms:</source>
         <translation>Крок, мс:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="88"/>
         <source>Points per step:</source>
         <translation>Точок на крок:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="89"/>
         <source>Sampling:</source>
         <translation>Дискретизація:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="90"/>
         <source>Channels:</source>
         <translation>Канали:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="91"/>
         <source>Gain:</source>
         <translation>Коефіцієнт підсилення:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="96"/>
         <source>V</source>
         <translation>В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="100"/>
         <source>ADC input range:</source>
         <translation>Вхідний діапазон АЦП:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="102"/>
         <source>Recording length, s:</source>
         <translation>Тривалість запису, с:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="105"/>
         <source>0 records until Stop. The gain is divided out: values are sensor volts. A replayed file brings its own channels and rate, and plays to its end.</source>
         <translation>0 — запис до Стоп. Підсилення вилучається: значення — це вольти датчика. Відтворюваний файл має власні канали й частоту і грає до кінця.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="117"/>
         <source>Device</source>
         <translation>Пристрій</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="119"/>
         <source>Sampling</source>
         <translation>Дискретизація</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="173"/>
         <source>A replayed file brings its own channels and rate, and plays to its end.</source>
         <extracomment>What a replayed file decides itself (disabled while Replay is chosen).</extracomment>
         <translation>Відтворюваний файл має власні канали й частоту і грає до кінця.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="198"/>
         <source>a whole number</source>
         <translation>ціле число</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="198"/>
         <source>a number</source>
         <translation>число</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="200"/>
         <source>“{0}” is not {1}.</source>
         <translation>«{0}» — не {1}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="202"/>
         <source>Enter {0}.</source>
         <translation>Введіть {0}.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="225"/>
         <source>As recorded in the file</source>
         <translation>Як записано у файлі</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/settings_dialog.py" line="230"/>
         <source>{0} samples/s per channel, one every {1}; {2} samples/s in all</source>
         <translation>{0} відліків/с на канал, один кожні {1}; усього {2} відліків/с</translation>
     </message>
@@ -3821,122 +3066,98 @@ Samples per second per channel:</source>
 <context>
     <name>SimulationView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="29"/>
         <source>Simulate again</source>
         <translation>Змоделювати знову</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="33"/>
         <source>Measured and simulated (task 14)</source>
         <translation>Виміряний і змодельований (завдання 14)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="34"/>
         <source>time from the first sample, s</source>
         <translation>час від першого відліку, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="35"/>
         <source>signal − mean, V</source>
         <translation>сигнал − середнє, В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="39"/>
         <source>Their ACFs</source>
         <translation>Їхні АКФ</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="39"/>
         <source>lag, s</source>
         <translation>зсув, с</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="39"/>
         <source>K(τ), V²</source>
         <translation>K(τ), В²</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="43"/>
         <source>Their PSDs</source>
         <translation>Їхні СГП</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="44"/>
         <source>frequency, Hz</source>
         <translation>частота, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="45"/>
         <source>PSD, V²/Hz</source>
         <translation>СГП, В²/Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="51"/>
         <source>measured</source>
         <translation>виміряна</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="52"/>
         <source>simulated</source>
         <translation>змодельований</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="53"/>
         <source>model (exact)</source>
         <translation>модель (точна)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="54"/>
         <source>model (expected Welch)</source>
         <translation>модель (очікувана оцінка Велча)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="83"/>
         <source>Shaping filter: no model to shape.</source>
         <translation>Формувальний фільтр: немає моделі для формування.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="86"/>
         <source>no dynamics</source>
         <translation>без динаміки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="86"/>
         <source>first order</source>
         <translation>першого порядку</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="86"/>
         <source>second order</source>
         <translation>другого порядку</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="89"/>
         <source>&lt;b&gt;Shaping filter of {0}: invalid.&lt;/b&gt; {1}</source>
         <translation>&lt;b&gt;Формувальний фільтр {0}: недопустимий.&lt;/b&gt; {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="91"/>
         <source>no finite-order filter</source>
         <translation>немає фільтра скінченного порядку</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="94"/>
         <source>&lt;b&gt;Shaping filter of {0}&lt;/b&gt; ({1}; w(t) white noise of unit intensity):&lt;br&gt;{2}</source>
         <translation>&lt;b&gt;Формувальний фільтр {0}&lt;/b&gt; ({1}; w(t) — білий шум одиничної інтенсивності):&lt;br&gt;{2}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="136"/>
         <source>{0} samples simulated (seed {1}) by the exact discrete equivalent of the {2} filter; ACF and Welch PSD computed as the measured ones (biased ACF; {3}-sample frames).</source>
         <translation>{0} відліків змодельовано (seed {1}) точним дискретним еквівалентом фільтра {2}; АКФ і СГП Велча обчислено так само, як для виміряних (зміщена АКФ; кадри по {3} відліків).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="146"/>
         <source>The first {0} samples of each.</source>
         <translation>Перші {0} відліків кожного.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/simulation_view.py" line="149"/>
         <source>The first {0} simulated samples (the measured recording is not available).</source>
         <translation>Перші {0} змодельованих відліків (виміряний запис недоступний).</translation>
     </message>
@@ -3944,98 +3165,74 @@ Samples per second per channel:</source>
 <context>
     <name>SpectrumView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="93"/>
         <source>Power spectral density (task 10)</source>
         <translation>Спектральна густина потужності (завдання 10)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="94"/>
         <source>frequency, Hz</source>
         <translation>частота, Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="95"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="101"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="156"/>
         <source>PSD, V²/Hz</source>
         <translation>СГП, В²/Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="102"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="148"/>
         <source>ASD, V/√Hz</source>
         <translation>АСГ, В/√Гц</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="103"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="111"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="225"/>
         <source>Welch</source>
         <translation>Велч</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="104"/>
         <source>Periodogram</source>
         <translation>Періодограма</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="110"/>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="225"/>
         <source>periodogram</source>
         <translation>періодограма</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="112"/>
         <source>model</source>
         <translation>модель</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="113"/>
         <source>live</source>
         <translation>наживо</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="151"/>
         <source>Amplitude spectral density: the square root of the one-sided PSD, in V/√Hz (for white noise the Allan deviation at τ = 1 s is ASD/√2).</source>
         <translation>Амплітудна спектральна густина: квадратний корінь з однобічної СГП, у В/√Гц (для білого шуму девіація Аллана при τ = 1 с дорівнює АСГ/√2).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="159"/>
         <source>One-sided power spectral density in V²/Hz on 0 … fs/2: its integral is the variance (the two-sided density is half of it on −fs/2 … fs/2).</source>
         <translation>Однобічна спектральна густина потужності у В²/Гц на 0 … fs/2: її інтеграл — дисперсія (двобічна густина — її половина на −fs/2 … fs/2).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="178"/>
         <source>No spectrum in this result (spectra were not asked for).</source>
         <translation>У цьому результаті немає спектра (спектри не замовляли).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="189"/>
         <source>{0}, fitted (expected Welch estimate)</source>
         <translation>{0}, апроксимована (очікувана оцінка Велча)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="198"/>
         <source>Welch: {0} frames of {1} samples ({2} window, {3} % overlap) from {4} of {5} samples in {6} gap-free segment(s); ν ≈ {7} degrees of freedom; resolution {8} Hz.</source>
         <translation>Велч: {0} кадрів по {1} відліків (вікно {2}, перекриття {3} %) з {4} з {5} відліків у {6} відрізках без пропусків; ν ≈ {7} ступенів вільності; роздільність {8} Гц.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="212"/>
         <source>Periodogram: left out for so long a record (Welch&apos;s stands).</source>
         <translation>Періодограма: пропущено для такого довгого запису (оцінка Велча лишається).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="217"/>
         <source>Periodogram: {0} samples, pooled over {1} segment(s).</source>
         <translation>Періодограма: {0} відліків, об&apos;єднано по {1} відрізках.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="229"/>
         <source>{0}: area {1} V², variance {2} V², ratio {3}</source>
         <translation>{0}: площа {1} В², дисперсія {2} В², відношення {3}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/spectra_views.py" line="236"/>
         <source>Parseval check (area = variance): </source>
         <translation>Перевірка Парсеваля (площа = дисперсія): </translation>
     </message>
@@ -4043,112 +3240,90 @@ Samples per second per channel:</source>
 <context>
     <name>StatsView</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="47"/>
         <source>Statistics (tasks 6–8)</source>
         <translation>Статистика (завдання 6–8)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="52"/>
         <source>Histogram of the error (task 8)</source>
         <translation>Гістограма похибки (завдання 8)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="53"/>
         <source>error (signal − mean), V</source>
         <translation>похибка (сигнал − середнє), В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="54"/>
         <source>probability density, 1/V</source>
         <translation>густина ймовірності, 1/В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="57"/>
         <source>measured</source>
         <translation>виміряна</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="58"/>
         <source>normal density</source>
         <translation>нормальна густина</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="77"/>
         <source>value</source>
         <translation>значення</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="81"/>
         <source>Mean</source>
         <translation>Середнє</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="82"/>
         <source>Standard deviation (N − 1)</source>
         <translation>Середньоквадратичне відхилення (N − 1)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="83"/>
         <source>RMS instability (N)</source>
         <translation>СКЗ нестабільності (N)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="84"/>
         <source>Minimum</source>
         <translation>Мінімум</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="85"/>
         <source>Maximum</source>
         <translation>Максимум</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="88"/>
         <source>Figure</source>
         <translation>Рисунок</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="96"/>
         <source>normal, mean 0, σ = {0} V</source>
         <translation>нормальний, середнє 0, σ = {0} В</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="101"/>
         <source>All {0} samples of the span, {1} bins.</source>
         <translation>Усі {0} відліків ділянки, {1} інтервалів.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="110"/>
         <source>{0} samples from {1} s to {2} s at {3} S/s; {4} lost in gaps; {5} gap-free segment(s), the longest {6} samples.</source>
         <translation>{0} відліків від {1} с до {2} с при {3} відл./с; {4} втрачено в пропусках; {5} відрізків без пропусків, найдовший {6} відліків.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="124"/>
         <source>Normality: not tested (fewer than 20 samples).</source>
         <translation>Нормальність: не перевірено (менше за 20 відліків).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="127"/>
         <source>not rejected at the {0} % level</source>
         <translation>не відхиляється на рівні {0} %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="129"/>
         <source>rejected at the {0} % level</source>
         <translation>відхиляється на рівні {0} %</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="134"/>
         <source>Normality ({0}): statistic {1}, p = {2}: {3}; skewness {4}, excess kurtosis {5}. The test assumes independent samples: correlated noise and the ADC&apos;s steps make it reject more readily.</source>
         <translation>Нормальність ({0}): статистика {1}, p = {2}: {3}; асиметрія {4}, ексцес {5}. Критерій припускає незалежні відліки: корельований шум і кроки АЦП змушують його відхиляти легше.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="148"/>
         <source>g, mg and m/s² need a scale factor: set the channel&apos;s unit to g (Channels…).</source>
         <translation>Для g, mg і м/с² потрібен масштабний коефіцієнт: задайте одиницю каналу g (Канали…).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/stats_view.py" line="153"/>
         <source>In g with K = {0} V/g and local g = {1} m/s² (no bias removed).</source>
         <translation>У g з K = {0} В/g і місцевим g = {1} м/с² (зміщення не вилучено).</translation>
     </message>
@@ -4156,42 +3331,34 @@ Samples per second per channel:</source>
 <context>
     <name>StatusFields</name>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="36"/>
         <source>{0} S/s × {1} ch</source>
         <translation>{0} відл./с × {1} кан.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="37"/>
         <source>Recorded: {0}</source>
         <translation>Записано: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="38"/>
         <source>Lost: {0}</source>
         <translation>Втрачено: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="42"/>
         <source>ch {0}: {1}</source>
         <translation>кан. {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="44"/>
         <source>Clipped: {0}</source>
         <translation>Обмежено: {0}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="47"/>
         <source>Codes at the ends of the ADC range: lower the gain or widen the range.</source>
         <translation>Коди на краях діапазону АЦП: зменшіть підсилення або розширте діапазон.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="58"/>
         <source>Frames {0} · CRC errors {1} · bytes dropped {2} · lines skipped {3}</source>
         <translation>Кадри {0} · помилки CRC {1} · відкинуто байтів {2} · пропущено рядків {3}</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/status_bar.py" line="66"/>
         <source> · values between codes {0}</source>
         <translation> · значень між кодами {0}</translation>
     </message>
@@ -4199,7 +3366,6 @@ Samples per second per channel:</source>
 <context>
     <name>StillSource</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="116"/>
         <source>The angles of each still segment in order, one a line: h δ
 0 0
 0 180</source>
@@ -4208,22 +3374,18 @@ Samples per second per channel:</source>
 0 180</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="120"/>
         <source>Find the still segments</source>
         <translation>Знайти нерухомі ділянки</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="124"/>
         <source>Recording:</source>
         <translation>Запис:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="125"/>
         <source>Angles:</source>
         <translation>Кути:</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/calibration/sources.py" line="126"/>
         <source>Settle after a change:</source>
         <translation>Усталення після зміни:</translation>
     </message>
@@ -4231,27 +3393,22 @@ Samples per second per channel:</source>
 <context>
     <name>TablePanel</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="48"/>
         <source>Export…</source>
         <translation>Експорт…</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="49"/>
         <source>Export the table as CSV</source>
         <translation>Експортувати таблицю як CSV</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="110"/>
         <source>Export table</source>
         <translation>Експортувати таблицю</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="110"/>
         <source>CSV table (*.csv)</source>
         <translation>Таблиця CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/tables.py" line="118"/>
         <source>Could not write {0}: {1}</source>
         <translation>Не вдалося записати {0}: {1}</translation>
     </message>
@@ -4259,18 +3416,15 @@ Samples per second per channel:</source>
 <context>
     <name>TaskRecorder</name>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="71"/>
         <source>A recording is being made: stop it first.</source>
         <extracomment>The task&apos;s run ended: the recording made (the window shows it now). It failed or could not start: the sentence why.</extracomment>
         <translation>Іде запис: спочатку зупиніть його.</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="82"/>
         <source>The recording could not be started (see the window&apos;s message).</source>
         <translation>Запис не вдалося почати (див. повідомлення у вікні).</translation>
     </message>
     <message>
-        <location filename="../../gyrosoft/ui/tabs/noise/task_recording.py" line="98"/>
         <source>The task&apos;s recording holds no samples.</source>
         <translation>Запис для завдання не містить відліків.</translation>
     </message>
