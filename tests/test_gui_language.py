@@ -109,3 +109,16 @@ def test_a_missing_translation_leaves_english(monkeypatch, qtbot, english_after,
     monkeypatch.setattr(language, "translations_folder", lambda: tmp_path)
     assert not TRANSLATIONS.install("uk")
     assert TRANSLATIONS.language == "en" and QLocale().decimalPoint() == "."
+
+
+def test_a_session_error_is_shown_translated_and_printed_in_english(qtbot, tmp_path, english_after):
+    from gyrosoft.storage.session import Session, SessionError
+    from gyrosoft.ui.jobs import plain_message
+
+    with pytest.raises(SessionError) as caught:
+        Session.open(tmp_path)  # a folder
+    assert str(caught.value) == f"{tmp_path}: that is a folder, not a session file"  # the CLI's
+    TRANSLATIONS.install("uk")
+    assert plain_message(caught.value) == f"{tmp_path}: це тека, а не файл сеансу"
+    TRANSLATIONS.install("ru")
+    assert plain_message(caught.value) == f"{tmp_path}: это папка, а не файл сеанса"

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from datetime import datetime, timezone
 from typing import Any
 
+from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.storage.session import Session, SessionError
 
 
@@ -81,7 +82,9 @@ def analyses(session: Session, kind: str | None = None) -> list[StoredAnalysis]:
 def analysis(session: Session, analysis_id: int) -> StoredAnalysis:
     row = session.reader().execute(f"SELECT {_COLUMNS} FROM analyses WHERE id = ?", (analysis_id,)).fetchone()
     if row is None:
-        raise SessionError(f"{session.path.name}: no analysis {analysis_id}")
+        raise SessionError(
+            QT_TRANSLATE_NOOP("Session", "{file}: no analysis {id}"), file=session.path.name, id=analysis_id
+        )
     return _row(row)
 
 

@@ -35,6 +35,7 @@ from gyrosoft.acquisition.recording import (
     snapshot_of,
 )
 from gyrosoft.analysis.envelope import Run, bin_size_for, coarsen_envelope, minmax_envelope
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 from gyrosoft.settings import AcquisitionSettings
 from gyrosoft.storage.filelock import FileLock
 from gyrosoft.storage.output_check import OutputError, check_output, reason
@@ -61,7 +62,12 @@ INTERRUPTED_REASON = "the program recording it ended unexpectedly (not yet marke
 
 
 class SessionError(Exception):
-    """A session file that cannot be used; the message names the file and the reason."""
+    """A session file that cannot be used: :attr:`message` names the file and the reason,
+    translatably (the window translates it; ``str()`` is the English the CLI prints)."""
+
+    def __init__(self, text: str, /, **params: Any) -> None:
+        self.message = Message("Session", text, params)
+        super().__init__(self.message.english)
 
 
 @dataclass(frozen=True)
@@ -99,9 +105,14 @@ class Session:
             if create:
                 _create_atomically(self.path)
             elif self.path.is_dir():
-                raise SessionError(f"{self.path}: that is a folder, not a session file")
+                raise SessionError(
+                    QT_TRANSLATE_NOOP("Session", "{path}: that is a folder, not a session file"),
+                    path=self.path,
+                )
             elif not self.path.is_file():
-                raise SessionError(f"{self.path}: no such session file")
+                raise SessionError(
+                    QT_TRANSLATE_NOOP("Session", "{path}: no such session file"), path=self.path
+                )
             _check_is_session(self.path)  # read-only: a file that is not ours stays untouched
             self.con = connect_read_only(self.path) if read_only else connect(self.path)
             self._check_version()
@@ -111,9 +122,17 @@ class Session:
             if self.con is not None:
                 self.con.close()  # as the last connection, it takes its -wal and -shm with it
             if isinstance(exc, sqlite3.DatabaseError):
-                raise SessionError(f"{self.path}: not a readable Gyrosoft session file ({exc})") from None
+                raise SessionError(
+                    QT_TRANSLATE_NOOP("Session", "{path}: not a readable Gyrosoft session file ({reason})"),
+                    path=self.path,
+                    reason=str(exc),
+                ) from None
             if isinstance(exc, OSError):
-                raise SessionError(f"{self.path}: cannot be opened: {reason(exc)}") from None
+                raise SessionError(
+                    QT_TRANSLATE_NOOP("Session", "{path}: cannot be opened: {reason}"),
+                    path=self.path,
+                    reason=reason(exc),
+                ) from None
             raise
 
     @classmethod
@@ -155,12 +174,19 @@ class Session:
             version = int(facts.get("schema_version", "1"))
         except ValueError:
             raise SessionError(
-                f"{self.path}: its schema version {facts['schema_version']!r} is not a number"
+                QT_TRANSLATE_NOOP("Session", "{path}: its schema version {version!r} is not a number"),
+                path=self.path,
+                version=facts["schema_version"],
             ) from None
         if version > SCHEMA_VERSION:
             raise SessionError(
-                f"{self.path}: written by a newer Gyrosoft (schema {facts['schema_version']}); "
-                f"this one reads up to {SCHEMA_VERSION}"
+                QT_TRANSLATE_NOOP(
+                    "Session",
+                    "{path}: written by a newer Gyrosoft (schema {version}); this one reads up to {known}",
+                ),
+                path=self.path,
+                version=facts["schema_version"],
+                known=SCHEMA_VERSION,
             )
         if version < SCHEMA_VERSION and not self.read_only:  # a read-only look changes nothing
             migrate(self.con, version)
@@ -237,12 +263,20 @@ class Session:
             return by_name[0]
         if len(by_name) > 1:
             raise SessionError(
-                f"{self.path.name}: {len(by_name)} recordings are named {name_or_index!r}; give its number"
+                QT_TRANSLATE_NOOP("Session", "{file}: {n} recordings are named {name!r}; give its number"),
+                file=self.path.name,
+                n=len(by_name),
+                name=name_or_index,
             )
         if name_or_index.isdigit() and 1 <= int(name_or_index) <= len(summaries):
             return summaries[int(name_or_index) - 1].id
         names = ", ".join(f"{i}: {s.name}" for i, s in enumerate(summaries, start=1)) or "none"
-        raise SessionError(f"{self.path.name}: no recording {name_or_index!r} (there are: {names})")
+        raise SessionError(
+            QT_TRANSLATE_NOOP("Session", "{file}: no recording {name!r} (there are: {names})"),
+            file=self.path.name,
+            name=name_or_index,
+            names=names,
+        )
 
     def update(self, rid: int, **fields: str) -> None:
         """Set a recording's name, operator, sensor serial number or notes."""
@@ -256,7 +290,11 @@ class Session:
 
     def delete(self, rid: int) -> None:
         if self.recording(rid).state == "recording":
-            raise SessionError(f"{self.path.name}: recording {rid} is still being recorded")
+            raise SessionError(
+                QT_TRANSLATE_NOOP("Session", "{file}: recording {rid} is still being recorded"),
+                file=self.path.name,
+                rid=rid,
+            )
         self.con.execute("BEGIN IMMEDIATE")
         for table in ("chunks", "gaps", "events"):
             self.con.execute(f"DELETE FROM {table} WHERE recording_id = ?", (rid,))
@@ -378,7 +416,11 @@ class Session:
             con.execute("COMMIT")
         except sqlite3.Error as exc:
             rollback(con)
-            raise SessionError(f"{self.path}: cannot be written: {write_failure(exc)}") from None
+            raise SessionError(
+                QT_TRANSLATE_NOOP("Session", "{path}: cannot be written: {reason}"),
+                path=self.path,
+                reason=write_failure(exc),
+            ) from None
         except BaseException:
             rollback(con)
             raise
@@ -392,9 +434,16 @@ class Session:
         """
         target = Path(target)
         if target.resolve() == self.path.resolve():
-            raise SessionError(f"{target}: that is this session's own file")
+            raise SessionError(
+                QT_TRANSLATE_NOOP("Session", "{path}: that is this session's own file"), path=target
+            )
         if target.exists() and _recording_into(target):
-            raise SessionError(f"{target}: another program is recording into it; choose another name")
+            raise SessionError(
+                QT_TRANSLATE_NOOP(
+                    "Session", "{path}: another program is recording into it; choose another name"
+                ),
+                path=target,
+            )
         tmp = target.with_name(f".{target.name}.partial")
         tmp.unlink(missing_ok=True)
         dest = sqlite3.connect(str(tmp))
@@ -416,9 +465,11 @@ def _check_is_session(path: Path) -> None:
     with open(path, "rb") as fh:
         head = fh.read(len(SQLITE_MAGIC))
     if not head:
-        raise SessionError(f"{path}: an empty file, not a Gyrosoft session file")
+        raise SessionError(
+            QT_TRANSLATE_NOOP("Session", "{path}: an empty file, not a Gyrosoft session file"), path=path
+        )
     if head != SQLITE_MAGIC:
-        raise SessionError(f"{path}: not a Gyrosoft session file")
+        raise SessionError(QT_TRANSLATE_NOOP("Session", "{path}: not a Gyrosoft session file"), path=path)
     con = connect_read_only(path)
     try:
         tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type='table'")}
@@ -426,8 +477,11 @@ def _check_is_session(path: Path) -> None:
     finally:
         con.close()
     if facts.get("format") != FORMAT:
-        what = "an SQLite file, but not a Gyrosoft session" if tables else "not a Gyrosoft session file"
-        raise SessionError(f"{path}: {what}")
+        if tables:
+            raise SessionError(
+                QT_TRANSLATE_NOOP("Session", "{path}: an SQLite file, but not a Gyrosoft session"), path=path
+            )
+        raise SessionError(QT_TRANSLATE_NOOP("Session", "{path}: not a Gyrosoft session file"), path=path)
 
 
 def _create_atomically(path: Path) -> None:
@@ -438,7 +492,7 @@ def _create_atomically(path: Path) -> None:
     try:
         check_output(path)
     except OutputError as exc:
-        raise SessionError(str(exc)) from None
+        raise SessionError(QT_TRANSLATE_NOOP("Session", "{reason}"), reason=str(exc)) from None
     if path.exists():
         return
     tmp = path.with_name(f".{path.stem[:64]}.{secrets.token_hex(4)}.creating")
@@ -446,7 +500,11 @@ def _create_atomically(path: Path) -> None:
         _build_empty(tmp)
         _place_new(tmp, path)
     except sqlite3.Error as exc:
-        raise SessionError(f"{path}: cannot be created: {write_failure(exc)}") from None
+        raise SessionError(
+            QT_TRANSLATE_NOOP("Session", "{path}: cannot be created: {reason}"),
+            path=path,
+            reason=write_failure(exc),
+        ) from None
     finally:
         tmp.unlink(missing_ok=True)
 
@@ -510,7 +568,9 @@ class StoredRecording(StreamFacts):
             .fetchone()
         )
         if row is None:
-            raise SessionError(f"{session.path.name}: no recording {rid}")
+            raise SessionError(
+                QT_TRANSLATE_NOOP("Session", "{file}: no recording {rid}"), file=session.path.name, rid=rid
+            )
         name, _state, kind, channels, rate, bits, vmin, vmax, gain, settings, device, started, source = row
         self.name, self.source = name, source
         scale = VoltsAsRecorded() if kind == "volts" else Conversion(bits, vmin, vmax, gain)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import sqlite3
 from dataclasses import dataclass
 
+from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.storage.analyses import StoredAnalysis, add_analysis, analyses
 from gyrosoft.storage.session import Session, SessionError
 from gyrosoft.studies.noise import NoiseResult
@@ -32,7 +33,11 @@ def save_noise(session: Session, result: NoiseResult, name: str) -> int:
     try:
         return add_analysis(session, NOISE, name, recordings, parameters, result.to_json(curves=True))
     except sqlite3.Error as exc:
-        raise SessionError(f"{session.path.name}: the result could not be stored ({exc})") from None
+        raise SessionError(
+            QT_TRANSLATE_NOOP("Session", "{file}: the result could not be stored ({reason})"),
+            file=session.path.name,
+            reason=str(exc),
+        ) from None
 
 
 @dataclass(frozen=True)

@@ -27,6 +27,9 @@ from typing import Any
 from PySide6.QtCore import QObject, Qt, Signal
 from PySide6.QtWidgets import QProgressDialog, QWidget
 
+from gyrosoft.i18n import Message
+from gyrosoft.ui.language import translated
+
 Progress = Callable[[float], None]
 Cancelled = Callable[[], bool]
 Work = Callable[[Progress, Cancelled], Any]
@@ -41,7 +44,11 @@ class JobError(Exception):
 
 
 def plain_message(exc: BaseException) -> str:
-    """The sentence for a failure: the message of an expected error, else its type and text."""
+    """The sentence for a failure: the message of an expected error (translated when it carries
+    a :class:`~gyrosoft.i18n.Message`), else its type and text."""
+    message = getattr(exc, "message", None)
+    if isinstance(message, Message):
+        return translated(message)
     if isinstance(exc, (JobError, OSError, ValueError)):
         if isinstance(exc, OSError) and exc.strerror:
             return f"{exc.filename}: {exc.strerror}" if exc.filename else exc.strerror

@@ -18,6 +18,7 @@ from typing import Any
 from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QTranslator
 
 import gyrosoft.resources
+from gyrosoft.i18n import Message
 
 #: The languages offered: code, and the name in that language (the menu shows it untranslated).
 LANGUAGES: tuple[tuple[str, str], ...] = (("en", "English"), ("uk", "Українська"), ("ru", "Русский"))
@@ -110,3 +111,10 @@ _FORMATTER = LocaleFormatter()
 def fill(template: str, *args: Any, **kwargs: Any) -> str:
     """*template* (a translated text) filled in, numbers in the locale's marks."""
     return _FORMATTER.format(template, *args, **kwargs)
+
+
+def translated(message: Message) -> str:
+    """A message of the non-Qt code in the interface's language (a parameter that is itself a
+    message is translated first)."""
+    params = {k: translated(v) if isinstance(v, Message) else v for k, v in message.params.items()}
+    return fill(QCoreApplication.translate(message.context, message.text), **params)

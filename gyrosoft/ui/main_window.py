@@ -41,7 +41,7 @@ from gyrosoft.ui.channels_dialog import ChannelsDialog
 from gyrosoft.ui.export_flow import ExportDialog, ExportRequest, export_work
 from gyrosoft.ui.head_panel import HeadPanel, PositionDialog, next_position
 from gyrosoft.ui.icons import standard
-from gyrosoft.ui.jobs import JobRunner
+from gyrosoft.ui.jobs import JobRunner, plain_message
 from gyrosoft.ui.language import LANGUAGES, TRANSLATIONS, chosen_language, fill
 from gyrosoft.ui.plots import AxesConfig
 from gyrosoft.ui.recording_browser import RecordingBrowser
@@ -438,7 +438,7 @@ class MainWindow(QMainWindow):
         try:
             device = open_device(self.device_spec)
         except DeviceSpecError as exc:
-            self._warn(self.tr("Cannot start"), str(exc))
+            self._warn(self.tr("Cannot start"), plain_message(exc))
             return
         h, delta = self.head_panel.angles()
         if isinstance(device, SupportsHead):

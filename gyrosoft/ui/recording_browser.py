@@ -32,7 +32,7 @@ from gyrosoft.acquisition.recording import head_angles
 from gyrosoft.analysis.levels import StatsAccumulator
 from gyrosoft.channels import ChannelSpec
 from gyrosoft.storage.session import RecordingSummary, Session, SessionError
-from gyrosoft.ui.jobs import JobCancelled
+from gyrosoft.ui.jobs import JobCancelled, plain_message
 from gyrosoft.ui.language import fill
 from gyrosoft.ui.readout import format_value
 
@@ -302,7 +302,7 @@ class RecordingBrowser(QWidget):
         try:
             self.session.delete(rid)
         except SessionError as exc:  # e.g. another program is still recording it
-            QMessageBox.warning(self, self.tr("Cannot delete"), str(exc))
+            QMessageBox.warning(self, self.tr("Cannot delete"), plain_message(exc))
             return
         self._shown = None
         self.refresh()

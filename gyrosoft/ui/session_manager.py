@@ -19,6 +19,7 @@ from gyrosoft.storage.importing import import_table
 from gyrosoft.storage.reading import FileFormatError
 from gyrosoft.storage.session import Session, SessionError
 from gyrosoft.storage.table_recording import table_info
+from gyrosoft.ui.jobs import plain_message
 from gyrosoft.ui.language import fill
 
 SCRATCH_NAME = "Scratch session.gyro"
@@ -107,7 +108,7 @@ class SessionManager(QObject):
         try:
             session = Session.open(path)
         except SessionError as exc:
-            QMessageBox.warning(self.window, self.tr("Cannot open the session"), str(exc))
+            QMessageBox.warning(self.window, self.tr("Cannot open the session"), plain_message(exc))
             return False
         self._use(session)
         return True
@@ -131,7 +132,7 @@ class SessionManager(QObject):
             self.session.save_as(target)
             copy = Session.open(target)
         except (SessionError, OSError) as exc:
-            QMessageBox.warning(self.window, self.tr("Cannot save the session"), str(exc))
+            QMessageBox.warning(self.window, self.tr("Cannot save the session"), plain_message(exc))
             return False
         self.prefs["session_folder"] = str(target.parent)
         self._use(copy)
@@ -172,7 +173,7 @@ class SessionManager(QObject):
                     6,
                 )
                 return self.import_file(path, default_rate, asked) if ok else None
-            QMessageBox.warning(self.window, self.tr("Cannot import"), str(exc))
+            QMessageBox.warning(self.window, self.tr("Cannot import"), plain_message(exc))
             return None
         info = table_info(
             path, table.format, table.sample_rate_hz, table.values.shape[1], table.conversion, table.metadata

@@ -2875,6 +2875,89 @@ h = {0:g}°,  δ = {1:g}°</translation>
     </message>
 </context>
 <context>
+    <name>Session</name>
+    <message>
+        <source>{file}: no analysis {id}</source>
+        <translation>{file}: нет анализа {id}</translation>
+    </message>
+    <message>
+        <source>{path}: that is a folder, not a session file</source>
+        <translation>{path}: это папка, а не файл сеанса</translation>
+    </message>
+    <message>
+        <source>{path}: no such session file</source>
+        <translation>{path}: такого файла сеанса нет</translation>
+    </message>
+    <message>
+        <source>{path}: not a readable Gyrosoft session file ({reason})</source>
+        <translation>{path}: это не читаемый файл сеанса Gyrosoft ({reason})</translation>
+    </message>
+    <message>
+        <source>{path}: cannot be opened: {reason}</source>
+        <translation>{path}: не удаётся открыть: {reason}</translation>
+    </message>
+    <message>
+        <source>{path}: its schema version {version!r} is not a number</source>
+        <translation>{path}: его версия схемы {version!r} не является числом</translation>
+    </message>
+    <message>
+        <source>{path}: written by a newer Gyrosoft (schema {version}); this one reads up to {known}</source>
+        <translation>{path}: записан более новым Gyrosoft (схема {version}); эта версия читает до {known}</translation>
+    </message>
+    <message>
+        <source>{file}: {n} recordings are named {name!r}; give its number</source>
+        <translation>{file}: {n} записей называются {name!r}; укажите номер</translation>
+    </message>
+    <message>
+        <source>{file}: no recording {name!r} (there are: {names})</source>
+        <translation>{file}: нет записи {name!r} (есть: {names})</translation>
+    </message>
+    <message>
+        <source>{file}: recording {rid} is still being recorded</source>
+        <translation>{file}: запись {rid} ещё идёт</translation>
+    </message>
+    <message>
+        <source>{path}: cannot be written: {reason}</source>
+        <translation>{path}: не удаётся записать: {reason}</translation>
+    </message>
+    <message>
+        <source>{path}: that is this session&apos;s own file</source>
+        <translation>{path}: это собственный файл этого сеанса</translation>
+    </message>
+    <message>
+        <source>{path}: another program is recording into it; choose another name</source>
+        <translation>{path}: в него записывает другая программа; выберите другое имя</translation>
+    </message>
+    <message>
+        <source>{path}: an empty file, not a Gyrosoft session file</source>
+        <translation>{path}: пустой файл, а не файл сеанса Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{path}: not a Gyrosoft session file</source>
+        <translation>{path}: это не файл сеанса Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{path}: an SQLite file, but not a Gyrosoft session</source>
+        <translation>{path}: файл SQLite, но не сеанс Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{reason}</source>
+        <translation>{reason}</translation>
+    </message>
+    <message>
+        <source>{path}: cannot be created: {reason}</source>
+        <translation>{path}: не удаётся создать: {reason}</translation>
+    </message>
+    <message>
+        <source>{file}: no recording {rid}</source>
+        <translation>{file}: нет записи {rid}</translation>
+    </message>
+    <message>
+        <source>{file}: the result could not be stored ({reason})</source>
+        <translation>{file}: результат не удалось сохранить ({reason})</translation>
+    </message>
+</context>
+<context>
     <name>SessionManager</name>
     <message>
         <source>Could not reopen the last session ({0}); working in the scratch session.</source>

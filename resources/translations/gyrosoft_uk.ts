@@ -2875,6 +2875,89 @@ h = {0:g}°,  δ = {1:g}°</translation>
     </message>
 </context>
 <context>
+    <name>Session</name>
+    <message>
+        <source>{file}: no analysis {id}</source>
+        <translation>{file}: немає аналізу {id}</translation>
+    </message>
+    <message>
+        <source>{path}: that is a folder, not a session file</source>
+        <translation>{path}: це тека, а не файл сеансу</translation>
+    </message>
+    <message>
+        <source>{path}: no such session file</source>
+        <translation>{path}: такого файлу сеансу немає</translation>
+    </message>
+    <message>
+        <source>{path}: not a readable Gyrosoft session file ({reason})</source>
+        <translation>{path}: це не придатний для читання файл сеансу Gyrosoft ({reason})</translation>
+    </message>
+    <message>
+        <source>{path}: cannot be opened: {reason}</source>
+        <translation>{path}: не вдається відкрити: {reason}</translation>
+    </message>
+    <message>
+        <source>{path}: its schema version {version!r} is not a number</source>
+        <translation>{path}: його версія схеми {version!r} не є числом</translation>
+    </message>
+    <message>
+        <source>{path}: written by a newer Gyrosoft (schema {version}); this one reads up to {known}</source>
+        <translation>{path}: записано новішим Gyrosoft (схема {version}); ця версія читає до {known}</translation>
+    </message>
+    <message>
+        <source>{file}: {n} recordings are named {name!r}; give its number</source>
+        <translation>{file}: {n} записів мають назву {name!r}; вкажіть номер</translation>
+    </message>
+    <message>
+        <source>{file}: no recording {name!r} (there are: {names})</source>
+        <translation>{file}: немає запису {name!r} (є: {names})</translation>
+    </message>
+    <message>
+        <source>{file}: recording {rid} is still being recorded</source>
+        <translation>{file}: запис {rid} ще триває</translation>
+    </message>
+    <message>
+        <source>{path}: cannot be written: {reason}</source>
+        <translation>{path}: не вдається записати: {reason}</translation>
+    </message>
+    <message>
+        <source>{path}: that is this session&apos;s own file</source>
+        <translation>{path}: це власний файл цього сеансу</translation>
+    </message>
+    <message>
+        <source>{path}: another program is recording into it; choose another name</source>
+        <translation>{path}: у нього записує інша програма; виберіть іншу назву</translation>
+    </message>
+    <message>
+        <source>{path}: an empty file, not a Gyrosoft session file</source>
+        <translation>{path}: порожній файл, а не файл сеансу Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{path}: not a Gyrosoft session file</source>
+        <translation>{path}: це не файл сеансу Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{path}: an SQLite file, but not a Gyrosoft session</source>
+        <translation>{path}: файл SQLite, але не сеанс Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{reason}</source>
+        <translation>{reason}</translation>
+    </message>
+    <message>
+        <source>{path}: cannot be created: {reason}</source>
+        <translation>{path}: не вдається створити: {reason}</translation>
+    </message>
+    <message>
+        <source>{file}: no recording {rid}</source>
+        <translation>{file}: немає запису {rid}</translation>
+    </message>
+    <message>
+        <source>{file}: the result could not be stored ({reason})</source>
+        <translation>{file}: результат не вдалося зберегти ({reason})</translation>
+    </message>
+</context>
+<context>
     <name>SessionManager</name>
     <message>
         <source>Could not reopen the last session ({0}); working in the scratch session.</source>

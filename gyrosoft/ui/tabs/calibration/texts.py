@@ -7,16 +7,10 @@ import math
 
 from PySide6.QtCore import QCoreApplication
 
-from gyrosoft.i18n import Message
 from gyrosoft.ui.language import fill, localized
+from gyrosoft.ui.language import translated as translated  # the tab's modules take it from here
 
 CONTEXT = "CalibrationTab"
-
-
-def translated(message: Message) -> str:
-    """A message of the core in the user's language (a parameter that is a message first)."""
-    params = {k: translated(v) if isinstance(v, Message) else v for k, v in message.params.items()}
-    return fill(QCoreApplication.translate(message.context, message.text), **params)
 
 
 def decimals_for(value: float | None, std: float | None) -> int | None:

@@ -28,7 +28,7 @@ from gyrosoft.studies.noise import NoiseResult, simulated_component
 from gyrosoft.studies.noise_store import save_noise, stored_noise
 from gyrosoft.studies.segments import channel_segments
 from gyrosoft.ui.acquisition import Acquisition
-from gyrosoft.ui.jobs import JobCancelled, JobRunner
+from gyrosoft.ui.jobs import JobCancelled, JobRunner, plain_message
 from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.noise import curves
 from gyrosoft.ui.tabs.noise.allan_view import AllanView
@@ -213,7 +213,7 @@ class NoiseTab(QWidget):
                 try:
                     kept_id = save_noise(session, result, name)
                 except SessionError as exc:
-                    problem = str(exc)
+                    problem = plain_message(exc)
             return result, kept_id, problem
 
         self.job = self.jobs.run(
