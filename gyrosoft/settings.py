@@ -18,7 +18,7 @@ from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 from typing import Any
 
-from gyrosoft.i18n import QT_TRANSLATE_NOOP
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 
 CONTEXT = "Settings"
 
@@ -263,14 +263,18 @@ class SettingsFile:
     def __init__(self, path: Path | None = None) -> None:
         self.path = path or config_dir() / "settings.json"
 
-    def read(self) -> tuple[dict[str, Any], str | None]:
+    def read(self) -> tuple[dict[str, Any], Message | None]:
         """The stored sections, and a warning when the file could not be used."""
         try:
             text = self.path.read_text(encoding="utf-8")
         except FileNotFoundError:
             return {}, None
         except OSError as exc:
-            return {}, f"Cannot read settings file {self.path}: {exc.strerror}; using defaults."
+            return {}, Message(
+                CONTEXT,
+                QT_TRANSLATE_NOOP("Settings", "Cannot read settings file {path}: {reason}; using defaults."),
+                {"path": self.path, "reason": exc.strerror},
+            )
         try:
             data = json.loads(text)
             if not isinstance(data, dict):
@@ -278,9 +282,13 @@ class SettingsFile:
         except ValueError as exc:
             kept = self.path.with_suffix(".damaged.json")
             os.replace(self.path, kept)
-            return (
-                {},
-                f"Settings file {self.path} is damaged ({exc}); kept it as {kept.name}, using defaults.",
+            return {}, Message(
+                CONTEXT,
+                QT_TRANSLATE_NOOP(
+                    "Settings",
+                    "Settings file {path} is damaged ({reason}); kept it as {kept}, using defaults.",
+                ),
+                {"path": self.path, "reason": str(exc), "kept": kept.name},
             )
         return data, None
 
@@ -290,7 +298,7 @@ class SettingsFile:
         tmp.write_text(json.dumps(sections, indent=2, sort_keys=True), encoding="utf-8")
         os.replace(tmp, self.path)
 
-    def load_acquisition(self) -> tuple[AcquisitionSettings, str | None]:
+    def load_acquisition(self) -> tuple[AcquisitionSettings, Message | None]:
         """The stored acquisition settings, or the defaults with a warning if they are unusable."""
         sections, warning = self.read()
         stored = sections.get("acquisition")
@@ -299,11 +307,22 @@ class SettingsFile:
         try:
             settings = AcquisitionSettings.from_dict(stored)
         except (ValueError, TypeError, AttributeError) as exc:
-            return AcquisitionSettings(), f"Stored acquisition settings are unusable ({exc}); using defaults."
+            return AcquisitionSettings(), Message(
+                CONTEXT,
+                QT_TRANSLATE_NOOP(
+                    "Settings", "Stored acquisition settings are unusable ({reason}); using defaults."
+                ),
+                {"reason": str(exc)},
+            )
         errors = settings.validate()
         if errors:
-            return AcquisitionSettings(), (
-                f"Stored acquisition settings are invalid ({errors[0].message}); using defaults."
+            first = Message(CONTEXT, errors[0].text, errors[0].params)  # translated in its turn
+            return AcquisitionSettings(), Message(
+                CONTEXT,
+                QT_TRANSLATE_NOOP(
+                    "Settings", "Stored acquisition settings are invalid ({reason}); using defaults."
+                ),
+                {"reason": first},
             )
         return settings, warning
 

@@ -122,3 +122,19 @@ def test_a_session_error_is_shown_translated_and_printed_in_english(qtbot, tmp_p
     assert plain_message(caught.value) == f"{tmp_path}: це тека, а не файл сеансу"
     TRANSLATIONS.install("ru")
     assert plain_message(caught.value) == f"{tmp_path}: это папка, а не файл сеанса"
+
+
+def test_a_damaged_settings_file_is_reported_in_the_language(qtbot, config_dir, english_after):
+    path = config_dir / "settings.json"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text('{"ui": {"language": "uk"}}', encoding="utf-8")
+    _sections, warning = SettingsFile(path).read()
+    assert warning is None
+    settings = SettingsFile(path)
+    settings.update("acquisition", {"channels": 99})  # invalid: reported, defaults used
+    window = MainWindow(device_spec="sim", settings_file=settings)
+    try:
+        shown = window.statusBar().currentMessage()
+        assert shown.startswith("Збережені параметри збирання даних недопустимі (Каналів має бути від 1 до")
+    finally:
+        window.close()

@@ -81,7 +81,7 @@ def test_a_damaged_settings_file_falls_back_to_defaults_and_is_kept(tmp_path):
     path.write_text("{not json", encoding="utf-8")
     loaded, warning = SettingsFile(path).load_acquisition()
     assert loaded == AcquisitionSettings()
-    assert "damaged" in warning and str(path) in warning
+    assert "damaged" in str(warning) and str(path) in str(warning)
     assert (tmp_path / "s.damaged.json").read_text(encoding="utf-8") == "{not json"
 
 
@@ -90,7 +90,7 @@ def test_stored_invalid_settings_are_not_used(tmp_path):
     path.write_text(json.dumps({"acquisition": {"channels": 99}}), encoding="utf-8")
     loaded, warning = SettingsFile(path).load_acquisition()
     assert loaded == AcquisitionSettings()
-    assert "Channels" in warning
+    assert "Channels" in str(warning)
 
 
 def test_the_default_location_follows_the_environment(config_dir):

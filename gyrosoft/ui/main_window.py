@@ -30,6 +30,7 @@ from gyrosoft.acquisition.engine import MEMORY_FULL, State, Status
 from gyrosoft.acquisition.recording import HEAD_EVENT, RecordingView, head_angles, position_name
 from gyrosoft.channels import ChannelSpec, channels_from_dict, device_kind
 from gyrosoft.devices import DeviceSpecError, open_device
+from gyrosoft.i18n import Message
 from gyrosoft.settings import AcquisitionSettings, SettingsFile
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.spans import rows_between
@@ -42,7 +43,7 @@ from gyrosoft.ui.export_flow import ExportDialog, ExportRequest, export_work
 from gyrosoft.ui.head_panel import HeadPanel, PositionDialog, next_position
 from gyrosoft.ui.icons import standard
 from gyrosoft.ui.jobs import JobRunner, plain_message
-from gyrosoft.ui.language import LANGUAGES, TRANSLATIONS, chosen_language, fill
+from gyrosoft.ui.language import LANGUAGES, TRANSLATIONS, chosen_language, fill, translated
 from gyrosoft.ui.plots import AxesConfig
 from gyrosoft.ui.recording_browser import RecordingBrowser
 from gyrosoft.ui.retranslate import switch
@@ -101,7 +102,7 @@ class MainWindow(QMainWindow):
         session_warning = self.sessions.open_initial()
         for note in (warning, settings_warning, spec_warning, session_warning):
             if note:
-                self.statusBar().showMessage(note, 15000)
+                self.statusBar().showMessage(translated(note) if isinstance(note, Message) else note, 15000)
 
     # --- construction --------------------------------------------------------------------------
     def _initial_device(self, given: str | None) -> tuple[str, str | None]:

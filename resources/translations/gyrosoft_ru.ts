@@ -3057,6 +3057,22 @@ Samples per second per channel:</source>
         <source>Recording length {value:g} s is shorter than one sample period ({period:g} s).</source>
         <translation>Длительность записи {value:g} с короче одного периода дискретизации ({period:g} с).</translation>
     </message>
+    <message>
+        <source>Cannot read settings file {path}: {reason}; using defaults.</source>
+        <translation>Не удаётся прочитать файл параметров {path}: {reason}; используются значения по умолчанию.</translation>
+    </message>
+    <message>
+        <source>Settings file {path} is damaged ({reason}); kept it as {kept}, using defaults.</source>
+        <translation>Файл параметров {path} повреждён ({reason}); он сохранён как {kept}, используются значения по умолчанию.</translation>
+    </message>
+    <message>
+        <source>Stored acquisition settings are unusable ({reason}); using defaults.</source>
+        <translation>Сохранённые параметры сбора данных непригодны ({reason}); используются значения по умолчанию.</translation>
+    </message>
+    <message>
+        <source>Stored acquisition settings are invalid ({reason}); using defaults.</source>
+        <translation>Сохранённые параметры сбора данных недопустимы ({reason}); используются значения по умолчанию.</translation>
+    </message>
 </context>
 <context>
     <name>SettingsDialog</name>

@@ -3057,6 +3057,22 @@ Samples per second per channel:</source>
         <source>Recording length {value:g} s is shorter than one sample period ({period:g} s).</source>
         <translation>Тривалість запису {value:g} с коротша за один період дискретизації ({period:g} с).</translation>
     </message>
+    <message>
+        <source>Cannot read settings file {path}: {reason}; using defaults.</source>
+        <translation>Не вдається прочитати файл параметрів {path}: {reason}; використано типові.</translation>
+    </message>
+    <message>
+        <source>Settings file {path} is damaged ({reason}); kept it as {kept}, using defaults.</source>
+        <translation>Файл параметрів {path} пошкоджено ({reason}); його збережено як {kept}, використано типові.</translation>
+    </message>
+    <message>
+        <source>Stored acquisition settings are unusable ({reason}); using defaults.</source>
+        <translation>Збережені параметри збирання даних непридатні ({reason}); використано типові.</translation>
+    </message>
+    <message>
+        <source>Stored acquisition settings are invalid ({reason}); using defaults.</source>
+        <translation>Збережені параметри збирання даних недопустимі ({reason}); використано типові.</translation>
+    </message>
 </context>
 <context>
     <name>SettingsDialog</name>
