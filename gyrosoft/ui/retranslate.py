@@ -48,9 +48,13 @@ Pair = tuple[str, str]
 @functools.cache
 def catalogue() -> tuple[Pair, ...]:
     """Every (context, source) the translators see, from the Ukrainian source file (the
-    languages share one set of sources)."""
-    with (translations_folder() / "gyrosoft_uk.ts").open("rb") as f:
-        root = ET.parse(f).getroot()
+    languages share one set of sources). A build that left the .ts out (it must ship beside the
+    .qm) gets none: the switch then rewrites only what the ``retranslate()`` methods write."""
+    try:
+        with (translations_folder() / "gyrosoft_uk.ts").open("rb") as f:
+            root = ET.parse(f).getroot()
+    except (OSError, ET.ParseError):
+        return ()
     pairs = []
     for context in root.iter("context"):
         name = context.findtext("name") or ""
