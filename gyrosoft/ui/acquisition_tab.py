@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from PySide6.QtCore import Qt, QTimer, Signal
+from PySide6.QtCore import QCoreApplication, Qt, QTimer, Signal
 from PySide6.QtWidgets import QHeaderView, QSplitter, QTableView, QVBoxLayout, QWidget
 
 from gyrosoft.acquisition.adc import Scale
@@ -19,6 +19,7 @@ from gyrosoft.acquisition.ring import RingBuffer
 from gyrosoft.analysis.levels import CodeStats, StatsAccumulator, code_stats
 from gyrosoft.storage.spans import codes_in, rows_of_indices
 from gyrosoft.ui.jobs import JobCancelled, JobRunner
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.plots import LivePlots, Marker
 from gyrosoft.ui.readout import Readout
 from gyrosoft.ui.row_header import RowIndexHeader
@@ -156,7 +157,7 @@ class AcquisitionTab(QWidget):
             self.plots.set_markers([])
             return
         snap = rec.snapshot()
-        self.plots.set_markers(markers_of(snap.events, snap.gaps, rec.sample_rate_hz, self.tr))
+        self.plots.set_markers(markers_of(snap.events, snap.gaps, rec.sample_rate_hz))
 
     # --- the readout --------------------------------------------------------------------------
     def readout_span(self) -> tuple[float, float] | None:
@@ -210,7 +211,7 @@ class AcquisitionTab(QWidget):
             elif not cancelled and not error and rec is self.recording:
                 self.readout.show_stats(self.workspace.channels, rec.conversion, result, span, cursors, at)
 
-        self.readout.span_label.setText(self.tr("Summing {0} samples…").format(f"{r1 - r0:,}"))
+        self.readout.span_label.setText(fill(self.tr("Summing {0} samples…"), f"{r1 - r0:,}"))
         self._stats_job = self.jobs.run(work, done)
 
     def _sample_at(self, t: float) -> np.ndarray | None:
@@ -227,7 +228,7 @@ class AcquisitionTab(QWidget):
         return codes[0] if codes.shape[0] else None
 
 
-def markers_of(events, gaps, rate: float, tr) -> list[Marker]:
+def markers_of(events, gaps, rate: float) -> list[Marker]:
     """Head turns (with their angles), gaps and restarts as plot markers, in time order."""
     markers = []
     for e in events:
@@ -238,7 +239,15 @@ def markers_of(events, gaps, rate: float, tr) -> list[Marker]:
                 continue
             markers.append(Marker(e.index / rate, "head", label))
         elif e.kind == "segment":
-            markers.append(Marker(e.index / rate, "restart", tr("restart")))
+            markers.append(
+                Marker(e.index / rate, "restart", QCoreApplication.translate("AcquisitionTab", "restart"))
+            )
     for g in gaps:
-        markers.append(Marker(g.index / rate, "gap", tr("gap: {0} lost").format(f"{g.count:,}")))
+        markers.append(
+            Marker(
+                g.index / rate,
+                "gap",
+                fill(QCoreApplication.translate("AcquisitionTab", "gap: {0} lost"), f"{g.count:,}"),
+            )
+        )
     return sorted(markers, key=lambda m: m.time_s)

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pyqtgraph.exporters as pg_exporters
 from PySide6.QtCore import QByteArray, QCoreApplication, Qt, QTimer, QUrl
-from PySide6.QtGui import QAction, QCloseEvent, QDesktopServices, QGuiApplication, QKeySequence
+from PySide6.QtGui import QAction, QActionGroup, QCloseEvent, QDesktopServices, QGuiApplication, QKeySequence
 from PySide6.QtWidgets import (
     QDialog,
     QDockWidget,
@@ -30,6 +30,7 @@ from gyrosoft.acquisition.engine import MEMORY_FULL, State, Status
 from gyrosoft.acquisition.recording import HEAD_EVENT, RecordingView, head_angles, position_name
 from gyrosoft.channels import ChannelSpec, channels_from_dict, device_kind
 from gyrosoft.devices import DeviceSpecError, open_device
+from gyrosoft.i18n import Message
 from gyrosoft.settings import AcquisitionSettings, SettingsFile
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.spans import rows_between
@@ -42,9 +43,11 @@ from gyrosoft.ui.channels_dialog import ChannelsDialog
 from gyrosoft.ui.export_flow import ExportDialog, ExportRequest, export_work
 from gyrosoft.ui.head_panel import HeadPanel, PositionDialog, next_position
 from gyrosoft.ui.icons import standard
-from gyrosoft.ui.jobs import JobRunner
+from gyrosoft.ui.jobs import JobRunner, plain_message
+from gyrosoft.ui.language import LANGUAGES, TRANSLATIONS, chosen_language, fill, translated
 from gyrosoft.ui.plots import AxesConfig
 from gyrosoft.ui.recording_browser import RecordingBrowser
+from gyrosoft.ui.retranslate import switch
 from gyrosoft.ui.session_manager import IMPORT_SUFFIXES, SessionManager
 from gyrosoft.ui.settings_dialog import SettingsDialog
 from gyrosoft.ui.status_bar import StatusFields
@@ -65,6 +68,8 @@ class MainWindow(QMainWindow):
         sections, warning = self.settings_file.read()
         self.settings, settings_warning = self.settings_file.load_acquisition()
         self.prefs: dict = sections.get("ui", {}) if isinstance(sections.get("ui"), dict) else {}
+        # Before any widget exists: every text below is made in this language.
+        TRANSLATIONS.install(chosen_language(self.prefs.get("language")))
         self.device_spec, spec_warning = self._initial_device(device_spec)
         self.workspace = Workspace(self)
         self.jobs = JobRunner(self)
@@ -99,7 +104,7 @@ class MainWindow(QMainWindow):
         session_warning = self.sessions.open_initial()
         for note in (warning, settings_warning, spec_warning, session_warning):
             if note:
-                self.statusBar().showMessage(note, 15000)
+                self.statusBar().showMessage(translated(note) if isinstance(note, Message) else note, 15000)
 
     # --- construction --------------------------------------------------------------------------
     def _initial_device(self, given: str | None) -> tuple[str, str | None]:
@@ -109,7 +114,7 @@ class MainWindow(QMainWindow):
         try:
             open_device(stored)
         except DeviceSpecError as exc:
-            return "sim", self.tr("Stored device unusable ({0}); using the simulator.").format(exc)
+            return "sim", fill(self.tr("Stored device unusable ({0}); using the simulator."), exc)
         return stored, None
 
     def _action(self, name: str, text: str, slot, icon: str | None = None, shortcut=None) -> QAction:
@@ -119,9 +124,7 @@ class MainWindow(QMainWindow):
             action.setIcon(standard(icon))
         if shortcut is not None:
             action.setShortcut(QKeySequence(shortcut))
-            action.setToolTip(
-                f"{text} ({QKeySequence(shortcut).toString(QKeySequence.SequenceFormat.NativeText)})"
-            )
+            _tip_with_shortcut(action)
         action.triggered.connect(slot)
         return action
 
@@ -301,6 +304,17 @@ class MainWindow(QMainWindow):
                 self.browser_dock.toggleViewAction(),
             ]
         )
+        view_menu.addSeparator()
+        self.language_menu = view_menu.addMenu(self.tr("Language"))
+        self.language_menu.setObjectName("menu_language")
+        group = QActionGroup(self)
+        for code, name in LANGUAGES:  # each name in its own language, so anyone finds theirs
+            action = self.language_menu.addAction(name)
+            action.setObjectName(f"action_language_{code}")
+            action.setCheckable(True)
+            action.setChecked(code == TRANSLATIONS.language)
+            action.setActionGroup(group)
+            action.triggered.connect(lambda _checked=False, code=code: self.set_language(code))
         help_menu = menu.addMenu(self.tr("&Help"))
         help_menu.addAction(self.action_about)
         toolbar = self.addToolBar(self.tr("Main"))
@@ -313,6 +327,34 @@ class MainWindow(QMainWindow):
         )
         toolbar.addSeparator()
         toolbar.addActions([self.action_save_picture, self.action_export_excel, self.action_export_text])
+
+    # --- language -------------------------------------------------------------------------------
+    def set_language(self, code: str) -> None:
+        """Switch the whole window to *code* in place and remember it: the session, the recording
+        shown and a running acquisition go on as they were."""
+        switch(self, lambda: TRANSLATIONS.install(code))
+        self._save_pref("language", code)
+        self.findChild(QAction, f"action_language_{TRANSLATIONS.language}").setChecked(True)
+        self.retranslate()
+
+    def retranslate(self) -> None:
+        """Write again the texts filled in with values, which the switch cannot match."""
+        for action in self.findChildren(QAction):
+            if not action.shortcut().isEmpty():
+                _tip_with_shortcut(action)
+        self._update_title()
+        if self.sessions.session is not None:
+            self.browser.refresh()
+        if self.workspace.live:
+            self._update_status()
+        elif self.recording is not None:
+            self._show_recording_status(self.recording)
+        else:
+            self._show_idle_status()
+        for tab in (self.acq_tab, self.calibration_tab, self.noise_tab):
+            retranslate = getattr(tab, "retranslate", None)
+            if callable(retranslate):
+                retranslate()
 
     # --- geometry ---------------------------------------------------------------------------
     def _restore_geometry(self) -> None:
@@ -401,7 +443,7 @@ class MainWindow(QMainWindow):
         try:
             device = open_device(self.device_spec)
         except DeviceSpecError as exc:
-            self._warn(self.tr("Cannot start"), str(exc))
+            self._warn(self.tr("Cannot start"), plain_message(exc))
             return
         h, delta = self.head_panel.angles()
         if isinstance(device, SupportsHead):
@@ -502,10 +544,10 @@ class MainWindow(QMainWindow):
             shown = QCoreApplication.translate("Engine", message)  # the engine's reasons are marked
             if state is State.FAILED or message == MEMORY_FULL:
                 self._next_after_stop = False
-                self.statusBar().showMessage(self.tr("Stopped: {0}").format(shown))
+                self.statusBar().showMessage(fill(self.tr("Stopped: {0}"), shown))
                 self._warn(self.tr("Acquisition stopped"), self._failure_text(shown))
             else:
-                self.statusBar().showMessage(self.tr("Stopped: {0}").format(shown), 10000)
+                self.statusBar().showMessage(fill(self.tr("Stopped: {0}"), shown), 10000)
             if self._next_after_stop:
                 self._next_after_stop = False
                 QTimer.singleShot(0, self.next_position)
@@ -515,7 +557,7 @@ class MainWindow(QMainWindow):
         if message.startswith(self.tr("write error")):  # it says itself what the file kept
             return message
         n = self.recording.n_samples if self.recording is not None else 0
-        return self.tr("{0}\n\nThe {1} samples recorded before this are kept.").format(message, f"{n:,}")
+        return fill(self.tr("{0}\n\nThe {1} samples recorded before this are kept."), message, f"{n:,}")
 
     def tick(self) -> None:
         """One display update: plot, table, readout and status bar, from what has arrived."""
@@ -580,7 +622,7 @@ class MainWindow(QMainWindow):
         elif self.sessions.is_scratch:
             self.setWindowTitle(self.tr("Scratch session — Gyrosoft"))
         else:
-            self.setWindowTitle(self.tr("{0} — Gyrosoft").format(session.path.stem))
+            self.setWindowTitle(fill(self.tr("{0} — Gyrosoft"), session.path.stem))
         self.setWindowFilePath(str(session.path) if session is not None else "")
 
     # --- settings, axes, head --------------------------------------------------------------------
@@ -655,7 +697,7 @@ class MainWindow(QMainWindow):
             self.acquisition.note(HEAD_EVENT, {"h_deg": h_deg, "delta_deg": delta_deg, "source": "operator"})
         self._save_pref("head", [h_deg, delta_deg])
         self.statusBar().showMessage(
-            self.tr("Dividing head: h = {0:g}°, δ = {1:g}°").format(h_deg, delta_deg), 5000
+            fill(self.tr("Dividing head: h = {0:g}°, δ = {1:g}°"), h_deg, delta_deg), 5000
         )
 
     def _head_controllable(self) -> bool:
@@ -699,7 +741,7 @@ class MainWindow(QMainWindow):
         except OSError as exc:
             self._warn(self.tr("Save picture"), f"{path}: {exc.strerror or exc}")
             return
-        self.statusBar().showMessage(self.tr("Saved the picture as {0}").format(path), 10000)
+        self.statusBar().showMessage(fill(self.tr("Saved the picture as {0}"), path), 10000)
 
     def _render_svg(self, path: Path) -> None:
         size = self.plots.size()
@@ -736,7 +778,7 @@ class MainWindow(QMainWindow):
         if request.span_s is not None and rec is not None:
             request = replace(request, rows=rows_between(rec, *request.span_s))
         if request.path.exists() and not self._confirm(
-            self.tr("Replace file?"), self.tr("{0} exists. Replace it?").format(request.path)
+            self.tr("Replace file?"), fill(self.tr("{0} exists. Replace it?"), request.path)
         ):
             return
         self.prefs["export_legacy"] = (
@@ -767,7 +809,7 @@ class MainWindow(QMainWindow):
         job = self.jobs.run(
             work,
             lambda path, error, cancelled: self._on_export_done(request, rows, path, error, cancelled),
-            self.tr("Writing {0}…").format(request.path.name),
+            fill(self.tr("Writing {0}…"), request.path.name),
             dialog_parent=self,
         )
         self.export_job = job
@@ -778,7 +820,7 @@ class MainWindow(QMainWindow):
         self.export_job = None
         if path:
             self.statusBar().showMessage(
-                self.tr("Exported {0} samples to {1}").format(f"{rows:,}", path), 15000
+                fill(self.tr("Exported {0} samples to {1}"), f"{rows:,}", path), 15000
             )
             if request.open_after:
                 QDesktopServices.openUrl(QUrl.fromLocalFile(path))
@@ -851,10 +893,13 @@ class MainWindow(QMainWindow):
         QMessageBox.about(
             self,
             self.tr("About Gyrosoft"),
-            self.tr(
-                "Gyrosoft {0}\n\nThe lab program for the AT-1104 accelerometer on an optical dividing "
-                "head: acquisition, statistics and export today, calibration and noise analysis next."
-            ).format(__version__),
+            fill(
+                self.tr(
+                    "Gyrosoft {0}\n\nThe lab program for the AT-1104 accelerometer on an optical dividing "
+                    "head: acquisition, statistics and export today, calibration and noise analysis next."
+                ),
+                __version__,
+            ),
         )
 
     def closeEvent(self, event: QCloseEvent) -> None:
@@ -916,6 +961,10 @@ class MainWindow(QMainWindow):
         angles = head_angles(rec.events)
         if angles is not None:
             self.head_panel.show_angles(*angles)
+        self._show_recording_status(rec)
+        self._update_actions()
+
+    def _show_recording_status(self, rec: RecordingView) -> None:
         snap = rec.snapshot()
         self.status.show(
             Status(
@@ -931,7 +980,6 @@ class MainWindow(QMainWindow):
             list(snap.clipped),
             rec.info.device.description,
         )
-        self._update_actions()
 
     def _fill_recent(self) -> None:
         self.recent_menu.clear()
@@ -958,6 +1006,11 @@ class MainWindow(QMainWindow):
             return []
         paths = [Path(u.toLocalFile()) for u in event.mimeData().urls() if u.isLocalFile()]
         return [p for p in paths if p.suffix.lower() in (*IMPORT_SUFFIXES, ".gyro")]
+
+
+def _tip_with_shortcut(action: QAction) -> None:
+    keys = action.shortcut().toString(QKeySequence.SequenceFormat.NativeText)
+    action.setToolTip(f"{action.text()} ({keys})")
 
 
 def _angles(value) -> tuple[float, float]:

@@ -12,7 +12,7 @@ from __future__ import annotations
 from datetime import datetime
 
 import numpy as np
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QCoreApplication, Qt, Signal
 from PySide6.QtGui import QKeySequence, QShortcut
 from PySide6.QtWidgets import (
     QAbstractItemView,
@@ -32,7 +32,8 @@ from gyrosoft.acquisition.recording import head_angles
 from gyrosoft.analysis.levels import StatsAccumulator
 from gyrosoft.channels import ChannelSpec
 from gyrosoft.storage.session import RecordingSummary, Session, SessionError
-from gyrosoft.ui.jobs import JobCancelled
+from gyrosoft.ui.jobs import JobCancelled, plain_message
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.readout import format_value
 
 COLUMNS = ("name", "length", "h", "delta", "mean", "state")
@@ -163,12 +164,17 @@ class RecordingBrowser(QWidget):
             "recovered": self.tr("recovered after a crash"),
         }.get(s.state, s.state)
         if s.samples_lost:
-            state += self.tr(", {0} lost").format(f"{s.samples_lost:,}")
-        tip = self.tr("Started {0} · {1} channels at {2:g} S/s · {3} samples\n{4}").format(
-            started, s.channels, s.sample_rate_hz, f"{s.n_samples:,}", s.device
+            state += fill(self.tr(", {0} lost"), f"{s.samples_lost:,}")
+        tip = fill(
+            self.tr("Started {0} · {1} channels at {2:g} S/s · {3} samples\n{4}"),
+            started,
+            s.channels,
+            s.sample_rate_hz,
+            f"{s.n_samples:,}",
+            s.device,
         )
         if s.source:
-            tip += "\n" + self.tr("Imported from {0}").format(s.source)
+            tip += "\n" + fill(self.tr("Imported from {0}"), s.source)
         angles = self._angles(s.id)
         h, delta = (f"{angles[0]:g}", f"{angles[1]:g}") if angles is not None else ("", "")
         means = self.means.get((s.id, s.n_samples), "")
@@ -293,13 +299,13 @@ class RecordingBrowser(QWidget):
         name = self.table.item(self._ids.index(rid), 0).text()
         if not self.confirm(
             self.tr("Delete recording?"),
-            self.tr("Delete “{0}” and all its samples from the session? This cannot be undone.").format(name),
+            fill(self.tr("Delete “{0}” and all its samples from the session? This cannot be undone."), name),
         ):
             return
         try:
             self.session.delete(rid)
         except SessionError as exc:  # e.g. another program is still recording it
-            QMessageBox.warning(self, self.tr("Cannot delete"), str(exc))
+            QMessageBox.warning(self, self.tr("Cannot delete"), plain_message(exc))
             return
         self._shown = None
         self.refresh()
@@ -314,7 +320,7 @@ class RecordingBrowser(QWidget):
 
 def _duration(seconds: float) -> str:
     if seconds < 60:
-        return f"{seconds:.1f} s"
+        return fill(QCoreApplication.translate("RecordingBrowser", "{0:.1f} s"), seconds)
     minutes, s = divmod(round(seconds), 60)
     hours, m = divmod(minutes, 60)
     return f"{hours}:{m:02d}:{s:02d}" if hours else f"{m}:{s:02d}"

@@ -10,6 +10,7 @@ from PySide6.QtCore import QAbstractTableModel, QModelIndex, QObject, Qt, Signal
 from PySide6.QtGui import QBrush, QColor
 
 from gyrosoft.studies.positions import Position
+from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.calibration.texts import number
 
 FLAGGED = QColor("#fde2e1")
@@ -23,7 +24,10 @@ class PositionsModel(QAbstractTableModel):
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
         self.positions: list[Position] = []
-        self.headers = [
+        self.headers = self._headers()
+
+    def _headers(self) -> list[str]:
+        return [
             self.tr("Use"),
             self.tr("h, °"),
             self.tr("δ, °"),
@@ -35,6 +39,15 @@ class PositionsModel(QAbstractTableModel):
             self.tr("Flags"),
             self.tr("Source"),
         ]
+
+    def retranslate(self) -> None:
+        """Headers and flags in the language just chosen."""
+        self.headers = self._headers()
+        self.headerDataChanged.emit(Qt.Orientation.Horizontal, 0, len(self.headers) - 1)
+        if self.positions:
+            self.dataChanged.emit(
+                self.index(0, 0), self.index(len(self.positions) - 1, len(self.headers) - 1)
+            )
 
     def set_positions(self, positions: list[Position]) -> None:
         self.beginResetModel()
@@ -54,8 +67,8 @@ class PositionsModel(QAbstractTableModel):
 
     def flag_words(self, p: Position) -> str:
         words = {
-            "clipped": self.tr("clipped ({0} codes at the range's end)").format(p.clipped_samples),
-            "lost_samples": self.tr("{0} samples lost").format(p.lost_samples),
+            "clipped": fill(self.tr("clipped ({0} codes at the range's end)"), p.clipped_samples),
+            "lost_samples": fill(self.tr("{0} samples lost"), p.lost_samples),
             "high_spread": self.tr("spread far above the others'"),
         }
         return "; ".join(words[f] for f in p.flags)
@@ -91,7 +104,7 @@ class PositionsModel(QAbstractTableModel):
             if p.flags:
                 return QBrush(FLAGGED)
         if role == Qt.ItemDataRole.ToolTipRole and p.flags:
-            return self.tr("Flagged: {0}. Select the row and measure it again.").format(self.flag_words(p))
+            return fill(self.tr("Flagged: {0}. Select the row and measure it again."), self.flag_words(p))
         if role == Qt.ItemDataRole.TextAlignmentRole and 0 < column < 8:
             return int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
         return None

@@ -7,15 +7,10 @@ import math
 
 from PySide6.QtCore import QCoreApplication
 
-from gyrosoft.i18n import Message
+from gyrosoft.ui.language import fill, localized
+from gyrosoft.ui.language import translated as translated  # the tab's modules take it from here
 
 CONTEXT = "CalibrationTab"
-
-
-def translated(message: Message) -> str:
-    """A message of the core in the user's language (a parameter that is a message first)."""
-    params = {k: translated(v) if isinstance(v, Message) else v for k, v in message.params.items()}
-    return QCoreApplication.translate(message.context, message.text).format(**params)
 
 
 def decimals_for(value: float | None, std: float | None) -> int | None:
@@ -35,8 +30,8 @@ def number(value: float | None, std: float | None = None) -> str:
         return "—"
     decimals = decimals_for(value, std)
     if decimals is None:
-        return f"{value:.6g}"
-    return f"{round(value, decimals) + 0.0:.{decimals}f}"
+        return localized(f"{value:.6g}")
+    return localized(f"{round(value, decimals) + 0.0:.{decimals}f}")
 
 
 def uncertainty(value: float | None, std: float | None) -> str:
@@ -44,13 +39,13 @@ def uncertainty(value: float | None, std: float | None) -> str:
     decimals = decimals_for(value, std)
     if value is None or decimals is None or std is None:
         return ""
-    return f"{std:.{decimals}f}"
+    return localized(f"{std:.{decimals}f}")
 
 
 def pm(value: float | None, std: float | None, unit: str = "") -> str:
     """``value ± std unit``."""
     if value is None or not math.isfinite(value):
-        return QCoreApplication.translate(CONTEXT, "not determined")
+        return QCoreApplication.translate("CalibrationTab", "not determined")
     unit = f" {unit}" if unit else ""
     spread = uncertainty(value, std)
     return f"{number(value, std)} ± {spread}{unit}" if spread else f"{number(value, std)}{unit}"
@@ -58,12 +53,12 @@ def pm(value: float | None, std: float | None, unit: str = "") -> str:
 
 def verdict(word: str | None) -> str:
     words = {
-        "pass": QCoreApplication.translate(CONTEXT, "pass"),
-        "fail": QCoreApplication.translate(CONTEXT, "fail"),
-        "inconclusive": QCoreApplication.translate(CONTEXT, "inconclusive"),
+        "pass": QCoreApplication.translate("CalibrationTab", "pass"),
+        "fail": QCoreApplication.translate("CalibrationTab", "fail"),
+        "inconclusive": QCoreApplication.translate("CalibrationTab", "inconclusive"),
     }
     return words.get(word or "", word or "")
 
 
 def angles(h_deg: float, delta_deg: float) -> str:
-    return QCoreApplication.translate(CONTEXT, "h = {0:g}°, δ = {1:g}°").format(h_deg, delta_deg)
+    return fill(QCoreApplication.translate("CalibrationTab", "h = {0:g}°, δ = {1:g}°"), h_deg, delta_deg)
