@@ -96,6 +96,9 @@ def build_parser() -> Parser:
         default=None,
         help="device for the window: sim or sim:seed=3,… (default: the last used)",
     )
+    parser.add_argument(  # hidden: for the installers' smoke test (packaging/README.md)
+        "--smoke-test", type=Path, metavar="OUT.xlsx", default=None, help=argparse.SUPPRESS
+    )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
     defaults = AcquisitionSettings()
     rec = sub.add_parser(
@@ -299,6 +302,10 @@ def main(argv: list[str] | None = None) -> int:
     if args.command is not None and args.gui_device is not None:
         where = f"gyrosoft {args.command} --device SPEC …"
         parser.error(f"argument --device: for {args.command}, give it after the command: {where}")
+    if args.command is not None and args.smoke_test is not None:
+        parser.error(f"argument --smoke-test: not with a command ({args.command})")
+    if args.smoke_test is not None and args.smoke_test.suffix.lower() != ".xlsx":
+        parser.error(f"argument --smoke-test: the file must end in .xlsx (got {args.smoke_test})")
     if args.command is not None:
         try:
             return args.run(args, args.command_parser)
@@ -312,4 +319,4 @@ def main(argv: list[str] | None = None) -> int:
             open_device(args.gui_device)
         except DeviceSpecError as exc:
             parser.error(f"argument --device: {exc}")
-    return run_gui(args.gui_device)
+    return run_gui(args.gui_device, args.smoke_test)

@@ -3,13 +3,21 @@
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 import sys
 import zipfile
 from pathlib import Path
+from xml.etree import ElementTree
+
+import pytest
+
+from gyrosoft import __version__
 
 ROOT = Path(__file__).resolve().parents[1]
-SCRIPT = ROOT / "packaging" / "linux" / "install-desktop-entry.sh"
+LINUX = ROOT / "packaging" / "linux"
+SCRIPT = LINUX / "install-desktop-entry.sh"
+METAINFO = LINUX / "org.gyrosoft.Gyrosoft.metainfo.xml"
 
 
 def test_desktop_entry_installs_with_the_programs_path(tmp_path):
@@ -22,6 +30,41 @@ def test_desktop_entry_installs_with_the_programs_path(tmp_path):
     entry = (tmp_path / "share" / "applications" / "gyrosoft.desktop").read_text(encoding="utf-8")
     assert f'Exec="{program}"' in entry and "Icon=gyrosoft" in entry
     assert (tmp_path / "share" / "icons" / "hicolor" / "scalable" / "apps" / "gyrosoft.svg").is_file()
+    assert (tmp_path / "share" / "metainfo" / METAINFO.name).read_bytes() == METAINFO.read_bytes()
+
+
+def test_in_the_built_folder_the_entry_points_at_the_program_beside_it(tmp_path):
+    """The one-folder build keeps the script, entry, metadata and icon in gyrosoft/linux/ (as
+    packaging/build.py lays them out): without an argument it takes that folder's program."""
+    folder = tmp_path / "opt" / "gyrosoft"
+    (folder / "linux").mkdir(parents=True)
+    for name in (SCRIPT.name, "gyrosoft.desktop.in", METAINFO.name):
+        shutil.copy(LINUX / name, folder / "linux" / name)
+    (folder / "linux" / "gyrosoft.svg").write_text("<svg/>", encoding="utf-8")
+    (folder / "gyrosoft").write_text("#!/bin/sh\n", encoding="utf-8")
+    (folder / "gyrosoft").chmod(0o755)
+    env = {**os.environ, "XDG_DATA_HOME": str(tmp_path / "share")}
+    subprocess.run(["bash", str(folder / "linux" / SCRIPT.name)], check=True, env=env, capture_output=True)
+    entry = (tmp_path / "share" / "applications" / "gyrosoft.desktop").read_text(encoding="utf-8")
+    assert f'Exec="{folder / "gyrosoft"}"' in entry
+    icon = tmp_path / "share" / "icons" / "hicolor" / "scalable" / "apps" / "gyrosoft.svg"
+    assert icon.read_text(encoding="utf-8") == "<svg/>"
+
+
+def test_the_appstream_metadata_names_the_entry_the_program_and_this_release():
+    root = ElementTree.parse(METAINFO).getroot()
+    assert METAINFO.name == f"{root.findtext('id')}.metainfo.xml"
+    assert root.findtext("launchable[@type='desktop-id']") == "gyrosoft.desktop"
+    assert root.findtext("provides/binary") == "gyrosoft"
+    assert root.find("releases/release").get("version") == __version__  # the newest first
+
+
+@pytest.mark.skipif(shutil.which("appstreamcli") is None, reason="appstreamcli is not installed")
+def test_the_appstream_metadata_is_valid():
+    result = subprocess.run(
+        ["appstreamcli", "validate", "--no-net", str(METAINFO)], capture_output=True, text=True
+    )
+    assert result.returncode == 0, result.stdout + result.stderr
 
 
 def test_desktop_entry_refuses_a_missing_program(tmp_path):

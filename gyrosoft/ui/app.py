@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import os
 import sys
+from pathlib import Path
 
+from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import QApplication
 
 from gyrosoft import __version__
@@ -12,6 +14,7 @@ from gyrosoft.ui.gui_gc import collect_on_gui_thread
 from gyrosoft.ui.icons import app_icon
 from gyrosoft.ui.main_window import MainWindow
 from gyrosoft.ui.platform_check import xcb_problem
+from gyrosoft.ui.smoke_run import SmokeRun
 
 
 def make_application(argv: list[str] | None = None) -> QApplication:
@@ -42,12 +45,21 @@ def no_display_reason() -> str | None:
     return None
 
 
-def run_gui(device_spec: str | None = None) -> int:
+def run_gui(device_spec: str | None = None, smoke_test: Path | None = None) -> int:
+    """The window until the operator quits; with *smoke_test*, the built program's self-check
+    instead (see :mod:`gyrosoft.ui.smoke_run`), on the simulator unless *device_spec* says."""
     reason = no_display_reason()
     if reason:
         print(reason, file=sys.stderr)
         return 1
     app = make_application()
+    if smoke_test is not None:
+        window = MainWindow(device_spec=device_spec or "sim")
+        window.show()
+        run = SmokeRun(window, smoke_test)
+        QTimer.singleShot(0, run.start)
+        app.exec()
+        return 1 if run.exit_code is None else run.exit_code
     window = MainWindow(device_spec=device_spec)
     window.show()
     return app.exec()
