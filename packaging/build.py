@@ -1,6 +1,6 @@
 """Builds Gyrosoft as one folder (dist/gyrosoft/) with PyInstaller, on Windows or Linux.
 
-    python packaging/build.py [--current] [--archive] [--smoke]
+    python packaging/build.py [--current] [--archive] [--installer] [--smoke]
 
 By default it makes a virtual environment of its own (build/venv) and installs Gyrosoft there
 from its wheel with PyInstaller and the community hooks: the spec needs the installed package
@@ -8,12 +8,15 @@ from its wheel with PyInstaller and the community hooks: the spec needs the inst
 and a clean environment keeps the test tools out of the folder. ``--current`` uses the
 environment of the Python that runs this script instead (Gyrosoft must be installed in it).
 ``--archive`` packs the folder into dist/gyrosoft-VERSION-PLATFORM.zip (Windows) or .tar.gz
-(Linux); ``--smoke`` runs packaging/smoke_test.py on the result. See packaging/README.md.
+(Linux); ``--installer`` (Windows) compiles packaging/windows/gyrosoft.iss with Inno Setup's
+ISCC into dist/gyrosoft-VERSION-windows-setup.exe; ``--smoke`` runs packaging/smoke_test.py on
+the result. See packaging/README.md.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import platform
 import shutil
 import subprocess
@@ -87,17 +90,41 @@ def archive(tag: str) -> Path:
     return Path(made)
 
 
+def inno_setup() -> Path | None:
+    """Inno Setup's compiler: on PATH, else where its installer puts it."""
+    found = shutil.which("iscc")
+    if found:
+        return Path(found)
+    for variable in ("ProgramFiles(x86)", "ProgramFiles"):
+        candidate = Path(os.environ.get(variable, "")) / "Inno Setup 6" / "ISCC.exe"
+        if candidate.is_file():
+            return candidate
+    return None
+
+
 def size_mb(folder: Path) -> float:
     """The folder's size on disk, its symbolic links (PyInstaller links Qt's libraries) once."""
     return sum(p.lstat().st_size for p in folder.rglob("*") if p.is_file() and not p.is_symlink()) / 1e6
 
 
 def main(argv: list[str] | None = None) -> int:
+    try:
+        return build(argv)
+    except subprocess.CalledProcessError as exc:  # its own output above says why
+        print(f"build.py: {' '.join(map(str, exc.cmd[:3]))} … failed (exit {exc.returncode})")
+        return 1
+
+
+def build(argv: list[str] | None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--current", action="store_true", help="build in this Python's environment")
     parser.add_argument("--archive", action="store_true", help="pack the folder into a .zip/.tar.gz")
+    parser.add_argument("--installer", action="store_true", help="Windows: an Inno Setup installer too")
     parser.add_argument("--smoke", action="store_true", help="run packaging/smoke_test.py afterwards")
     args = parser.parse_args(argv)
+    iscc = inno_setup() if args.installer else None
+    if args.installer and (not WINDOWS or iscc is None):
+        parser.error("--installer needs Windows and Inno Setup 6 (iscc on PATH or in Program Files)")
     started = time.monotonic()
     BUILD.mkdir(exist_ok=True)
     python = environment(args.current)
@@ -128,6 +155,8 @@ def main(argv: list[str] | None = None) -> int:
         system = "windows" if WINDOWS else "linux"
         made = archive(f"{version(python)}-{system}-{platform.machine().lower()}")
         print(f"packed {made}: {made.stat().st_size / 1e6:.0f} MB")
+    if iscc is not None:
+        run(iscc, f"/DAppVersion={version(python)}", HERE / "windows" / "gyrosoft.iss")
     if args.smoke:
         return subprocess.run([sys.executable, str(HERE / "smoke_test.py"), str(FOLDER)]).returncode
     return 0

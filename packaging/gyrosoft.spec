@@ -25,15 +25,13 @@ from PyInstaller.utils.hooks import collect_data_files
 
 import gyrosoft
 
-try:
-    import gyrosoft.resources
-except ImportError:
-    sys.exit(
-        f"gyrosoft.spec: {gyrosoft.__file__} has no gyrosoft.resources: build from an environment "
-        "where gyrosoft is installed from its wheel (python packaging/build.py does that)"
-    )
-
 HERE = Path(SPECPATH)  # noqa: F821 (PyInstaller defines it)
+if Path(gyrosoft.__file__).resolve().is_relative_to(HERE.parent.resolve()):
+    sys.exit(
+        f"gyrosoft.spec: gyrosoft is imported from the source tree ({gyrosoft.__file__}), an editable "
+        "install (pip install -e) that PyInstaller cannot follow: build without --current (its own "
+        "environment), or in an environment where it is installed with pip install ."
+    )
 WINDOWS = sys.platform == "win32"
 ICON = str(HERE / "windows" / "gyrosoft.ico") if WINDOWS else None
 
