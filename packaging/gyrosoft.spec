@@ -26,7 +26,7 @@ from PyInstaller.utils.hooks import collect_data_files
 import gyrosoft
 
 HERE = Path(SPECPATH)  # noqa: F821 (PyInstaller defines it)
-if Path(gyrosoft.__file__).resolve().is_relative_to(HERE.parent.resolve()):
+if Path(gyrosoft.__file__).resolve().parent == (HERE.parent / "gyrosoft").resolve():
     sys.exit(
         f"gyrosoft.spec: gyrosoft is imported from the source tree ({gyrosoft.__file__}), an editable "
         "install (pip install -e) that PyInstaller cannot follow: build without --current (its own "
