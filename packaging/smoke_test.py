@@ -102,6 +102,8 @@ class Smoke:
             self.env("window"),
         )
         self.check(result.returncode == 0, "exit status 0")
+        found = re.search(r"icon, firmware and (\d+) compiled translations found", result.stdout)
+        self.check(bool(found), "its package data found through importlib.resources")
         rows = 0
         if target.is_file() and zipfile.is_zipfile(target):
             with zipfile.ZipFile(target) as book:

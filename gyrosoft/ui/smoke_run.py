@@ -1,7 +1,8 @@
 """The window's self-check for a built program (``gyrosoft --smoke-test OUT.xlsx``, hidden).
 
 An installer's smoke test (packaging/smoke_test.py) must know that the frozen program can do what
-an operator does on the first day, not only that it starts: so the window opens, records one
+an operator does on the first day, not only that it starts: so it checks that its package data
+(found through importlib.resources, as a frozen program must) is there, the window opens, records one
 second from the device it was given (the simulator by default), stops, writes the recording as
 .xlsx through the same background export the menu uses, and quits with exit status 0 — or 1 with
 one line on stderr if any step fails or nothing has happened within :data:`DEADLINE_MS`.
@@ -10,10 +11,13 @@ one line on stderr if any step fails or nothing has happened within :data:`DEADL
 from __future__ import annotations
 
 import sys
+from importlib.resources import files
 from pathlib import Path
 
 from PySide6.QtCore import QCoreApplication, QObject, QTimer
+from PySide6.QtGui import QPixmap
 
+import gyrosoft.resources
 from gyrosoft.acquisition.engine import State
 from gyrosoft.storage.export import ExportOptions
 from gyrosoft.storage.output_check import OutputError, check_output
@@ -23,6 +27,28 @@ from gyrosoft.ui.main_window import MainWindow
 RECORD_S = 1.0  # one second of samples, at the window's sample rate
 DEADLINE_MS = 60_000  # a frozen build on a slow lab PC starts in seconds, never in a minute
 POLL_MS = 50
+
+
+def missing_resources() -> list[str]:
+    """What the program's package data lacks that a build must carry: the icon (and Qt's SVG
+    reader, which draws it) and the firmware. Translations are counted by :func:`translations`."""
+    root = files(gyrosoft.resources)
+    svg = root / "icons" / "gyrosoft.svg"
+    missing = []
+    if not svg.is_file():
+        missing.append("icons/gyrosoft.svg")
+    elif not QPixmap().loadFromData(svg.read_bytes(), "SVG"):
+        missing.append("Qt's SVG image plugin (icons/gyrosoft.svg does not load)")
+    missing += [
+        f"firmware/{name}" for name in ("main.py", "gyrolink.py") if not (root / "firmware" / name).is_file()
+    ]
+    return missing
+
+
+def translations() -> int:
+    """How many compiled translations (*.qm) the package data holds."""
+    folder = files(gyrosoft.resources) / "translations"
+    return sum(1 for p in folder.iterdir() if p.name.endswith(".qm")) if folder.is_dir() else 0
 
 
 class SmokeRun(QObject):
@@ -44,6 +70,10 @@ class SmokeRun(QObject):
         window.acquisition.state_changed.connect(self._on_state)
 
     def start(self) -> None:
+        missing = missing_resources()
+        if missing:
+            self._finish(1, "the package data lacks " + ", ".join(missing))
+            return
         try:
             check_output(self.target)  # before the recording, as ``gyrosoft record`` does
         except OutputError as exc:
@@ -84,6 +114,7 @@ class SmokeRun(QObject):
         if path and self.target.is_file():
             n = self.window.recording.n_samples
             print(f"gyrosoft smoke test: {n} samples written to {self.target}")
+            print(f"gyrosoft smoke test: icon, firmware and {translations()} compiled translations found")
             self._finish(0, "")
         else:
             self._finish(1, f"{self.target}: {error or 'the export was cancelled'}")
