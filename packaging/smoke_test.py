@@ -8,6 +8,7 @@ settings, sessions and numba cache (the user's own are never touched), and check
 1. ``gyrosoft --version`` prints the version;
 2. ``gyrosoft --smoke-test OUT.xlsx`` with QT_QPA_PLATFORM=offscreen: the window opens, records
    one second from the simulator, writes it as .xlsx and exits 0 (gyrosoft/ui/smoke_run.py);
+   and again on an X server under xvfb-run, where it is installed (Linux);
 3. ``gyrosoft record`` writes a 60 s still record from the simulator;
 4. ``gyrosoft allan`` on it, three times: compiling the Allan sums and caching them in the user's
    cache folder, loading them from there, and (Linux) with the cache folder unwritable, where
@@ -22,6 +23,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -93,14 +95,18 @@ class Smoke:
         expected = f"gyrosoft {project_version()}"
         self.check(result.returncode == 0 and result.stdout.strip() == expected, f"prints {expected!r}")
 
-    def window(self) -> None:
-        target = self.scratch / "window.xlsx"
-        result = self.run(
-            "window: record 1 s, write .xlsx",
-            self.window_exe,
-            ["--smoke-test", str(target)],
-            self.env("window"),
-        )
+    def window(self, xvfb: str | None = None) -> None:
+        """The window's self-check offscreen, or with *xvfb* (xvfb-run's path) on an X server:
+        Qt's X11 plugin and the xcb libraries the build bundled."""
+        name = "x11" if xvfb else "window"
+        target = self.scratch / f"{name}.xlsx"
+        env = self.env(name)
+        exe, args = self.window_exe, ["--smoke-test", str(target)]
+        if xvfb:
+            del env["QT_QPA_PLATFORM"]
+            exe, args = Path(xvfb), ["-a", str(self.window_exe), *args]
+        title = "window on X11 (xvfb-run)" if xvfb else "window: record 1 s, write .xlsx"
+        result = self.run(title, exe, args, env)
         self.check(result.returncode == 0, "exit status 0")
         found = re.search(r"icon, firmware and (\d+) compiled translations found", result.stdout)
         self.check(bool(found), "its package data found through importlib.resources")
@@ -184,6 +190,11 @@ def main(argv: list[str] | None = None) -> int:
         print(f"smoke test of {folder.resolve()}")
         smoke.version()
         smoke.window()
+        xvfb = shutil.which("xvfb-run") if not WINDOWS else None
+        if xvfb:
+            smoke.window(xvfb)
+        else:
+            print("\n== window on X11: skipped (no xvfb-run; Debian/Ubuntu: apt install xvfb)")
         smoke.allan()
     if smoke.failures:
         print(f"\nFAILED: {len(smoke.failures)} check(s): " + "; ".join(smoke.failures))
