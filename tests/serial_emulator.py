@@ -175,8 +175,7 @@ class EmulatedDevice:
                 f.corrupt -= 1
                 os.write(master, b"17,4x2\r\n")
                 self.bad_lines += 1
-            os.write(master, self._ascii(codes))
-            self.sent.append((self._seq, codes))
+            self._write_sent(master, self._ascii(codes), codes)
             self._seq += self.n
             return
         frame = encode_frame(self._seq, codes)
@@ -196,9 +195,18 @@ class EmulatedDevice:
             self.lost_by_fault += self.n
             self.garbage_bytes += len(frame) // 2
         else:
-            os.write(master, frame)
-            self.sent.append((self._seq, codes))
+            self._write_sent(master, frame, codes)
         self._seq += self.n
+
+    def _write_sent(self, master: int, data: bytes, codes: np.ndarray) -> None:
+        """Noted as sent before it is written: the host may read and record it before this thread
+        runs again (on a loaded machine, after the test has unplugged the board and looked)."""
+        self.sent.append((self._seq, codes))
+        try:
+            os.write(master, data)
+        except OSError:
+            self.sent.pop()  # unplugged: it never went out
+            raise
 
     def _ascii(self, codes: np.ndarray) -> bytes:
         if self.ascii_values == "codes":
