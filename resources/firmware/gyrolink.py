@@ -3,7 +3,8 @@
 # Pure logic, no hardware: it runs unchanged under MicroPython (RP2040 port, v1.22+) and
 # CPython, so that the project's tests can check it against the host's parser.
 #
-#   crc16_update / crc16   CRC-16/CCITT-FALSE, table-driven (MicroPython has no crc_hqx)
+#   crc16_update / crc16   CRC-16/CCITT-FALSE, table-driven, compiled by MicroPython's viper
+#                          emitter to machine code on the board (MicroPython has no crc_hqx)
 #   encode_frame           one binary frame, version 1, little-endian (reference, tests)
 #   FrameRing              the bounded sample buffer: frames filled in place, sequence
 #                          numbers, loss accounting, header and CRC computed in steps
@@ -21,11 +22,24 @@ import struct
 from array import array
 
 try:
+    import micropython
     from micropython import const
-except ImportError:  # CPython
+except ImportError:  # CPython: the same code, interpreted
 
     def const(value):
         return value
+
+    class micropython:  # stands in for the module of that name
+        """The decorators MicroPython's compiler knows by name; here they change nothing."""
+
+        @staticmethod
+        def viper(function):
+            return function
+
+    def ptr8(buf):  # viper's casts to a raw pointer: plain indexing does the same here
+        return buf
+
+    ptr16 = ptr8
 
 
 VENDOR = "Gyrosoft"
@@ -74,11 +88,21 @@ def _make_table():
 CRC_TABLE = _make_table()
 
 
-def crc16_update(crc, buf, start, end):
-    """CRC-16/CCITT-FALSE state *crc* advanced over buf[start:end] (no allocation)."""
-    table = CRC_TABLE
-    for i in range(start, end):
-        crc = ((crc << 8) & 0xFFFF) ^ table[(crc >> 8) ^ buf[i]]
+@micropython.viper
+def crc16_update(crc: int, buf, start: int, end: int) -> int:
+    """CRC-16/CCITT-FALSE state *crc* advanced over buf[start:end] (no allocation).
+
+    Viper, because interpreted this loop costs the board 7-15 us per byte (issue 12's review
+    of the rp2 port), a frame's worth of it more than the sample period at the fast settings;
+    compiled to Thumb code by viper it is a few instructions per byte. Four arguments at most
+    (viper's limit on some architectures); the table is a module global.
+    """
+    table = ptr16(CRC_TABLE)
+    data = ptr8(buf)
+    i = start
+    while i < end:
+        crc = ((crc << 8) & 0xFFFF) ^ table[((crc >> 8) ^ data[i]) & 0xFF]
+        i += 1
     return crc
 
 

@@ -11,8 +11,10 @@
 #   2. the next <= 64 bytes of the line or frame being written;
 #   3. a pending answer line;
 #   4. command bytes, read without blocking (select.poll);
-#   5. the next 16 bytes of the CRC of the oldest complete frame.
-# So sampling waits at most one small piece of other work (tens of microseconds).
+#   5. the next 16 bytes of the CRC of the oldest complete frame (viper code).
+# So sampling waits at most one small piece of other work. Command bytes are also read before
+# a due sample once every COMMAND_POLL_US, so that STOP is answered in bounded time even when
+# sampling alone would fill the loop.
 #
 # Why not machine.Timer: on the rp2 port its callback is a scheduled (soft) callback, run
 # by the same interpreter loop, so it is no more punctual; and a callback that cannot be
@@ -43,6 +45,7 @@ ADC_PINS = (26, 27, 28)  # ADC0, ADC1, ADC2
 CRC_CHUNK = 16  # CRC bytes computed per step
 WRITE_CHUNK = 64  # bytes written per step: one full-speed USB packet
 READ_CHUNK = 8  # command bytes read per step
+COMMAND_POLL_US = 2000  # while streaming, command bytes are read at least this often
 IDLE_WAIT_MS = 10  # not streaming and nothing to do: wait this long for a command byte
 
 
@@ -104,6 +107,7 @@ class Firmware:
         self.period = gyrolink.DEFAULT_PERIOD_US
         self.oversample = 1
         self.due = 0
+        self.poll_due = 0  # while streaming: when command bytes must be read next
         self.tx_buf = None  # what is being written: an answer line or ring.mem
         self.tx_pos = 0
         self.tx_len = 0
@@ -123,7 +127,14 @@ class Firmware:
     def step(self):
         """Do one small piece of work; False if there was nothing to do (or no progress)."""
         if self.streaming:
-            late = self._ticks_diff(self._ticks_us(), self.due)
+            now = self._ticks_us()
+            if self._ticks_diff(now, self.poll_due) >= 0:
+                # Commands at least every COMMAND_POLL_US, even when samples come first
+                # all the time: STOP is answered in bounded time whatever the load.
+                self.poll_due = self._ticks_add(now, COMMAND_POLL_US)
+                if self._commands():
+                    return True
+            late = self._ticks_diff(now, self.due)
             if late >= 0:
                 period = self.period
                 if late >= period:  # fell behind: skip the slots already past
@@ -239,6 +250,7 @@ class Firmware:
         if self.led is not None:
             self.led.value(1)
         self.due = self._ticks_us()
+        self.poll_due = self._ticks_add(self.due, COMMAND_POLL_US)
         self.streaming = True
 
     def _stop(self):

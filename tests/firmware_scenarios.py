@@ -1,0 +1,192 @@
+"""The firmware's scenarios, run alike by CPython and by MicroPython's Unix port.
+
+Run as a script (with resources/firmware and tests on the module path: PYTHONPATH or
+MICROPYPATH), it plays each scenario against the stand-ins of firmware_standins.py and prints
+one line per scenario, ``<name> <hex of every byte the firmware wrote>``. Under MicroPython the
+streaming stretches run inside ``micropython.heap_lock()``: a single allocation there raises
+MemoryError and the script prints ``ALLOC <name>`` and exits 1. tests/test_firmware_micropython.py
+compares the two interpreters' lines and decodes them with the host's parser.
+"""
+
+# ruff: noqa: UP031 -- runs under MicroPython too: "%" formatting
+
+import sys
+from binascii import hexlify
+
+import firmware_standins as standins
+import gyrolink
+import main as firmware_main
+
+try:
+    from micropython import heap_lock, heap_unlock
+except ImportError:  # CPython: nothing to lock
+
+    def heap_lock():
+        pass
+
+    def heap_unlock():
+        pass
+
+
+class Rig:
+    def __init__(self, io=None, ring=None, clock=None):
+        self.clock = clock if clock is not None else standins.FakeClock()
+        self.io = io if io is not None else standins.FakeIO()
+        self.led = standins.FakeLed()
+        self.fw = firmware_main.Firmware(
+            standins.make_adcs(self.clock),
+            self.io,
+            self.clock,
+            standins.SERIAL,
+            ring=ring,
+            led=self.led,
+            collect=lambda: None,
+        )
+
+    def settle(self):
+        fw = self.fw  # fw.step(), not a bound method kept in a name: that would allocate
+        for _ in range(1000000):
+            if not fw.step():
+                return
+        raise AssertionError("the firmware never went idle")
+
+    def command(self, line):
+        self.io.send(line + b"\n")
+        self.settle()
+
+    def run(self, periods, period_us):
+        """Advance period by period, the heap locked (streaming must not allocate)."""
+        heap_lock()
+        try:
+            for _ in range(periods):
+                self.clock.advance(period_us)
+                self.settle()
+        finally:
+            heap_unlock()
+
+
+def commands():
+    rig = Rig()
+    for line in (
+        b"*IDN?",
+        b"FOO 1",
+        b"start",
+        b"",
+        b"START now",
+        b"X" * 100,
+        b"\x01IDN?",
+        b"*IDN?\r",
+        b"STOP",
+        b"CONF",
+        b"CONF 1000 2",
+        b"CONF 1e3 2 1",
+        b"CONF -1000 2 1",
+        b"CONF 1000 4 1",
+        b"CONF 1000 2 65",
+        b"CONF 0 1 1",
+        b"CONF 1000 3 64",
+        b"CONF 60000001 1 1",
+        b"CONF 2000 1 2",
+    ):
+        rig.command(line)
+    for channels in (1, 2, 3):
+        low = gyrolink.min_period_us(channels, 1)
+        rig.command(b"CONF %d %d 1" % (low - 1, channels))
+        rig.command(b"CONF %d %d 1" % (low, channels))
+    return rig.io.take()
+
+
+def stream(period, channels, oversample, periods, io=None, ring=None):
+    rig = Rig(io=io, ring=ring)
+    rig.command(b"CONF %d %d %d" % (period, channels, oversample))
+    rig.command(b"START")
+    rig.run(periods, period)
+    rig.command(b"STOP")
+    return rig.io.take()
+
+
+def refusals_while_streaming():
+    rig = Rig()
+    rig.command(b"CONF 1000 1 1")
+    rig.command(b"START")
+    rig.run(15, 1000)
+    rig.command(b"*IDN?")
+    rig.run(15, 1000)
+    rig.command(b"CONF 2000 1 1")
+    rig.run(15, 1000)
+    rig.command(b"STOP")
+    return rig.io.take()
+
+
+def overflow():
+    rig = Rig(ring=gyrolink.FrameRing(nbytes=4096, max_frames=4))
+    rig.command(b"CONF 1000 2 1")
+    rig.command(b"START")
+    rig.io.blocked = True
+    rig.run(100, 1000)
+    rig.io.blocked = False
+    rig.run(50, 1000)
+    rig.command(b"STOP")
+    return rig.io.take()
+
+
+def late_schedule():
+    rig = Rig()
+    rig.command(b"CONF 1000 1 1")
+    rig.command(b"START")
+    rig.run(25, 1000)
+    rig.clock.advance(5000)
+    rig.settle()
+    rig.run(19, 1000)
+    rig.command(b"STOP")
+    return rig.io.take()
+
+
+def partial_writes():
+    io = standins.FakeIO()
+    io.max_write = 5
+    return stream(500, 3, 2, 200, io=io)
+
+
+def stalled_rp2_host():
+    """The rp2 CDC model: the host stops reading for 1.2 s with DTR set, then reads again."""
+    clock = standins.FakeClock()
+    usb = standins.Rp2Usb(clock, host_bytes_per_ms=200)
+    rig = Rig(io=usb, clock=clock)
+    rig.command(b"CONF 1000 2 1")
+    rig.command(b"START")
+    rig.run(100, 1000)
+    usb.reading = False
+    rig.run(1200, 1000)
+    usb.reading = True
+    rig.run(300, 1000)
+    rig.command(b"STOP")
+    usb.flush_to_host()
+    return usb.take()
+
+
+SCENARIOS = (
+    ("commands", commands),
+    ("stream_1000_2_4", lambda: stream(1000, 2, 4, 120)),
+    ("stream_fastest_1", lambda: stream(gyrolink.min_period_us(1, 1), 1, 1, 400)),
+    ("stream_fastest_3", lambda: stream(gyrolink.min_period_us(3, 1), 3, 1, 300)),
+    ("stream_2070_3_64", lambda: stream(max(2070, gyrolink.min_period_us(3, 64)), 3, 64, 40)),
+    ("refusals_while_streaming", refusals_while_streaming),
+    ("overflow", overflow),
+    ("late_schedule", late_schedule),
+    ("partial_writes", partial_writes),
+    ("stalled_rp2_host", stalled_rp2_host),
+)
+
+
+def main():
+    for name, scenario in SCENARIOS:
+        try:
+            data = scenario()
+        except MemoryError as exc:
+            print("ALLOC %s %r" % (name, exc))
+            sys.exit(1)
+        print("%s %s" % (name, hexlify(data).decode() or "-"))
+
+
+main()
