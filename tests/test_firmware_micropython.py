@@ -23,7 +23,7 @@ from gyrosoft.acquisition.protocol import FrameParser, SequenceTracker
 ROOT = Path(__file__).resolve().parents[1]
 FIRMWARE = ROOT / "resources" / "firmware"
 TESTS = ROOT / "tests"
-FIRMWARE_FILES = ("gyrolink.py", "main.py")
+FIRMWARE_FILES = ("gyrolink.py", "main.py", "timing.py")
 
 
 def tool(name: str) -> str | None:

@@ -110,6 +110,7 @@ class SerialDevice:
         self._format: StreamFormat | None = None
         self._settings: AcquisitionSettings | None = None
         self._pending = b""  # bytes read while waiting for an answer line, not yet parsed
+        self._waited_bytes = 0  # bytes that came during the last answer wait that timed out
         self._queue: deque[Block] = deque()
         self._frames = FrameParser(self.counters)
         self._tracker = SequenceTracker(self.counters)
@@ -275,8 +276,17 @@ class SerialDevice:
         self._port.write(command.encode("ascii") + b"\n")
         answer = self._read_answer(ANSWER_TIMEOUT_S)
         if answer is None:
+            name = command.split()[0]
+            if self._waited_bytes:
+                # Alive but deaf: a board whose sampling leaves no time for its command input.
+                raise DeviceError(
+                    f"{self.name} kept sending ({self._waited_bytes:,} bytes) but did not answer {name} "
+                    f"within {ANSWER_TIMEOUT_S:g} s: the board is too busy streaming to read commands; "
+                    "choose a longer sample period or less oversampling"
+                )
             raise DeviceError(
-                f"{self.name} did not answer {command.split()[0]} within {ANSWER_TIMEOUT_S:g} s"
+                f"{self.name} did not answer {name} within {ANSWER_TIMEOUT_S:g} s and sent nothing: "
+                "is the board connected, running its firmware, and is this its port?"
             )
         if answer.startswith("ERR"):
             raise DeviceError(f"{self.name} refused {command!r}: {answer[3:].strip() or 'no reason given'}")
@@ -315,6 +325,7 @@ class SerialDevice:
                     at = buffer.find(marker, at + 1)
             remaining = deadline - self._clock()
             if remaining <= 0:
+                self._waited_bytes = len(buffer)
                 if not discard:
                     self._pending += buffer
                 return None

@@ -1,0 +1,170 @@
+# How fast this firmware can sample, measured: run it on the board with
+#
+#     mpremote connect /dev/ttyACM0 cp gyrolink.py main.py : + run timing.py
+#
+# It runs the firmware's own loop (main.Firmware) on the real ADC with a link that throws the
+# frames away (the USB writes' own cost is not in these figures), at shorter and shorter sample
+# periods, and prints for each channel count and oversampling the fastest period at which the
+# loop lost under 0.1 % of its sample slots and answered STOP within 100 ms. About 10 minutes.
+# Send the printed table to the Gyrosoft maintainers: it replaces the README's modelled figures.
+#
+# The project's benchmark (benchmarks/bench_firmware_model.py) runs the same code under
+# MicroPython's Unix port with a clock slowed down to the board's speed (model(factor)).
+#
+# ruff: noqa: UP031 -- MicroPython code: "%" formatting on purpose
+
+import gc
+import sys
+import time
+
+import gyrolink
+import main as firmware
+
+LOSS_LIMIT_PPM = 1000  # 0.1 % of the slots
+STOP_LIMIT_US = 100000  # STOP answered within 100 ms
+TRIAL_US = 2000000  # each trial streams this long (board time)
+CONFIGS = tuple((channels, oversample) for oversample in (1, 4, 16, 64) for channels in (1, 2, 3))
+
+
+class NullLink:
+    """The USB link for a timing run: writes are counted and dropped, commands injected."""
+
+    def __init__(self):
+        self.input = bytearray(16)
+        self.pos = 0
+        self.len = 0
+        self.written = 0
+
+    def push(self, data):
+        self.input[: len(data)] = data
+        self.pos = 0
+        self.len = len(data)
+
+    def readable(self, timeout_ms=0):
+        return self.pos < self.len
+
+    def read_byte(self):
+        if self.pos < self.len:
+            self.pos += 1
+            return self.input[self.pos - 1]
+        return -1
+
+    def write(self, buf, off, n):
+        self.written += n
+        return n
+
+
+class SlowedClock:
+    """The board's ticks_us in the model: real microseconds times *factor*.
+
+    ticks_diff and ticks_add are MicroPython's own (C, as on the board); ticks_us is Python
+    here, so its own measured cost is taken off each reading (on the board it is a C call).
+    A gap between two readings longer than *clamp_us* real microseconds is the host's OS
+    pre-empting the model (trial() sets it above what one step costs): it counts as
+    nothing, and is counted in ``clamped``.
+    """
+
+    def __init__(self, factor, clamp_us=10):
+        self.factor = factor
+        self.clamp = clamp_us
+        self.ticks_diff = time.ticks_diff
+        self.ticks_add = time.ticks_add
+        self.now = 0
+        self.clamped = 0
+        self.own = 0
+        self.rest = 0  # ns carried between readings
+        self.last = time.ticks_us()
+        start = time.ticks_us()
+        for _ in range(10000):
+            self.ticks_us()
+        self.own = time.ticks_diff(time.ticks_us(), start) * 1000 // 10000  # ns per call
+        self.now = 0
+        self.clamped = 0
+        self.rest = 0
+
+    def ticks_us(self):
+        real = time.ticks_us()
+        delta = time.ticks_diff(real, self.last)
+        self.last = real
+        if delta > self.clamp:
+            self.clamped += 1
+            return self.now
+        rest = self.rest + delta * 1000 - self.own
+        if rest < 0:
+            self.rest = rest
+            return self.now
+        self.rest = rest % 1000
+        self.now = (self.now + (rest // 1000) * self.factor) & 0x3FFFFFFF
+        return self.now
+
+
+class ModelADC:
+    """read_u16 for the model: a Python call, costlier in the interpreter than the C one plus its
+    2 us conversion on the board, so the model errs on the slow side."""
+
+    def read_u16(self):
+        return 0x8000
+
+
+def trial(clock, adcs, period, channels, oversample, duration_us=TRIAL_US):
+    """Stream for *duration_us* at this setting: (slots, lost slots, STOP's answer time in us)."""
+    link = NullLink()
+    if hasattr(clock, "clamp"):  # the model: a step's legitimate cost grows with the conversions
+        clock.clamp = 10 + channels * oversample // 2
+    fw = firmware.Firmware(adcs, link, clock, "TIMING", collect=gc.collect)
+    handler = fw.handler
+    handler.period_us, handler.channels, handler.oversample = period, channels, oversample
+    link.push(b"START\n")
+    start = clock.ticks_us()
+    while clock.ticks_diff(clock.ticks_us(), start) < duration_us:
+        for _ in range(32):  # the harness's own clock readings kept rare
+            fw.step()
+    ring = fw.ring
+    slots = ring.next_lo + (ring.next_hi << 16)
+    lost = ring.lost_total
+    link.push(b"STOP\n")
+    asked = clock.ticks_us()
+    while fw.streaming or fw.answer is not None or fw.tx_len:
+        fw.step()
+    return slots, lost, clock.ticks_diff(clock.ticks_us(), asked)
+
+
+def fastest(clock, adcs, channels, oversample, duration_us=TRIAL_US):
+    """The shortest period (5 % steps) losing under 0.1 % of slots with STOP within 100 ms."""
+    period = 50 + 5 * channels * oversample
+    while period < 100000:
+        slots, lost, stop_us = trial(clock, adcs, period, channels, oversample, duration_us)
+        if lost * 1000000 < LOSS_LIMIT_PPM * slots and stop_us < STOP_LIMIT_US:
+            return period, slots, lost, stop_us
+        period += period // 20 + 1
+    return None
+
+
+def report(clock, adcs, configs=CONFIGS, duration_us=TRIAL_US):
+    print("channels oversample fastest_us slots lost stop_ms")
+    for channels, oversample in configs:
+        found = fastest(clock, adcs, channels, oversample, duration_us)
+        if found is None:
+            print("%d %d none" % (channels, oversample))
+        else:
+            period, slots, lost, stop_us = found
+            print("%d %d %d %d %d %.1f" % (channels, oversample, period, slots, lost, stop_us / 1000))
+
+
+def model(factor, configs=CONFIGS, duration_us=TRIAL_US):
+    """The slowed-clock model (MicroPython's Unix port): report() on a clock *factor* x slower."""
+    clock = SlowedClock(factor)
+    report(clock, [ModelADC() for _ in range(3)], configs, duration_us)
+    print("clamped %d" % clock.clamped)
+
+
+def board():
+    import machine
+
+    adcs = [machine.ADC(machine.Pin(pin)) for pin in firmware.ADC_PINS]
+    print("Gyrosoft firmware %s, timing on %s" % (gyrolink.FW_VERSION, sys.platform))
+    report(time, adcs)
+
+
+if sys.platform == "rp2":
+    board()
