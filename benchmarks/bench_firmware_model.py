@@ -13,7 +13,8 @@ a Python call, itself costlier than the board's C call plus conversion). The mac
 the OS's pre-emptions are cut out of the clock (counted as ``clamped``), the rest makes the model
 slower still.
 
-Usage: ``python benchmarks/bench_firmware_model.py [--seconds 5]`` (seconds of board time per trial)
+Usage: ``python benchmarks/bench_firmware_model.py [--seconds 2] [--check]`` (seconds of board time
+per trial; ``--check``: only the shortest periods CONF accepts, each streamed for that long)
 """
 
 from __future__ import annotations
@@ -52,13 +53,13 @@ def micropython() -> str:
     return str(beside) if beside.exists() else "micropython"
 
 
-def run(script: str) -> str:
+def run(script: str, show: bool = False) -> str:
     with tempfile.NamedTemporaryFile("w", suffix=".py", delete=False) as handle:
         handle.write(script)
     try:
         env = {**os.environ, "MICROPYPATH": str(FIRMWARE)}
         command = [micropython(), handle.name]
-        done = subprocess.run(command, env=env, capture_output=True, text=True, check=True)
+        done = subprocess.run(command, env=env, capture_output=not show, text=True, check=True)
     finally:
         os.unlink(handle.name)
     return done.stdout
@@ -66,7 +67,8 @@ def run(script: str) -> str:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seconds", type=float, default=5.0)
+    parser.add_argument("--seconds", type=float, default=2.0)
+    parser.add_argument("--check", action="store_true", help="only the shortest periods CONF accepts")
     args = parser.parse_args()
     us_per_kb = int(run(CALIBRATION))
     factor = max(1, round(BOARD_CRC_US_PER_BYTE * 1000 / us_per_kb))
@@ -74,7 +76,10 @@ def main() -> None:
     here = us_per_kb / 1000
     print(f"table CRC here: {here:.3f} us/byte; factor {factor} (board: {BOARD_CRC_US_PER_BYTE} us/byte)")
     duration = int(args.seconds * 1e6)
-    print(run(f"import timing\ntiming.model({factor}, duration_us={duration})\n"), end="")
+    sys.stdout.flush()
+    what = "timing.check" if args.check else "timing.report"
+    script = f"import timing\ntiming.model({factor}, duration_us={duration}, what={what})\n"
+    run(script, show=True)  # printed as it comes
 
 
 if __name__ == "__main__":

@@ -107,37 +107,37 @@ def stream(period, channels, oversample, periods, io=None, ring=None):
 
 def refusals_while_streaming():
     rig = Rig()
-    rig.command(b"CONF 1000 1 1")
-    rig.command(b"START")
-    rig.run(15, 1000)
-    rig.command(b"*IDN?")
-    rig.run(15, 1000)
     rig.command(b"CONF 2000 1 1")
-    rig.run(15, 1000)
+    rig.command(b"START")
+    rig.run(15, 2000)
+    rig.command(b"*IDN?")
+    rig.run(15, 2000)
+    rig.command(b"CONF 2000 1 1")
+    rig.run(15, 2000)
     rig.command(b"STOP")
     return rig.io.take()
 
 
 def overflow():
     rig = Rig(ring=gyrolink.FrameRing(nbytes=4096, max_frames=4))
-    rig.command(b"CONF 1000 2 1")
+    rig.command(b"CONF 2000 2 1")
     rig.command(b"START")
     rig.io.blocked = True
-    rig.run(100, 1000)
+    rig.run(100, 2000)
     rig.io.blocked = False
-    rig.run(50, 1000)
+    rig.run(50, 2000)
     rig.command(b"STOP")
     return rig.io.take()
 
 
 def late_schedule():
     rig = Rig()
-    rig.command(b"CONF 1000 1 1")
+    rig.command(b"CONF 2000 1 1")
     rig.command(b"START")
-    rig.run(25, 1000)
-    rig.clock.advance(5000)
+    rig.run(25, 2000)
+    rig.clock.advance(10000)
     rig.settle()
-    rig.run(19, 1000)
+    rig.run(19, 2000)
     rig.command(b"STOP")
     return rig.io.take()
 
@@ -145,7 +145,7 @@ def late_schedule():
 def partial_writes():
     io = standins.FakeIO()
     io.max_write = 5
-    return stream(500, 3, 2, 200, io=io)
+    return stream(2000, 3, 2, 200, io=io)
 
 
 def stalled_rp2_host():
@@ -153,13 +153,13 @@ def stalled_rp2_host():
     clock = standins.FakeClock()
     usb = standins.Rp2Usb(clock, host_bytes_per_ms=200)
     rig = Rig(io=usb, clock=clock)
-    rig.command(b"CONF 1000 2 1")
+    rig.command(b"CONF 2000 2 1")
     rig.command(b"START")
-    rig.run(100, 1000)
+    rig.run(100, 2000)
     usb.reading = False
-    rig.run(1200, 1000)
+    rig.run(1200, 2000)
     usb.reading = True
-    rig.run(300, 1000)
+    rig.run(300, 2000)
     rig.command(b"STOP")
     usb.flush_to_host()
     return usb.take()
@@ -167,10 +167,10 @@ def stalled_rp2_host():
 
 SCENARIOS = (
     ("commands", commands),
-    ("stream_1000_2_4", lambda: stream(1000, 2, 4, 120)),
+    ("stream_2000_2_4", lambda: stream(2000, 2, 4, 120)),
     ("stream_fastest_1", lambda: stream(gyrolink.min_period_us(1, 1), 1, 1, 400)),
     ("stream_fastest_3", lambda: stream(gyrolink.min_period_us(3, 1), 3, 1, 300)),
-    ("stream_2070_3_64", lambda: stream(max(2070, gyrolink.min_period_us(3, 64)), 3, 64, 40)),
+    ("stream_fastest_3_64", lambda: stream(gyrolink.min_period_us(3, 64), 3, 64, 40)),
     ("refusals_while_streaming", refusals_while_streaming),
     ("overflow", overflow),
     ("late_schedule", late_schedule),

@@ -285,7 +285,7 @@ def test_unknown_commands_and_odd_lines(rig):
 
 
 def test_two_commands_sent_at_once_get_two_answers_in_order(rig):
-    rig.io.input += b"CONF 1000 1 1\n*IDN?\n"
+    rig.io.input += b"CONF 2000 1 1\n*IDN?\n"
     rig.settle()
     first, second, rest = rig.io.take().split(b"\n")
     assert first == b"OK" and second.startswith(b"OK Gyrosoft,") and rest == b""
@@ -293,7 +293,6 @@ def test_two_commands_sent_at_once_get_two_answers_in_order(rig):
 
 def conf_errors():
     lo31 = gyrolink.min_period_us(3, 1)
-    assert lo31 > gyrolink.adc_min_period_us(3, 1), "3 channels must be limited by the link budget"
     return [
         ("CONF", ["CONF takes 3 whole numbers", "CONF <sample_period_us> <channels> <oversample>", "got 0"]),
         ("CONF 1000 2", ["CONF takes 3 whole numbers", "got 2"]),
@@ -307,10 +306,10 @@ def conf_errors():
         ("CONF 1000 4 1", ["channels must be 1..3", "got 4"]),
         ("CONF 1000 2 0", ["oversample must be 1..64", "got 0"]),
         ("CONF 1000 2 65", ["oversample must be 1..64", "got 65"]),
-        ("CONF 0 1 1", ["too short", "allowed 160..60000000 us for 1 channel(s) x 1 oversample"]),
-        ("CONF 1000 3 64", ["too short for 3 x 64 ADC conversions", "allowed 2070..60000000 us"]),
-        (f"CONF {lo31 - 1} 3 1", ["bytes/s", "above the 32000 bytes/s", f"allowed {lo31}..60000000 us"]),
-        ("CONF 60000001 1 1", ["too long", "allowed 160..60000000 us"]),
+        ("CONF 0 1 1", ["too short", "allowed 1450..60000000 us for 1 channel(s) x 1 oversample"]),
+        ("CONF 1000 3 64", ["too short for 3 x 64 ADC conversions", "allowed 11000..60000000 us"]),
+        (f"CONF {lo31 - 1} 3 1", ["50 us each + 1400 us per sample", f"allowed {lo31}..60000000 us"]),
+        ("CONF 60000001 1 1", ["too long", "allowed 1450..60000000 us"]),
     ]
 
 
@@ -335,20 +334,19 @@ def test_conf_accepts_exactly_from_the_minimum_period(rig, channels):
     assert rig.command(f"CONF {gyrolink.MAX_PERIOD_US} {channels} 64") == b"OK\n"
 
 
-def test_the_limits_leave_time_for_the_conversions_and_fit_the_stream_budget():
+def test_the_limits_are_the_modelled_ones_with_the_readmes_figures():
     for channels in (1, 2, 3):
         for oversample in range(1, 65):
-            low = gyrolink.min_period_us(channels, oversample)
-            # 500 kS/s ADC: 2 us a conversion, budgeted 5x, plus the per-sample work
-            assert low >= 150 + channels * oversample * 2 * 5
-            for period in [*range(low, low + 2000), 9999, 10000, 10001, 123457, gyrolink.MAX_PERIOD_US]:
-                assert gyrolink.stream_bytes_per_s(period, channels) <= gyrolink.MAX_STREAM_BYTES_PER_S
+            # per sample, then per conversion: above the slowed-clock model's fastest periods
+            assert gyrolink.min_period_us(channels, oversample) == 1400 + channels * oversample * 50
     # the fastest configurations, as the README states them
-    assert [gyrolink.min_period_us(c, 1) for c in (1, 2, 3)] == [160, 170, 197]
+    assert [gyrolink.min_period_us(c, 1) for c in (1, 2, 3)] == [1450, 1500, 1550]
+    table = [[gyrolink.min_period_us(c, o) for o in (1, 4, 16, 64)] for c in (1, 2, 3)]
+    assert table == [[1450, 1600, 2200, 4600], [1500, 1800, 3000, 7800], [1550, 2000, 3800, 11000]]
 
 
 @pytest.mark.parametrize(
-    ("period", "n"), [(160, 63), (196, 51), (1000, 10), (3333, 3), (10000, 1), (60000, 1)]
+    ("period", "n"), [(1450, 7), (1550, 6), (2000, 5), (3333, 3), (10000, 1), (60000, 1)]
 )
 def test_a_frame_covers_about_10_ms(period, n):
     assert gyrolink.frame_samples(period) == n
@@ -358,7 +356,7 @@ def test_a_frame_covers_about_10_ms(period, n):
 # --- streaming ----------------------------------------------------------------------------------
 @pytest.mark.parametrize(
     ("period", "channels", "oversample", "periods"),
-    [(160, 1, 1, 400), (1000, 2, 4, 120), (2070, 3, 64, 40), (10000, 3, 1, 25), (197, 3, 1, 300)],
+    [(1450, 1, 1, 60), (2000, 2, 4, 60), (11000, 3, 64, 20), (10000, 3, 1, 25), (1550, 3, 1, 60)],
 )
 def test_streamed_codes_equal_the_adc_readings_sample_for_sample(rig, period, channels, oversample, periods):
     assert rig.command(f"CONF {period} {channels} {oversample}") == b"OK\n"
@@ -386,9 +384,9 @@ def test_streamed_codes_equal_the_adc_readings_sample_for_sample(rig, period, ch
 
 
 def test_stop_stops_the_frames_then_answers_ok_and_nothing_follows(rig):
-    assert rig.command("CONF 1000 2 1") == b"OK\n"
+    assert rig.command("CONF 2000 2 1") == b"OK\n"
     rig.start()
-    rig.run(35, 1000)
+    rig.run(15, 2000)
     rig.io.input += b"STOP\n"
     rig.settle()
     stream = rig.io.take()
@@ -396,22 +394,22 @@ def test_stop_stops_the_frames_then_answers_ok_and_nothing_follows(rig):
     _, frames, _ = decode(frame_bytes)
     assert_exact_frames(frame_bytes, frames)  # the frames before it are whole
     assert len(frames) == 3
-    rig.run(100, 1000)
+    rig.run(100, 2000)
     assert rig.io.take() == b""  # stopped: not one byte more
     assert not rig.fw.streaming
     assert rig.command("*IDN?").startswith(b"OK Gyrosoft,")  # commands work again
 
 
 def test_only_stop_is_accepted_while_streaming(rig):
-    assert rig.command("CONF 1000 1 1") == b"OK\n"
+    assert rig.command("CONF 2000 1 1") == b"OK\n"
     rig.start()
-    rig.run(15, 1000)
+    rig.run(15, 2000)
     rig.io.input += b"*IDN?\n"
     rig.settle()
-    rig.run(15, 1000)
+    rig.run(15, 2000)
     rig.io.input += b"CONF 2000 1 1\n"
     rig.settle()
-    rig.run(15, 1000)
+    rig.run(15, 2000)
     rig.io.input += b"STOP\n"
     rig.settle()
     stream = rig.io.take()
@@ -422,28 +420,28 @@ def test_only_stop_is_accepted_while_streaming(rig):
     counters, frames, placed = decode(split_stream(stream))
     assert counters.bytes_discarded == sum(map(len, refusals))  # the two lines, nothing else
     assert counters.samples_lost == 0 and counters.crc_failures == 0
-    assert assert_codes(rig, frames, placed, 1000, 1, 1) == 40
-    assert rig.fw.handler.period_us == 1000
+    assert assert_codes(rig, frames, placed, 2000, 1, 1) == 45
+    assert rig.fw.handler.period_us == 2000
 
 
 def test_partial_writes_keep_the_frames_whole(rig):
     rig.io.max_write = 5
-    assert rig.command("CONF 500 3 2") == b"OK\n"
+    assert rig.command("CONF 2000 3 2") == b"OK\n"
     rig.start()
-    rig.run(200, 500)
+    rig.run(200, 2000)
     rig.io.input += b"STOP\n"
     rig.settle()
     frame_bytes = split_stream(rig.io.take())
     counters, frames, placed = decode(frame_bytes)
     assert_exact_frames(frame_bytes, frames)
     assert counters.samples_lost == 0
-    assert assert_codes(rig, frames, placed, 500, 3, 2) == 200 // 20 * 20
+    assert assert_codes(rig, frames, placed, 2000, 3, 2) == 200 // 5 * 5
 
 
 def test_buffer_overflow_is_an_exact_seq_gap_with_flags_bit_0(monkeypatch):
     frames_in_buffer = 4
     rig = Rig(monkeypatch, ring=gyrolink.FrameRing(nbytes=4096, max_frames=frames_in_buffer))
-    period, channels, blocked_periods, after = 1000, 2, 100, 50
+    period, channels, blocked_periods, after = 2000, 2, 100, 50
     n = gyrolink.frame_samples(period)
     assert rig.command(f"CONF {period} {channels} 1") == b"OK\n"
     rig.start()  # seq 0 is taken at START
@@ -480,10 +478,10 @@ def test_buffer_overflow_is_an_exact_seq_gap_with_flags_bit_0(monkeypatch):
 
 
 def test_a_late_schedule_skips_the_missed_samples_and_flags_them(rig):
-    period = 1000
+    period = 2000
     assert rig.command(f"CONF {period} 1 1") == b"OK\n"
     rig.start()
-    rig.run(25, period)  # seq 0..25: frames 0 and 10 sent, 20..25 in the open frame
+    rig.run(25, period)  # seq 0..25: frames 0..20 sent, 25 in the open frame
     rig.clock.advance(5 * period)  # the loop was held up: slots 26..29 are past, 30 is due
     rig.settle()
     rig.run(19, period)  # seq 31..49
@@ -494,11 +492,16 @@ def test_a_late_schedule_skips_the_missed_samples_and_flags_them(rig):
     counters, frames, placed = decode(frame_bytes)
     assert_exact_frames(frame_bytes, frames)
     assert [(f.seq, f.codes.shape[0], f.flags) for f in frames] == [
-        (0, 10, 0),
-        (10, 10, 0),
-        (20, 6, 0),  # closed early: the next sample does not follow on
-        (30, 10, FLAG_DEVICE_OVERFLOW),
-        (40, 10, 0),
+        (0, 5, 0),
+        (5, 5, 0),
+        (10, 5, 0),
+        (15, 5, 0),
+        (20, 5, 0),
+        (25, 1, 0),  # closed early: the next sample does not follow on
+        (30, 5, FLAG_DEVICE_OVERFLOW),
+        (35, 5, 0),
+        (40, 5, 0),
+        (45, 5, 0),
     ]
     assert counters.samples_lost == 4 == lost_on_device
     assert assert_codes(rig, frames, placed, period, 1, 1) == 46
@@ -511,25 +514,25 @@ def test_seq_wraps_at_2_to_the_32(monkeypatch):
             self.next_lo, self.next_hi = 0xFFFF - 24, 0xFFFF  # seq 2**32 - 25
 
     rig = Rig(monkeypatch, ring=NearTheWrap())
-    assert rig.command("CONF 1000 1 1") == b"OK\n"
+    assert rig.command("CONF 2000 1 1") == b"OK\n"
     rig.start()
-    rig.run(60, 1000)
+    rig.run(60, 2000)
     rig.io.input += b"STOP\n"
     rig.settle()
     counters, frames, _ = decode(split_stream(rig.io.take()))
     first = 2**32 - 25
-    assert [f.seq for f in frames] == [(first + 10 * k) % 2**32 for k in range(6)]
+    assert [f.seq for f in frames] == [(first + 5 * k) % 2**32 for k in range(12)]
     assert counters.samples_lost == 0 and counters.restarts == 0
 
 
 def test_start_again_counts_from_zero(rig):
-    assert rig.command("CONF 1000 1 1") == b"OK\n"
+    assert rig.command("CONF 2000 1 1") == b"OK\n"
     for _ in range(2):
         rig.clock.advance(12345)
         rig.start()
-        rig.run(20, 1000)
+        rig.run(20, 2000)
         rig.io.input += b"STOP\n"
         rig.settle()
         _, frames, placed = decode(split_stream(rig.io.take()))
-        assert [f.seq for f in frames] == [0, 10]
-        assert assert_codes(rig, frames, placed, 1000, 1, 1) == 20
+        assert [f.seq for f in frames] == [0, 5, 10, 15]
+        assert assert_codes(rig, frames, placed, 2000, 1, 1) == 20

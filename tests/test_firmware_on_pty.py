@@ -111,12 +111,12 @@ def board(tmp_path, monkeypatch):
 
 def test_the_firmware_and_the_host_agree_sample_for_sample(board):
     link, log = board
-    settings = AcquisitionSettings(step_ms=100, points=100, channels=2)  # 1 kS/s per channel
+    settings = AcquisitionSettings(step_ms=100, points=50, channels=2)  # 500 S/s per channel
     rec = MemoryRecording()
     engine = Engine(open_device(f"serial:{link}"), settings, rec)
     engine.start()
     deadline = time.monotonic() + 10
-    while rec.n_samples < 1500 and time.monotonic() < deadline and engine.running:
+    while rec.n_samples < 750 and time.monotonic() < deadline and engine.running:
         engine.wait(0.01)
     stopping = time.monotonic()
     assert engine.stop(3.0)
@@ -125,7 +125,7 @@ def test_the_firmware_and_the_host_agree_sample_for_sample(board):
     ident = rec.info.device.identification
     assert ident["vendor"] == "Gyrosoft" and ident["serial"] == "E6614103E7" and ident["mode"] == "commands"
     index, codes = rec.rows(0, rec.n_samples)
-    assert rec.n_samples >= 1500
+    assert rec.n_samples >= 750
     lost = rec.samples_lost
     # Under CPython the firmware may now and then miss a sample slot: it flags and counts it
     # exactly, and the host shows it as a gap. Before the first gap, every sample is the ADC's.

@@ -89,14 +89,14 @@ class Bench:
 
 def test_a_host_that_stops_reading_with_dtr_set_costs_flagged_samples_counted_exactly(firmware_main):
     bench = Bench(firmware_main)
-    bench.command(b"CONF 1000 2 1")
+    bench.command(b"CONF 2000 2 1")
     bench.command(b"START")
-    bench.run(100, 1000)
+    bench.run(100, 2000)
     bench.usb.reading = False  # the host stops reading: writes block 500 ms, then come back short
-    bench.run(1200, 1000)
+    bench.run(1200, 2000)
     assert bench.usb.blocked_us >= 1_000_000
     bench.usb.reading = True
-    bench.run(300, 1000)
+    bench.run(300, 2000)
     lost_on_device = bench.fw.ring.lost_total
     counters, frames, received = bench.stop_and_decode(2, 1)
 
@@ -112,13 +112,13 @@ def test_a_host_that_stops_reading_with_dtr_set_costs_flagged_samples_counted_ex
 
 def test_with_dtr_clear_frames_vanish_unflagged_and_the_host_counts_the_gap_exactly(firmware_main):
     bench = Bench(firmware_main, host_bytes_per_ms=1000)
-    bench.command(b"CONF 1000 2 1")
+    bench.command(b"CONF 2000 2 1")
     bench.command(b"START")
-    bench.run(100, 1000)
+    bench.run(100, 2000)
     bench.usb.dtr = False  # the host dropped DTR: the FIFO overwrites itself, writes "succeed"
-    bench.run(500, 1000)
+    bench.run(500, 2000)
     bench.usb.dtr = True
-    bench.run(200, 1000)
+    bench.run(200, 2000)
     assert bench.usb.overwritten > 0
     assert bench.fw.ring.lost_total == 0  # the board cannot know
     counters, frames, received = bench.stop_and_decode(2, 1)

@@ -60,11 +60,14 @@ FRAME_TARGET_US = const(10000)  # a frame covers about 10 ms of samples
 # --- the limits CONF enforces (see README.md, "Limits") ------------------------------------
 MAX_CHANNELS = const(3)  # ADC0..ADC2 on GP26..GP28 (ADC3 is the Pico's VSYS/3 divider)
 MAX_OVERSAMPLE = const(64)
-ADC_CONVERSION_US = const(2)  # the RP2040's ADC: 500 kS/s, 96 cycles of its 48 MHz clock
-ADC_MARGIN = const(5)  # budget 5x the conversion: the interpreter's read_u16 call and sum
-CONVERSION_BUDGET_US = const(10)  # = ADC_CONVERSION_US * ADC_MARGIN
-SAMPLE_OVERHEAD_US = const(150)  # per sample: schedule, buffer, its share of CRC and writes
-MAX_STREAM_BYTES_PER_S = const(32000)  # what the firmware streams (USB itself carries more)
+# The shortest period is SAMPLE_OVERHEAD_US + channels x oversample x CONVERSION_BUDGET_US,
+# set above the fastest periods at which the firmware lost under 0.1 % of its sample slots in
+# the slowed-clock model of the board (benchmarks/bench_firmware_model.py, docs/benchmarks.md):
+# about 1.1-1.3 ms a sample at oversample 1 and 45-50 us more per conversion (the interpreted
+# read_u16 call and sum; the ADC's own conversion, 2 us, is added). Modelled, not yet measured
+# on a board: timing.py measures a real one.
+CONVERSION_BUDGET_US = const(50)
+SAMPLE_OVERHEAD_US = const(1400)  # per sample: schedule, frame buffer, CRC, USB writes
 MAX_PERIOD_US = const(60000000)  # 60 s; well inside ticks_diff's +-2**29 us
 
 DEFAULT_PERIOD_US = const(10000)
@@ -125,23 +128,9 @@ def frame_size(channels, n):
     return FRAME_OVERHEAD + 2 * channels * n
 
 
-def stream_bytes_per_s(period_us, channels):
-    """Bytes per second the stream needs at this period (frames of frame_samples(period))."""
-    n = frame_samples(period_us)
-    return frame_size(channels, n) * 1000000 // (n * period_us)
-
-
-def adc_min_period_us(channels, oversample):
-    """Shortest period that leaves time for channels x oversample conversions, with margin."""
-    return SAMPLE_OVERHEAD_US + channels * oversample * CONVERSION_BUDGET_US
-
-
 def min_period_us(channels, oversample):
-    """Shortest period CONF accepts: the ADC budget, then the stream's byte budget."""
-    period = adc_min_period_us(channels, oversample)
-    while stream_bytes_per_s(period, channels) > MAX_STREAM_BYTES_PER_S:
-        period += 1
-    return period
+    """Shortest period CONF accepts for channels x oversample conversions per sample."""
+    return SAMPLE_OVERHEAD_US + channels * oversample * CONVERSION_BUDGET_US
 
 
 def encode_frame(seq, rows, bits=BITS, flags=0):
@@ -392,7 +381,7 @@ def check_conf(period, channels, oversample):
     )
     if period > MAX_PERIOD_US:
         return "sample_period_us %d is too long: %s" % (period, allowed)
-    if period < adc_min_period_us(channels, oversample):
+    if period < low:
         text = "sample_period_us %d is too short for %d x %d ADC conversions"
         text += " (%d us each + %d us per sample): %s"
         return text % (
@@ -401,16 +390,6 @@ def check_conf(period, channels, oversample):
             oversample,
             CONVERSION_BUDGET_US,
             SAMPLE_OVERHEAD_US,
-            allowed,
-        )
-    if period < low:
-        text = "sample_period_us %d needs %d bytes/s for %d channel(s),"
-        text += " above the %d bytes/s the firmware streams: %s"
-        return text % (
-            period,
-            stream_bytes_per_s(period, channels),
-            channels,
-            MAX_STREAM_BYTES_PER_S,
             allowed,
         )
     return None

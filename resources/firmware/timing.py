@@ -5,7 +5,8 @@
 # It runs the firmware's own loop (main.Firmware) on the real ADC with a link that throws the
 # frames away (the USB writes' own cost is not in these figures), at shorter and shorter sample
 # periods, and prints for each channel count and oversampling the fastest period at which the
-# loop lost under 0.1 % of its sample slots and answered STOP within 100 ms. About 10 minutes.
+# loop lost under 0.1 % of its sample slots and answered STOP within 100 ms, after checking the
+# shortest periods CONF accepts (check()). About 15 minutes.
 # Send the printed table to the Gyrosoft maintainers: it replaces the README's modelled figures.
 #
 # The project's benchmark (benchmarks/bench_firmware_model.py) runs the same code under
@@ -99,11 +100,12 @@ class SlowedClock:
 
 
 class ModelADC:
-    """read_u16 for the model: a Python call, costlier in the interpreter than the C one plus its
-    2 us conversion on the board, so the model errs on the slow side."""
+    """The ADC in the model: read_u16 is a C function taking no argument, as the board's bound
+    C method is (gc.isenabled, whose True reads as code 0). The board's 2 us conversion is not
+    in the model: gyrolink's CONVERSION_BUDGET_US adds it."""
 
-    def read_u16(self):
-        return 0x8000
+    def __init__(self):
+        self.read_u16 = gc.isenabled
 
 
 def trial(clock, adcs, period, channels, oversample, duration_us=TRIAL_US):
@@ -130,13 +132,28 @@ def trial(clock, adcs, period, channels, oversample, duration_us=TRIAL_US):
 
 
 def fastest(clock, adcs, channels, oversample, duration_us=TRIAL_US):
-    """The shortest period (5 % steps) losing under 0.1 % of slots with STOP within 100 ms."""
-    period = 50 + 5 * channels * oversample
-    while period < 100000:
+    """The shortest period losing under 0.1 % of slots with STOP answered within 100 ms.
+
+    Steps of 25 % up to the first period that passes, then 3 % steps from the one below it.
+    """
+
+    def passes(period):
         slots, lost, stop_us = trial(clock, adcs, period, channels, oversample, duration_us)
         if lost * 1000000 < LOSS_LIMIT_PPM * slots and stop_us < STOP_LIMIT_US:
             return period, slots, lost, stop_us
-        period += period // 20 + 1
+        return None
+
+    period = 50 + 5 * channels * oversample
+    below = period
+    while period < 100000 and passes(period) is None:
+        below = period
+        period += period // 4 + 1
+    period = below
+    while period < 100000:
+        found = passes(period)
+        if found is not None:
+            return found
+        period += period * 3 // 100 + 1
     return None
 
 
@@ -151,10 +168,21 @@ def report(clock, adcs, configs=CONFIGS, duration_us=TRIAL_US):
             print("%d %d %d %d %d %.1f" % (channels, oversample, period, slots, lost, stop_us / 1000))
 
 
-def model(factor, configs=CONFIGS, duration_us=TRIAL_US):
-    """The slowed-clock model (MicroPython's Unix port): report() on a clock *factor* x slower."""
+def check(clock, adcs, configs=CONFIGS, duration_us=10 * TRIAL_US):
+    """At the shortest period CONF accepts, for each setting: the slots lost and STOP's time."""
+    print("channels oversample min_period_us slots lost lost_pct stop_ms")
+    for channels, oversample in configs:
+        period = gyrolink.min_period_us(channels, oversample)
+        slots, lost, stop_us = trial(clock, adcs, period, channels, oversample, duration_us)
+        pct = lost * 100.0 / slots
+        print("%d %d %d %d %d %.3f %.1f" % (channels, oversample, period, slots, lost, pct, stop_us / 1000))
+
+
+def model(factor, configs=CONFIGS, duration_us=TRIAL_US, what=report):
+    """The slowed-clock model (MicroPython's Unix port): *what* (report or check) on a clock
+    *factor* times slower than this machine's."""
     clock = SlowedClock(factor)
-    report(clock, [ModelADC() for _ in range(3)], configs, duration_us)
+    what(clock, [ModelADC() for _ in range(3)], configs, duration_us)
     print("clamped %d" % clock.clamped)
 
 
@@ -163,6 +191,7 @@ def board():
 
     adcs = [machine.ADC(machine.Pin(pin)) for pin in firmware.ADC_PINS]
     print("Gyrosoft firmware %s, timing on %s" % (gyrolink.FW_VERSION, sys.platform))
+    check(time, adcs)
     report(time, adcs)
 
 
