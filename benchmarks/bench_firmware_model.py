@@ -13,8 +13,9 @@ a Python call, itself costlier than the board's C call plus conversion). The mac
 the OS's pre-emptions are cut out of the clock (counted as ``clamped``), the rest makes the model
 slower still.
 
-Usage: ``python benchmarks/bench_firmware_model.py [--seconds 2] [--check]`` (seconds of board time
-per trial; ``--check``: only the shortest periods CONF accepts, each streamed for that long)
+Usage: ``python benchmarks/bench_firmware_model.py [--seconds 2] [--check] [--factor F]`` (seconds of
+board time per trial; ``--check``: only the shortest periods CONF accepts, each streamed for that
+long; ``--factor``: a fixed slow-down factor, since the calibration itself varies with the load)
 """
 
 from __future__ import annotations
@@ -69,9 +70,10 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seconds", type=float, default=2.0)
     parser.add_argument("--check", action="store_true", help="only the shortest periods CONF accepts")
+    parser.add_argument("--factor", type=int, help="the slow-down factor, instead of calibrating it here")
     args = parser.parse_args()
     us_per_kb = int(run(CALIBRATION))
-    factor = max(1, round(BOARD_CRC_US_PER_BYTE * 1000 / us_per_kb))
+    factor = args.factor or max(1, round(BOARD_CRC_US_PER_BYTE * 1000 / us_per_kb))
     print(f"machine: {platform.machine()} {platform.processor() or ''}, load {os.getloadavg()[0]:.1f}")
     here = us_per_kb / 1000
     print(f"table CRC here: {here:.3f} us/byte; factor {factor} (board: {BOARD_CRC_US_PER_BYTE} us/byte)")
