@@ -536,3 +536,37 @@ def test_start_again_counts_from_zero(rig):
         _, frames, placed = decode(split_stream(rig.io.take()))
         assert [f.seq for f in frames] == [0, 5, 10, 15]
         assert assert_codes(rig, frames, placed, 2000, 1, 1) == 20
+
+
+def test_stop_is_answered_within_100_ms_even_when_sampling_alone_fills_the_loop(monkeypatch):
+    """A board too slow for its period (every look at the clock costs more than a period) still
+    reads STOP within the command poll interval, and every slot it missed is counted."""
+
+    class SlowBoard(FakeClock):
+        cost_us = 0
+
+        def ticks_us(self) -> int:
+            self.now += self.cost_us  # the work since the last look at the clock
+            return super().ticks_us()
+
+    rig = Rig(monkeypatch)
+    clock = SlowBoard(rig.clock.now)
+    rig.fw._ticks_us = clock.ticks_us
+    rig.clock = clock
+    rig.bench.clock = clock
+    assert rig.command("CONF 2000 1 1") == b"OK\n"
+    rig.start()
+    clock.cost_us = 2500  # each step takes longer than the 2 ms period: a sample is always due
+    for _ in range(200):
+        rig.fw.step()
+    rig.io.input += b"STOP\n"
+    asked = clock.now
+    for _ in range(1000):
+        rig.fw.step()
+        if rig.io.output.endswith(b"OK\n") and not rig.fw.streaming:
+            break
+    assert not rig.fw.streaming and rig.io.output.endswith(b"OK\n")
+    assert clock.now - asked <= 100_000, clock.now - asked
+    counters, frames, _ = decode(split_stream(bytes(rig.io.output)))
+    assert counters.crc_failures == 0 and counters.samples_lost > 0
+    assert all(f.flags == FLAG_DEVICE_OVERFLOW for f in frames[1:])  # every frame after a loss

@@ -7,7 +7,8 @@
 # One cooperative loop, Firmware.step(), does everything in small pieces:
 #   1. a sample, when the schedule says one is due (ticks_us, no drift: due += period);
 #      if the loop fell a whole period or more behind, the missed sample slots are skipped
-#      and reported as lost (seq gap + flags bit 0), never taken late and mislabelled;
+#      and reported as lost (seq gap + flags bit 0), never taken late and mislabelled, and
+#      one piece of the work below follows in the same step, so that it still gets done;
 #   2. the next <= 64 bytes of the line or frame being written;
 #   3. a pending answer line;
 #   4. command bytes, read without blocking (select.poll);
@@ -137,13 +138,17 @@ class Firmware:
             late = self._ticks_diff(now, self.due)
             if late >= 0:
                 period = self.period
-                if late >= period:  # fell behind: skip the slots already past
+                behind = late >= period
+                if behind:  # fell behind: skip the slots already past
                     missed = late // period
                     self.ring.skip(missed)
                     self.due = self._ticks_add(self.due, missed * period)
                 self._sample()
                 self.due = self._ticks_add(self.due, period)
-                return True
+                if not behind:
+                    return True
+                # Behind: a sample would be due at every step, so one piece of the other work
+                # follows each one, or frames and answers would never go out (a livelock).
         if self.tx_len:
             return self._push()
         if self.answer is not None:

@@ -168,14 +168,22 @@ def report(clock, adcs, configs=CONFIGS, duration_us=TRIAL_US):
             print("%d %d %d %d %d %.1f" % (channels, oversample, period, slots, lost, stop_us / 1000))
 
 
-def check(clock, adcs, configs=CONFIGS, duration_us=10 * TRIAL_US):
-    """At the shortest period CONF accepts, for each setting: the slots lost and STOP's time."""
-    print("channels oversample min_period_us slots lost lost_pct stop_ms")
+def check(clock, adcs, configs=CONFIGS, duration_us=10 * TRIAL_US, repeat=3):
+    """At the shortest period CONF accepts, for each setting, *repeat* trials: the median and the
+    largest share of slots lost, and the longest time STOP took to be answered."""
+    print("channels oversample min_period_us slots lost_pct_median lost_pct_max stop_ms_max")
     for channels, oversample in configs:
         period = gyrolink.min_period_us(channels, oversample)
-        slots, lost, stop_us = trial(clock, adcs, period, channels, oversample, duration_us)
-        pct = lost * 100.0 / slots
-        print("%d %d %d %d %d %.3f %.1f" % (channels, oversample, period, slots, lost, pct, stop_us / 1000))
+        shares = []
+        stop_max = 0
+        for _ in range(repeat):
+            slots, lost, stop_us = trial(clock, adcs, period, channels, oversample, duration_us)
+            shares.append(lost * 100.0 / slots)
+            stop_max = max(stop_max, stop_us)
+        shares.sort()
+        median = shares[len(shares) // 2]
+        row = (channels, oversample, period, slots, median, shares[-1], stop_max / 1000)
+        print("%d %d %d %d %.3f %.3f %.1f" % row)
 
 
 def model(factor, configs=CONFIGS, duration_us=TRIAL_US, what=report):
