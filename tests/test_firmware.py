@@ -306,10 +306,10 @@ def conf_errors():
         ("CONF 1000 4 1", ["channels must be 1..3", "got 4"]),
         ("CONF 1000 2 0", ["oversample must be 1..64", "got 0"]),
         ("CONF 1000 2 65", ["oversample must be 1..64", "got 65"]),
-        ("CONF 0 1 1", ["too short", "allowed 1460..60000000 us for 1 channel(s) x 1 oversample"]),
-        ("CONF 1000 3 64", ["too short for 3 x 64 ADC conversions", "allowed 12920..60000000 us"]),
-        (f"CONF {lo31 - 1} 3 1", ["60 us each + 1400 us per sample", f"allowed {lo31}..60000000 us"]),
-        ("CONF 60000001 1 1", ["too long", "allowed 1460..60000000 us"]),
+        ("CONF 0 1 1", ["too short", "allowed 1475..60000000 us for 1 channel(s) x 1 oversample"]),
+        ("CONF 1000 3 64", ["too short for 3 x 64 ADC conversions", "allowed 15800..60000000 us"]),
+        (f"CONF {lo31 - 1} 3 1", ["75 us each + 1400 us per sample", f"allowed {lo31}..60000000 us"]),
+        ("CONF 60000001 1 1", ["too long", "allowed 1475..60000000 us"]),
     ]
 
 
@@ -338,15 +338,15 @@ def test_the_limits_are_the_modelled_ones_with_the_readmes_figures():
     for channels in (1, 2, 3):
         for oversample in range(1, 65):
             # per sample, then per conversion: above the slowed-clock model's fastest periods
-            assert gyrolink.min_period_us(channels, oversample) == 1400 + channels * oversample * 60
+            assert gyrolink.min_period_us(channels, oversample) == 1400 + channels * oversample * 75
     # the fastest configurations, as the README states them
-    assert [gyrolink.min_period_us(c, 1) for c in (1, 2, 3)] == [1460, 1520, 1580]
+    assert [gyrolink.min_period_us(c, 1) for c in (1, 2, 3)] == [1475, 1550, 1625]
     table = [[gyrolink.min_period_us(c, o) for o in (1, 4, 16, 64)] for c in (1, 2, 3)]
-    assert table == [[1460, 1640, 2360, 5240], [1520, 1880, 3320, 9080], [1580, 2120, 4280, 12920]]
+    assert table == [[1475, 1700, 2600, 6200], [1550, 2000, 3800, 11000], [1625, 2300, 5000, 15800]]
 
 
 @pytest.mark.parametrize(
-    ("period", "n"), [(1460, 7), (1580, 6), (2000, 5), (3333, 3), (10000, 1), (60000, 1)]
+    ("period", "n"), [(1475, 7), (1625, 6), (2000, 5), (3333, 3), (10000, 1), (60000, 1)]
 )
 def test_a_frame_covers_about_10_ms(period, n):
     assert gyrolink.frame_samples(period) == n
@@ -356,7 +356,7 @@ def test_a_frame_covers_about_10_ms(period, n):
 # --- streaming ----------------------------------------------------------------------------------
 @pytest.mark.parametrize(
     ("period", "channels", "oversample", "periods"),
-    [(1460, 1, 1, 60), (2000, 2, 4, 60), (12920, 3, 64, 20), (10000, 3, 1, 25), (1580, 3, 1, 60)],
+    [(1475, 1, 1, 60), (2000, 2, 4, 60), (15800, 3, 64, 20), (10000, 3, 1, 25), (1625, 3, 1, 60)],
 )
 def test_streamed_codes_equal_the_adc_readings_sample_for_sample(rig, period, channels, oversample, periods):
     assert rig.command(f"CONF {period} {channels} {oversample}") == b"OK\n"

@@ -64,9 +64,10 @@ MAX_OVERSAMPLE = const(64)
 # set above the fastest periods at which the firmware lost under 0.1 % of its sample slots in
 # the slowed-clock model of the board (benchmarks/bench_firmware_model.py, docs/benchmarks.md):
 # about 0.8-1.3 ms a sample at oversample 1 and 45-50 us more per conversion (the interpreted
-# read_u16 call and sum), with margin: at 50 us the model lost 0.17 % at 3 x 64. Modelled, not yet measured
-# on a board: timing.py measures a real one.
-CONVERSION_BUDGET_US = const(60)
+# read_u16 call and sum), with margin: at 50 and 60 us per conversion the model still lost
+# 0.17-0.19 % of the slots at 3 x 64. Modelled, not yet measured on a board: timing.py
+# measures a real one.
+CONVERSION_BUDGET_US = const(75)
 SAMPLE_OVERHEAD_US = const(1400)  # per sample: schedule, frame buffer, CRC, USB writes
 MAX_PERIOD_US = const(60000000)  # 60 s; well inside ticks_diff's +-2**29 us
 

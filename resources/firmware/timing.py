@@ -61,8 +61,8 @@ class SlowedClock:
     ticks_diff and ticks_add are MicroPython's own (C, as on the board); ticks_us is Python
     here, so its own measured cost is taken off each reading (on the board it is a C call).
     A gap between two readings longer than *clamp_us* real microseconds is the host's OS
-    pre-empting the model (trial() sets it above what one step costs): it counts as
-    nothing, and is counted in ``clamped``.
+    pre-empting the model (trial() sets it above what one step costs): it counts as long as
+    the gap before it, and is counted in ``clamped``.
     """
 
     def __init__(self, factor, clamp_us=10):
@@ -74,6 +74,7 @@ class SlowedClock:
         self.clamped = 0
         self.own = 0
         self.rest = 0  # ns carried between readings
+        self.previous = 0  # the last gap that was not clamped, in real us
         self.last = time.ticks_us()
         start = time.ticks_us()
         for _ in range(10000):
@@ -87,9 +88,10 @@ class SlowedClock:
         real = time.ticks_us()
         delta = time.ticks_diff(real, self.last)
         self.last = real
-        if delta > self.clamp:
+        if delta > self.clamp:  # pre-empted: take it that this step cost what the last one did
             self.clamped += 1
-            return self.now
+            delta = self.previous
+        self.previous = delta
         rest = self.rest + delta * 1000 - self.own
         if rest < 0:
             self.rest = rest
