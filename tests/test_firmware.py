@@ -570,3 +570,36 @@ def test_stop_is_answered_within_100_ms_even_when_sampling_alone_fills_the_loop(
     counters, frames, _ = decode(split_stream(bytes(rig.io.output)))
     assert counters.crc_failures == 0 and counters.samples_lost > 0
     assert all(f.flags == FLAG_DEVICE_OVERFLOW for f in frames[1:])  # every frame after a loss
+
+
+def test_stop_read_in_the_middle_of_a_frame_finishes_it_then_answers(rig):
+    """The command poll can fall while a frame is half written: the frame is finished, the
+    answers follow in order, one at a time."""
+    assert rig.command("CONF 2000 2 1") == b"OK\n"
+    rig.start()
+    rig.run(33, 2000)  # frames 0..25 sent, samples 30..33 in the open frame
+    sent = rig.io.take()
+    rig.io.max_write = 3
+    rig.clock.advance(2000)
+    for _ in range(50):
+        rig.fw.step()  # sample 34 closes the frame; its CRC, then its first bytes go out
+        if rig.fw.tx_frame and rig.fw.tx_pos > rig.fw.ring.tx_offset:
+            break
+    assert rig.fw.tx_frame and rig.fw.tx_len > 0  # half written
+    rig.io.blocked = True  # the host stops reading for a while
+    rig.io.input += b"*IDN?\nSTOP\n"
+    rig.clock.advance(2000)  # the command poll is due
+    rig.settle()
+    assert rig.fw.streaming and rig.fw.answer is not None  # *IDN? read, its refusal waiting
+    rig.clock.advance(2000)  # the poll is due again: STOP waits until the refusal has gone out
+    rig.settle()
+    rig.io.blocked = False
+    rig.settle()
+    stream = sent + rig.io.take()
+    refusal = b"ERR streaming: only STOP is accepted (got '*IDN?')\n"
+    assert stream.endswith(refusal + b"OK\n") and not rig.fw.streaming
+    counters, frames, _ = decode(split_stream(stream))
+    assert counters.crc_failures == 0 and counters.bytes_discarded == len(refusal)
+    assert [f.seq for f in frames] == [0, 5, 10, 15, 20, 25, 30]  # the half-written one finished
+    assert rig.command("*IDN?").startswith(b"OK Gyrosoft,")
+    assert rig.command("START") == b"OK\n" and rig.fw.ring.ready == 0

@@ -129,9 +129,10 @@ class Firmware:
         """Do one small piece of work; False if there was nothing to do (or no progress)."""
         if self.streaming:
             now = self._ticks_us()
-            if self._ticks_diff(now, self.poll_due) >= 0:
+            if self.answer is None and self._ticks_diff(now, self.poll_due) >= 0:
                 # Commands at least every COMMAND_POLL_US, even when samples come first
-                # all the time: STOP is answered in bounded time whatever the load.
+                # all the time: STOP is answered in bounded time whatever the load (one
+                # answer waits at a time: the next line is read once it has gone out).
                 self.poll_due = self._ticks_add(now, COMMAND_POLL_US)
                 if self._commands():
                     return True
@@ -259,10 +260,11 @@ class Firmware:
         self.streaming = True
 
     def _stop(self):
-        # Called between writes: no frame is half sent. Frames not yet sent are dropped
-        # (the host discards everything up to the OK anyway).
+        # The frame being written, if any, is finished before the OK (nothing is left half
+        # sent); frames not yet sent are dropped (the host discards everything up to the OK).
         self.streaming = False
         self.ring.reset()
+        self.tx_frame = False  # a frame being written is finished from memory, its slot gone
         self.crc_busy = False
         if self.led is not None:
             self.led.value(0)
