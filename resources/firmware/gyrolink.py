@@ -3,7 +3,8 @@
 # Pure logic, no hardware: it runs unchanged under MicroPython (RP2040 port, v1.22+) and
 # CPython, so that the project's tests can check it against the host's parser.
 #
-#   crc16_update / crc16   CRC-16/CCITT-FALSE, table-driven (MicroPython has no crc_hqx)
+#   crc16_update / crc16   CRC-16/CCITT-FALSE, table-driven, compiled by MicroPython's viper
+#                          emitter to machine code on the board (MicroPython has no crc_hqx)
 #   encode_frame           one binary frame, version 1, little-endian (reference, tests)
 #   FrameRing              the bounded sample buffer: frames filled in place, sequence
 #                          numbers, loss accounting, header and CRC computed in steps
@@ -21,11 +22,24 @@ import struct
 from array import array
 
 try:
+    import micropython
     from micropython import const
-except ImportError:  # CPython
+except ImportError:  # CPython: the same code, interpreted
 
     def const(value):
         return value
+
+    class micropython:  # stands in for the module of that name
+        """The decorators MicroPython's compiler knows by name; here they change nothing."""
+
+        @staticmethod
+        def viper(function):
+            return function
+
+    def ptr8(buf):  # viper's casts to a raw pointer: plain indexing does the same here
+        return buf
+
+    ptr16 = ptr8
 
 
 VENDOR = "Gyrosoft"
@@ -46,11 +60,15 @@ FRAME_TARGET_US = const(10000)  # a frame covers about 10 ms of samples
 # --- the limits CONF enforces (see README.md, "Limits") ------------------------------------
 MAX_CHANNELS = const(3)  # ADC0..ADC2 on GP26..GP28 (ADC3 is the Pico's VSYS/3 divider)
 MAX_OVERSAMPLE = const(64)
-ADC_CONVERSION_US = const(2)  # the RP2040's ADC: 500 kS/s, 96 cycles of its 48 MHz clock
-ADC_MARGIN = const(5)  # budget 5x the conversion: the interpreter's read_u16 call and sum
-CONVERSION_BUDGET_US = const(10)  # = ADC_CONVERSION_US * ADC_MARGIN
-SAMPLE_OVERHEAD_US = const(150)  # per sample: schedule, buffer, its share of CRC and writes
-MAX_STREAM_BYTES_PER_S = const(32000)  # what the firmware streams (USB itself carries more)
+# The shortest period is SAMPLE_OVERHEAD_US + channels x oversample x CONVERSION_BUDGET_US,
+# set above the fastest periods at which the firmware lost under 0.1 % of its sample slots in
+# the slowed-clock model of the board (benchmarks/bench_firmware_model.py, docs/benchmarks.md):
+# about 0.8-1.3 ms a sample at oversample 1 and 45-50 us more per conversion (the interpreted
+# read_u16 call and sum), with margin: at 50 and 60 us per conversion the model still lost
+# 0.17-0.19 % of the slots at 3 x 64. Modelled, not yet measured on a board: timing.py
+# measures a real one.
+CONVERSION_BUDGET_US = const(75)
+SAMPLE_OVERHEAD_US = const(1400)  # per sample: schedule, frame buffer, CRC, USB writes
 MAX_PERIOD_US = const(60000000)  # 60 s; well inside ticks_diff's +-2**29 us
 
 DEFAULT_PERIOD_US = const(10000)
@@ -74,11 +92,21 @@ def _make_table():
 CRC_TABLE = _make_table()
 
 
-def crc16_update(crc, buf, start, end):
-    """CRC-16/CCITT-FALSE state *crc* advanced over buf[start:end] (no allocation)."""
-    table = CRC_TABLE
-    for i in range(start, end):
-        crc = ((crc << 8) & 0xFFFF) ^ table[(crc >> 8) ^ buf[i]]
+@micropython.viper
+def crc16_update(crc: int, buf, start: int, end: int) -> int:
+    """CRC-16/CCITT-FALSE state *crc* advanced over buf[start:end] (no allocation).
+
+    Viper, because interpreted this loop costs the board 7-15 us per byte (issue 12's review
+    of the rp2 port), a frame's worth of it more than the sample period at the fast settings;
+    compiled to Thumb code by viper it is a few instructions per byte. Four arguments at most
+    (viper's limit on some architectures); the table is a module global.
+    """
+    table = ptr16(CRC_TABLE)
+    data = ptr8(buf)
+    i = start
+    while i < end:
+        crc = ((crc << 8) & 0xFFFF) ^ table[((crc >> 8) ^ data[i]) & 0xFF]
+        i += 1
     return crc
 
 
@@ -101,23 +129,9 @@ def frame_size(channels, n):
     return FRAME_OVERHEAD + 2 * channels * n
 
 
-def stream_bytes_per_s(period_us, channels):
-    """Bytes per second the stream needs at this period (frames of frame_samples(period))."""
-    n = frame_samples(period_us)
-    return frame_size(channels, n) * 1000000 // (n * period_us)
-
-
-def adc_min_period_us(channels, oversample):
-    """Shortest period that leaves time for channels x oversample conversions, with margin."""
-    return SAMPLE_OVERHEAD_US + channels * oversample * CONVERSION_BUDGET_US
-
-
 def min_period_us(channels, oversample):
-    """Shortest period CONF accepts: the ADC budget, then the stream's byte budget."""
-    period = adc_min_period_us(channels, oversample)
-    while stream_bytes_per_s(period, channels) > MAX_STREAM_BYTES_PER_S:
-        period += 1
-    return period
+    """Shortest period CONF accepts for channels x oversample conversions per sample."""
+    return SAMPLE_OVERHEAD_US + channels * oversample * CONVERSION_BUDGET_US
 
 
 def encode_frame(seq, rows, bits=BITS, flags=0):
@@ -368,7 +382,7 @@ def check_conf(period, channels, oversample):
     )
     if period > MAX_PERIOD_US:
         return "sample_period_us %d is too long: %s" % (period, allowed)
-    if period < adc_min_period_us(channels, oversample):
+    if period < low:
         text = "sample_period_us %d is too short for %d x %d ADC conversions"
         text += " (%d us each + %d us per sample): %s"
         return text % (
@@ -377,16 +391,6 @@ def check_conf(period, channels, oversample):
             oversample,
             CONVERSION_BUDGET_US,
             SAMPLE_OVERHEAD_US,
-            allowed,
-        )
-    if period < low:
-        text = "sample_period_us %d needs %d bytes/s for %d channel(s),"
-        text += " above the %d bytes/s the firmware streams: %s"
-        return text % (
-            period,
-            stream_bytes_per_s(period, channels),
-            channels,
-            MAX_STREAM_BYTES_PER_S,
             allowed,
         )
     return None
