@@ -6,16 +6,16 @@ from gyrosoft import __version__
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.report import sections as s
 from gyrosoft.report.document import Report, TitlePage, Translate, english
-from gyrosoft.report.sections import CONTEXT, num
+from gyrosoft.report.sections import num
 from gyrosoft.report.sources import ReportData
 
 PROCEDURES = (  # (the procedure's name, the sections it gives)
-    QT_TRANSLATE_NOOP(CONTEXT, "Factory method"),
-    QT_TRANSLATE_NOOP(CONTEXT, "Static characteristic"),
-    QT_TRANSLATE_NOOP(CONTEXT, "Noise analysis (statistics, histogram, ACF, PSD, models, shaping filter)"),
-    QT_TRANSLATE_NOOP(CONTEXT, "Allan deviation"),
-    QT_TRANSLATE_NOOP(CONTEXT, "Least squares"),
-    QT_TRANSLATE_NOOP(CONTEXT, "Bandwidth"),
+    QT_TRANSLATE_NOOP("Report", "Factory method"),
+    QT_TRANSLATE_NOOP("Report", "Static characteristic"),
+    QT_TRANSLATE_NOOP("Report", "Noise analysis (statistics, histogram, ACF, PSD, models, shaping filter)"),
+    QT_TRANSLATE_NOOP("Report", "Allan deviation"),
+    QT_TRANSLATE_NOOP("Report", "Least squares"),
+    QT_TRANSLATE_NOOP("Report", "Bandwidth"),
 )
 
 
@@ -25,28 +25,28 @@ def title_page(tr: Translate, data: ReportData) -> TitlePage:
     ident = ", ".join(f"{k}: {v}" for k, v in simple.items()) or "—"  # nested parts are the device's own
     volts = "—" if b.vmin_v is None else f"{num(b.vmin_v)} … {num(b.vmax_v)} V"
     facts = (
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "Session")), data.file_name),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "Sensor serial number")), b.serial or "—"),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "Operator")), b.operator or "—"),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "Date (UTC)")), b.date_utc[:19].replace("T", " ") or "—"),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "Local g")), f"{num(b.local_g_mps2, 7)} m/s²"),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "Amplifier gain")), num(b.gain)),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "ADC input range")), volts),
+        (tr(QT_TRANSLATE_NOOP("Report", "Session")), data.file_name),
+        (tr(QT_TRANSLATE_NOOP("Report", "Sensor serial number")), b.serial or "—"),
+        (tr(QT_TRANSLATE_NOOP("Report", "Operator")), b.operator or "—"),
+        (tr(QT_TRANSLATE_NOOP("Report", "Date (UTC)")), b.date_utc[:19].replace("T", " ") or "—"),
+        (tr(QT_TRANSLATE_NOOP("Report", "Local g")), f"{num(b.local_g_mps2, 7)} m/s²"),
+        (tr(QT_TRANSLATE_NOOP("Report", "Amplifier gain")), num(b.gain)),
+        (tr(QT_TRANSLATE_NOOP("Report", "ADC input range")), volts),
         (
-            tr(QT_TRANSLATE_NOOP(CONTEXT, "Step, points")),
+            tr(QT_TRANSLATE_NOOP("Report", "Step, points")),
             f"{num(b.step_ms)} ms, {b.points if b.points else '—'}",
         ),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "Device")), b.device or "—"),
+        (tr(QT_TRANSLATE_NOOP("Report", "Device")), b.device or "—"),
         (
-            tr(QT_TRANSLATE_NOOP(CONTEXT, "Device identification")),
+            tr(QT_TRANSLATE_NOOP("Report", "Device identification")),
             ident,
         ),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "Recordings")), str(len(b.recordings))),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "Program")), f"Gyrosoft {__version__}"),
+        (tr(QT_TRANSLATE_NOOP("Report", "Recordings")), str(len(b.recordings))),
+        (tr(QT_TRANSLATE_NOOP("Report", "Program")), f"Gyrosoft {__version__}"),
     )
     return TitlePage(
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Lab report")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "AT-1104 accelerometer on an optical dividing head")),
+        tr(QT_TRANSLATE_NOOP("Report", "Lab report")),
+        tr(QT_TRANSLATE_NOOP("Report", "AT-1104 accelerometer on an optical dividing head")),
         facts,
     )
 
@@ -87,5 +87,5 @@ def build_report(data: ReportData, tr: Translate = english) -> Report:
         title_page(tr, data),
         tuple(p for p in parts if p is not None),
         absent,
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Procedures without data in this session")),
+        tr(QT_TRANSLATE_NOOP("Report", "Procedures without data in this session")),
     )

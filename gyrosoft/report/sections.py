@@ -16,13 +16,13 @@ from gyrosoft.report.document import Paragraph, Section, Table, Translate
 from gyrosoft.report.plots import Series, plot
 from gyrosoft.report.sources import ReportData, TaskResult
 
-CONTEXT = "Report"
+CONTEXT = "Report"  # for translate() at run time; each mark spells it out, as lupdate reads only literals
 Json = dict[str, Any]
 
 VERDICTS = {
-    "pass": QT_TRANSLATE_NOOP(CONTEXT, "pass"),
-    "fail": QT_TRANSLATE_NOOP(CONTEXT, "fail"),
-    "inconclusive": QT_TRANSLATE_NOOP(CONTEXT, "inconclusive"),
+    "pass": QT_TRANSLATE_NOOP("Report", "pass"),
+    "fail": QT_TRANSLATE_NOOP("Report", "fail"),
+    "inconclusive": QT_TRANSLATE_NOOP("Report", "inconclusive"),
 }
 
 
@@ -43,15 +43,17 @@ def verdict(tr: Translate, value: str | None) -> str:
 
 def _origin(tr: Translate, task: TaskResult) -> Paragraph:
     if task.origin == "stored":
-        return Paragraph(tr(QT_TRANSLATE_NOOP(CONTEXT, "As stored in the session: “{0}”.")).format(task.name))
+        return Paragraph(
+            tr(QT_TRANSLATE_NOOP("Report", "As stored in the session: “{0}”.")).format(task.name)
+        )
     return Paragraph(
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Computed from the session's recordings for this report."))
+        tr(QT_TRANSLATE_NOOP("Report", "Computed from the session's recordings for this report."))
     )
 
 
 def _notes(tr: Translate, notes: list) -> list[Paragraph]:
     texts = [n if isinstance(n, str) else n.get("message", "") for n in notes]
-    return [Paragraph(tr(QT_TRANSLATE_NOOP(CONTEXT, "Note: {0}")).format(t)) for t in texts if t]
+    return [Paragraph(tr(QT_TRANSLATE_NOOP("Report", "Note: {0}")).format(t)) for t in texts if t]
 
 
 def factory(tr: Translate, task: TaskResult) -> Section:
@@ -66,30 +68,31 @@ def factory(tr: Translate, task: TaskResult) -> Section:
         ("H2", pm(j.get("H2_percent"), j.get("H2_std_percent")), "%"),
     ]
     head = (
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Quantity")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Value")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Unit")),
+        tr(QT_TRANSLATE_NOOP("Report", "Quantity")),
+        tr(QT_TRANSLATE_NOOP("Report", "Value")),
+        tr(QT_TRANSLATE_NOOP("Report", "Unit")),
     )
     limits = (
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "Scale factor Ki, 1 mA/g ± 15 %")), j.get("scale_verdict")),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "Null signal |A0| ≤ 20·10⁻³ g")), j.get("bias_verdict")),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "Nonlinearity |H| ≤ 0.1 %")), j.get("nonlinearity_verdict")),
+        (tr(QT_TRANSLATE_NOOP("Report", "Scale factor Ki, 1 mA/g ± 15 %")), j.get("scale_verdict")),
+        (tr(QT_TRANSLATE_NOOP("Report", "Null signal |A0| ≤ 20·10⁻³ g")), j.get("bias_verdict")),
+        (tr(QT_TRANSLATE_NOOP("Report", "Nonlinearity |H| ≤ 0.1 %")), j.get("nonlinearity_verdict")),
     )
-    check = (tr(QT_TRANSLATE_NOOP(CONTEXT, "Datasheet limit")), tr(QT_TRANSLATE_NOOP(CONTEXT, "Verdict")))
+    check = (tr(QT_TRANSLATE_NOOP("Report", "Datasheet limit")), tr(QT_TRANSLATE_NOOP("Report", "Verdict")))
     return Section(
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Factory method")),
+        tr(QT_TRANSLATE_NOOP("Report", "Factory method")),
         (
             _origin(tr, task),
             Paragraph(
                 tr(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT, "Positions 1–4: h = 0°; δ = 0°, 180°, 90°, 270°; readings per position: {0}."
+                        "Report",
+                        "Positions 1–4: h = 0°; δ = 0°, 180°, 90°, 270°; readings per position: {0}.",
                     )
                 ).format(", ".join(map(str, j.get("readings_per_position", []))))
             ),
-            Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "Factory method: results")), head, tuple(rows)),
+            Table(tr(QT_TRANSLATE_NOOP("Report", "Factory method: results")), head, tuple(rows)),
             Table(
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "Factory method: against the datasheet")),
+                tr(QT_TRANSLATE_NOOP("Report", "Factory method: against the datasheet")),
                 check,
                 tuple((name, verdict(tr, v)) for name, v in limits),
             ),
@@ -101,86 +104,86 @@ def factory(tr: Translate, task: TaskResult) -> Section:
 def static(tr: Translate, task: TaskResult) -> Section:
     j = task.json
     head = (
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Quantity")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Value")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Unit")),
+        tr(QT_TRANSLATE_NOOP("Report", "Quantity")),
+        tr(QT_TRANSLATE_NOOP("Report", "Value")),
+        tr(QT_TRANSLATE_NOOP("Report", "Unit")),
     )
     rows = (
         ("K0", pm(j.get("K0_V"), j.get("K0_std_V")), "V"),
         ("K1", pm(j.get("K1_V_per_g"), j.get("K1_std_V_per_g")), "V/g"),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "bias")), pm(j.get("bias_mg"), j.get("bias_std_mg")), "mg"),
+        (tr(QT_TRANSLATE_NOOP("Report", "bias")), pm(j.get("bias_mg"), j.get("bias_std_mg")), "mg"),
         ("K2", pm(j.get("K2_V_per_g2"), j.get("K2_std_V_per_g2")), "V/g²"),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "nonlinearity")), num(j.get("nonlinearity_percent")), "%"),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "residual std")), num(j.get("residual_std_V")), "V"),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "hysteresis")), num(j.get("hysteresis_percent")), "%"),
+        (tr(QT_TRANSLATE_NOOP("Report", "nonlinearity")), num(j.get("nonlinearity_percent")), "%"),
+        (tr(QT_TRANSLATE_NOOP("Report", "residual std")), num(j.get("residual_std_V")), "V"),
+        (tr(QT_TRANSLATE_NOOP("Report", "hysteresis")), num(j.get("hysteresis_percent")), "%"),
     )
     res = j.get("residuals", [])
     a = np.array([r["input_g"] for r in res], float)
     u = np.array([r["U_V"] for r in res], float)
     blocks: list = [
         _origin(tr, task),
-        Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "Static characteristic: the line U = K0 + K1·a")), head, rows),
+        Table(tr(QT_TRANSLATE_NOOP("Report", "Static characteristic: the line U = K0 + K1·a")), head, rows),
     ]
     if res:
         line_a = np.linspace(a.min(), a.max(), 50)
         k0, k1 = j.get("K0_V") or 0.0, j.get("K1_V_per_g") or 0.0
         blocks.append(
             plot(
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "Static characteristic U(a)")),
+                tr(QT_TRANSLATE_NOOP("Report", "Static characteristic U(a)")),
                 [
-                    Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "measured")), a, u, line=False, markers=True),
-                    Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "fitted line")), line_a, k0 + k1 * line_a),
+                    Series(tr(QT_TRANSLATE_NOOP("Report", "measured")), a, u, line=False, markers=True),
+                    Series(tr(QT_TRANSLATE_NOOP("Report", "fitted line")), line_a, k0 + k1 * line_a),
                 ],
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "input a, g")),
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "output U, V")),
+                tr(QT_TRANSLATE_NOOP("Report", "input a, g")),
+                tr(QT_TRANSLATE_NOOP("Report", "output U, V")),
             )
         )
         blocks.append(
             plot(
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "Static characteristic: residuals from the line")),
+                tr(QT_TRANSLATE_NOOP("Report", "Static characteristic: residuals from the line")),
                 [Series("", a, [r["residual_V"] * 1e3 for r in res], line=False, markers=True)],
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "input a, g")),
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "residual, mV")),
+                tr(QT_TRANSLATE_NOOP("Report", "input a, g")),
+                tr(QT_TRANSLATE_NOOP("Report", "residual, mV")),
             )
         )
     blocks += _notes(tr, j.get("notes", []))
-    return Section(tr(QT_TRANSLATE_NOOP(CONTEXT, "Static characteristic")), tuple(blocks))
+    return Section(tr(QT_TRANSLATE_NOOP("Report", "Static characteristic")), tuple(blocks))
 
 
 def statistics(tr: Translate, task: TaskResult) -> Section:
     j = task.json
     head = (
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Quantity")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Value")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Unit")),
+        tr(QT_TRANSLATE_NOOP("Report", "Quantity")),
+        tr(QT_TRANSLATE_NOOP("Report", "Value")),
+        tr(QT_TRANSLATE_NOOP("Report", "Unit")),
     )
     rows = [
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "samples")), str(j.get("samples", "")), ""),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "sample rate")), num(j.get("fs_Hz")), "Hz"),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "mean")), num(j.get("mean"), 7), "V"),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "standard deviation")), num(j.get("std")), "V"),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "RMS instability")), num(j.get("rms_instability")), "V"),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "minimum")), num(j.get("min"), 7), "V"),
-        (tr(QT_TRANSLATE_NOOP(CONTEXT, "maximum")), num(j.get("max"), 7), "V"),
+        (tr(QT_TRANSLATE_NOOP("Report", "samples")), str(j.get("samples", "")), ""),
+        (tr(QT_TRANSLATE_NOOP("Report", "sample rate")), num(j.get("fs_Hz")), "Hz"),
+        (tr(QT_TRANSLATE_NOOP("Report", "mean")), num(j.get("mean"), 7), "V"),
+        (tr(QT_TRANSLATE_NOOP("Report", "standard deviation")), num(j.get("std")), "V"),
+        (tr(QT_TRANSLATE_NOOP("Report", "RMS instability")), num(j.get("rms_instability")), "V"),
+        (tr(QT_TRANSLATE_NOOP("Report", "minimum")), num(j.get("min"), 7), "V"),
+        (tr(QT_TRANSLATE_NOOP("Report", "maximum")), num(j.get("max"), 7), "V"),
     ]
     normality = j.get("normality")
     if normality:
         rows.append(
-            (tr(QT_TRANSLATE_NOOP(CONTEXT, "normality test p-value")), num(normality["p_value"], 3), "")
+            (tr(QT_TRANSLATE_NOOP("Report", "normality test p-value")), num(normality["p_value"], 3), "")
         )
     text = tr(
         QT_TRANSLATE_NOOP(
-            CONTEXT, "Recording “{0}”, channel {1}: {2} samples at {3} Hz, {4} lost, {5} segment(s)."
+            "Report", "Recording “{0}”, channel {1}: {2} samples at {3} Hz, {4} lost, {5} segment(s)."
         )
     ).format(
         j["recording"], j["channel"], j["samples_in_span"], num(j["fs_Hz"]), j["samples_lost"], j["segments"]
     )
     return Section(
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Statistics")),
+        tr(QT_TRANSLATE_NOOP("Report", "Statistics")),
         (
             _origin(tr, task),
             Paragraph(text),
-            Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "Statistics of the signal")), head, tuple(rows)),
+            Table(tr(QT_TRANSLATE_NOOP("Report", "Statistics of the signal")), head, tuple(rows)),
         ),
     )
 
@@ -194,16 +197,16 @@ def histogram(tr: Translate, j: Json) -> Section | None:
     steps_x = np.repeat(edges, 2)[1:-1]
     steps_y = np.repeat(np.asarray(h["density_per_v"], float), 2)
     return Section(
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Histogram")),
+        tr(QT_TRANSLATE_NOOP("Report", "Histogram")),
         (
             plot(
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "Histogram of the error and the normal density")),
+                tr(QT_TRANSLATE_NOOP("Report", "Histogram of the error and the normal density")),
                 [
-                    Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "measured")), steps_x, steps_y),
-                    Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "normal")), centres, h["normal_density_per_v"]),
+                    Series(tr(QT_TRANSLATE_NOOP("Report", "measured")), steps_x, steps_y),
+                    Series(tr(QT_TRANSLATE_NOOP("Report", "normal")), centres, h["normal_density_per_v"]),
                 ],
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "signal − mean, mV")),
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "density, 1/V")),
+                tr(QT_TRANSLATE_NOOP("Report", "signal − mean, mV")),
+                tr(QT_TRANSLATE_NOOP("Report", "density, 1/V")),
             ),
         ),
     )
@@ -222,13 +225,13 @@ def acf(tr: Translate, j: Json) -> Section | None:
     if series is None:
         return None
     return Section(
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Autocorrelation function")),
+        tr(QT_TRANSLATE_NOOP("Report", "Autocorrelation function")),
         (
             plot(
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "Autocorrelation function (biased estimate)")),
+                tr(QT_TRANSLATE_NOOP("Report", "Autocorrelation function (biased estimate)")),
                 [Series("", series[0], series[1] * 1e6)],
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "lag, s")),
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "R(τ), mV²")),
+                tr(QT_TRANSLATE_NOOP("Report", "lag, s")),
+                tr(QT_TRANSLATE_NOOP("Report", "R(τ), mV²")),
             ),
         ),
     )
@@ -241,7 +244,7 @@ def psd(tr: Translate, j: Json) -> Section | None:
     f, s = np.asarray(p["frequency_Hz"], float), np.asarray(p["psd_V2_per_Hz"], float)
     text = tr(
         QT_TRANSLATE_NOOP(
-            CONTEXT,
+            "Report",
             "Welch's estimate: {0}-sample {1} frames, {2} % overlap, {3} frames; area / variance = {4}.",
         )
     ).format(
@@ -252,14 +255,14 @@ def psd(tr: Translate, j: Json) -> Section | None:
         num(p["parseval_ratio"], 4),
     )
     return Section(
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Power spectral density")),
+        tr(QT_TRANSLATE_NOOP("Report", "Power spectral density")),
         (
             Paragraph(text),
             plot(
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "Power spectral density (Welch)")),
+                tr(QT_TRANSLATE_NOOP("Report", "Power spectral density (Welch)")),
                 [Series("", f[1:], s[1:])],
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "frequency, Hz")),
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "PSD, V²/Hz")),
+                tr(QT_TRANSLATE_NOOP("Report", "frequency, Hz")),
+                tr(QT_TRANSLATE_NOOP("Report", "PSD, V²/Hz")),
                 x_log=True,
                 y_log=True,
             ),
@@ -272,10 +275,10 @@ def models(tr: Translate, j: Json) -> Section | None:
     if not fitted:
         return None
     head = (
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Model")),
+        tr(QT_TRANSLATE_NOOP("Report", "Model")),
         "AIC",
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Parameters")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Best")),
+        tr(QT_TRANSLATE_NOOP("Report", "Parameters")),
+        tr(QT_TRANSLATE_NOOP("Report", "Best")),
     )
     rows = tuple(
         (
@@ -287,10 +290,10 @@ def models(tr: Translate, j: Json) -> Section | None:
         for m in fitted
     )
     return Section(
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Fitted correlation models")),
+        tr(QT_TRANSLATE_NOOP("Report", "Fitted correlation models")),
         (
-            Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "The manual's models fitted to the PSD")), head, rows),
-            Paragraph(tr(QT_TRANSLATE_NOOP(CONTEXT, "Chosen model: {0}.")).format(j.get("best") or "—")),
+            Table(tr(QT_TRANSLATE_NOOP("Report", "The manual's models fitted to the PSD")), head, rows),
+            Paragraph(tr(QT_TRANSLATE_NOOP("Report", "Chosen model: {0}.")).format(j.get("best") or "—")),
         ),
     )
 
@@ -301,7 +304,7 @@ def shaping(tr: Translate, j: Json, data: ReportData) -> Section | None:
         return None
     blocks: list = [
         Paragraph(
-            tr(QT_TRANSLATE_NOOP(CONTEXT, "Shaping filter of the model {0}: {1}")).format(
+            tr(QT_TRANSLATE_NOOP("Report", "Shaping filter of the model {0}: {1}")).format(
                 f["model"], f["equation"]
             )
         )
@@ -314,38 +317,38 @@ def shaping(tr: Translate, j: Json, data: ReportData) -> Section | None:
             plot(
                 tr(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT, "Autocorrelation: measured and simulated by the shaping filter"
+                        "Report", "Autocorrelation: measured and simulated by the shaping filter"
                     )
                 ),
                 [
-                    Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "measured")), measured[0], measured[1] * 1e6),
-                    Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "simulated")), sim.acf_lag_s, sim.acf_v2 * 1e6),
+                    Series(tr(QT_TRANSLATE_NOOP("Report", "measured")), measured[0], measured[1] * 1e6),
+                    Series(tr(QT_TRANSLATE_NOOP("Report", "simulated")), sim.acf_lag_s, sim.acf_v2 * 1e6),
                 ],
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "lag, s")),
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "R(τ), mV²")),
+                tr(QT_TRANSLATE_NOOP("Report", "lag, s")),
+                tr(QT_TRANSLATE_NOOP("Report", "R(τ), mV²")),
             )
         )
         p = j["psd"]
         blocks.append(
             plot(
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "PSD: measured and simulated by the shaping filter")),
+                tr(QT_TRANSLATE_NOOP("Report", "PSD: measured and simulated by the shaping filter")),
                 [
                     Series(
-                        tr(QT_TRANSLATE_NOOP(CONTEXT, "measured")),
+                        tr(QT_TRANSLATE_NOOP("Report", "measured")),
                         p["frequency_Hz"][1:],
                         p["psd_V2_per_Hz"][1:],
                     ),
                     Series(
-                        tr(QT_TRANSLATE_NOOP(CONTEXT, "simulated")), sim.psd_f_hz[1:], sim.psd_v2_per_hz[1:]
+                        tr(QT_TRANSLATE_NOOP("Report", "simulated")), sim.psd_f_hz[1:], sim.psd_v2_per_hz[1:]
                     ),
                 ],
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "frequency, Hz")),
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "PSD, V²/Hz")),
+                tr(QT_TRANSLATE_NOOP("Report", "frequency, Hz")),
+                tr(QT_TRANSLATE_NOOP("Report", "PSD, V²/Hz")),
                 x_log=True,
                 y_log=True,
             )
         )
-    return Section(tr(QT_TRANSLATE_NOOP(CONTEXT, "Shaping filter and simulated noise")), tuple(blocks))
+    return Section(tr(QT_TRANSLATE_NOOP("Report", "Shaping filter and simulated noise")), tuple(blocks))
 
 
 def allan(tr: Translate, j: Json) -> Section | None:
@@ -353,27 +356,27 @@ def allan(tr: Translate, j: Json) -> Section | None:
         return None
     tau = j["tau_s"]
     figure = plot(
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Overlapping Allan deviation with its confidence interval")),
+        tr(QT_TRANSLATE_NOOP("Report", "Overlapping Allan deviation with its confidence interval")),
         [
-            Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "Allan deviation")), tau, j["adev"], markers=True),
-            Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "interval, low")), tau, j["adev_low"]),
-            Series(tr(QT_TRANSLATE_NOOP(CONTEXT, "interval, high")), tau, j["adev_high"]),
+            Series(tr(QT_TRANSLATE_NOOP("Report", "Allan deviation")), tau, j["adev"], markers=True),
+            Series(tr(QT_TRANSLATE_NOOP("Report", "interval, low")), tau, j["adev_low"]),
+            Series(tr(QT_TRANSLATE_NOOP("Report", "interval, high")), tau, j["adev_high"]),
         ],
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "τ, s")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "σ(τ), V")),
+        tr(QT_TRANSLATE_NOOP("Report", "τ, s")),
+        tr(QT_TRANSLATE_NOOP("Report", "σ(τ), V")),
         x_log=True,
         y_log=True,
     )
     head = (
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Noise term")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Value")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Unit")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "read at τ, s")),
+        tr(QT_TRANSLATE_NOOP("Report", "Noise term")),
+        tr(QT_TRANSLATE_NOOP("Report", "Value")),
+        tr(QT_TRANSLATE_NOOP("Report", "Unit")),
+        tr(QT_TRANSLATE_NOOP("Report", "read at τ, s")),
     )
     rows = tuple(
         (
             t["name"]
-            + (" (" + tr(QT_TRANSLATE_NOOP(CONTEXT, "upper bound")) + ")" if t.get("upper_bound") else ""),
+            + (" (" + tr(QT_TRANSLATE_NOOP("Report", "upper bound")) + ")" if t.get("upper_bound") else ""),
             num(t.get("value"), 4),
             t["unit"],
             num(t.get("read_at_tau_s"), 3),
@@ -381,10 +384,10 @@ def allan(tr: Translate, j: Json) -> Section | None:
         for t in j.get("noise_terms", [])
     )
     return Section(
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Allan deviation")),
+        tr(QT_TRANSLATE_NOOP("Report", "Allan deviation")),
         (
             figure,
-            Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "Noise terms read from the Allan deviation")), head, rows),
+            Table(tr(QT_TRANSLATE_NOOP("Report", "Noise terms read from the Allan deviation")), head, rows),
         ),
     )
 
@@ -392,19 +395,19 @@ def allan(tr: Translate, j: Json) -> Section | None:
 def least_squares(tr: Translate, task: TaskResult) -> Section:
     j = task.json
     head = (
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Parameter")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Value")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Unit")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Estimable")),
+        tr(QT_TRANSLATE_NOOP("Report", "Parameter")),
+        tr(QT_TRANSLATE_NOOP("Report", "Value")),
+        tr(QT_TRANSLATE_NOOP("Report", "Unit")),
+        tr(QT_TRANSLATE_NOOP("Report", "Estimable")),
     )
-    yes, no = tr(QT_TRANSLATE_NOOP(CONTEXT, "yes")), tr(QT_TRANSLATE_NOOP(CONTEXT, "no"))
+    yes, no = tr(QT_TRANSLATE_NOOP("Report", "yes")), tr(QT_TRANSLATE_NOOP("Report", "no"))
     rows = tuple(
         (name, pm(p.get("value"), p.get("std"), 6), p.get("unit", ""), yes if p.get("estimable") else no)
         for name, p in (j.get("parameters") or {}).items()
     )
     text = tr(
         QT_TRANSLATE_NOOP(
-            CONTEXT, "{0} positions; rank {1} of {2} columns; condition number {3}; residual RMS {4} V."
+            "Report", "{0} positions; rank {1} of {2} columns; condition number {3}; residual RMS {4} V."
         )
     ).format(
         j.get("positions"),
@@ -416,7 +419,7 @@ def least_squares(tr: Translate, task: TaskResult) -> Section:
     blocks: list = [
         _origin(tr, task),
         Paragraph(text),
-        Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "Least squares: estimates")), head, rows),
+        Table(tr(QT_TRANSLATE_NOOP("Report", "Least squares: estimates")), head, rows),
     ]
     confounded = j.get("confounded") or []
     if confounded:
@@ -424,14 +427,14 @@ def least_squares(tr: Translate, task: TaskResult) -> Section:
         blocks.append(
             Paragraph(
                 tr(
-                    QT_TRANSLATE_NOOP(CONTEXT, "Not identifiable apart (they enter only together): {0}.")
+                    QT_TRANSLATE_NOOP("Report", "Not identifiable apart (they enter only together): {0}.")
                 ).format(groups)
             )
         )
     for c in j.get("combinations") or []:
         blocks.append(
             Paragraph(
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "Estimable combination {0} = {1} {2}.")).format(
+                tr(QT_TRANSLATE_NOOP("Report", "Estimable combination {0} = {1} {2}.")).format(
                     c["name"], pm(c.get("value"), c.get("std")), c.get("unit", "")
                 )
             )
@@ -439,7 +442,7 @@ def least_squares(tr: Translate, task: TaskResult) -> Section:
     terms = j.get("identifiable_terms") or []
     blocks.append(
         Paragraph(
-            tr(QT_TRANSLATE_NOOP(CONTEXT, "Terms this plan would also identify: {0}.")).format(
+            tr(QT_TRANSLATE_NOOP("Report", "Terms this plan would also identify: {0}.")).format(
                 ", ".join(terms) or "—"
             )
         )
@@ -448,23 +451,23 @@ def least_squares(tr: Translate, task: TaskResult) -> Section:
     if res:
         blocks.append(
             plot(
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "Least squares: residuals by position")),
+                tr(QT_TRANSLATE_NOOP("Report", "Least squares: residuals by position")),
                 [Series("", np.arange(1, len(res) + 1), [r["residual_V"] * 1e3 for r in res], markers=True)],
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "position")),
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "residual, mV")),
+                tr(QT_TRANSLATE_NOOP("Report", "position")),
+                tr(QT_TRANSLATE_NOOP("Report", "residual, mV")),
             )
         )
     blocks += _notes(tr, j.get("notes", []))
-    return Section(tr(QT_TRANSLATE_NOOP(CONTEXT, "Least squares and identifiability")), tuple(blocks))
+    return Section(tr(QT_TRANSLATE_NOOP("Report", "Least squares and identifiability")), tuple(blocks))
 
 
 def bandwidth(tr: Translate, task: TaskResult) -> Section:
     j = task.json
     pts = j.get("points") or []
     head = (
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Frequency, Hz")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Amplitude, V")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Ratio")),
+        tr(QT_TRANSLATE_NOOP("Report", "Frequency, Hz")),
+        tr(QT_TRANSLATE_NOOP("Report", "Amplitude, V")),
+        tr(QT_TRANSLATE_NOOP("Report", "Ratio")),
         "dB",
     )
     rows = tuple(
@@ -478,7 +481,7 @@ def bandwidth(tr: Translate, task: TaskResult) -> Section:
     )
     text = tr(
         QT_TRANSLATE_NOOP(
-            CONTEXT,
+            "Report",
             "−3 dB frequency: {0} Hz (reference {1} Hz); the datasheet asks for at least {2} Hz: {3}.",
         )
     ).format(
@@ -488,16 +491,16 @@ def bandwidth(tr: Translate, task: TaskResult) -> Section:
         verdict(tr, j.get("verdict")),
     )
     return Section(
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Bandwidth")),
+        tr(QT_TRANSLATE_NOOP("Report", "Bandwidth")),
         (
             _origin(tr, task),
             Paragraph(text, j.get("verdict")),
-            Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "Amplitude at each generator frequency")), head, rows),
+            Table(tr(QT_TRANSLATE_NOOP("Report", "Amplitude at each generator frequency")), head, rows),
             plot(
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "Amplitude-frequency response")),
+                tr(QT_TRANSLATE_NOOP("Report", "Amplitude-frequency response")),
                 [Series("", [p["f_Hz"] for p in pts], [p["ratio_dB"] for p in pts], markers=True)],
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "frequency, Hz")),
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "ratio, dB")),
+                tr(QT_TRANSLATE_NOOP("Report", "frequency, Hz")),
+                tr(QT_TRANSLATE_NOOP("Report", "ratio, dB")),
                 x_log=True,
             ),
             *_notes(tr, j.get("notes", [])),
@@ -530,7 +533,7 @@ def conversion(tr: Translate, data: ReportData) -> Section | None:
             if isinstance(value, (int, float)):
                 rows.append(
                     (
-                        tr(QT_TRANSLATE_NOOP(CONTEXT, "null signal {0}")).format(key),
+                        tr(QT_TRANSLATE_NOOP("Report", "null signal {0}")).format(key),
                         "",
                         f"{num(value * 1e3, 4)} mg",
                         f"{num(value * g, 4)} m/s²",
@@ -538,24 +541,24 @@ def conversion(tr: Translate, data: ReportData) -> Section | None:
                 )
     if data.noise is not None:
         j = data.noise.json
-        volts(tr(QT_TRANSLATE_NOOP(CONTEXT, "noise standard deviation")), j.get("std"), "V")
+        volts(tr(QT_TRANSLATE_NOOP("Report", "noise standard deviation")), j.get("std"), "V")
         for t in j.get("noise_terms", []):
             if t.get("value") is not None:
                 volts(t["name"], t["value"], t["unit"])
     head = (
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Quantity")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "at the output")),
+        tr(QT_TRANSLATE_NOOP("Report", "Quantity")),
+        tr(QT_TRANSLATE_NOOP("Report", "at the output")),
         "g",
         "m/s²",
     )
-    text = tr(QT_TRANSLATE_NOOP(CONTEXT, "Scale factor {0} V/g, local g = {1} m/s².")).format(
+    text = tr(QT_TRANSLATE_NOOP("Report", "Scale factor {0} V/g, local g = {1} m/s².")).format(
         num(k, 6), num(g, 7)
     )
     return Section(
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Conversion to m/s²")),
+        tr(QT_TRANSLATE_NOOP("Report", "Conversion to m/s²")),
         (
             Paragraph(text),
-            Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "The results in units of acceleration")), head, tuple(rows)),
+            Table(tr(QT_TRANSLATE_NOOP("Report", "The results in units of acceleration")), head, tuple(rows)),
         ),
     )
 
@@ -566,17 +569,17 @@ def datasheet(tr: Translate, data: ReportData) -> Section | None:
         j = data.factory.json
         rows += [
             (
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "Scale factor Ki, 1 mA/g ± 15 %")),
+                tr(QT_TRANSLATE_NOOP("Report", "Scale factor Ki, 1 mA/g ± 15 %")),
                 pm(j.get("Ki_A_per_g"), j.get("Ki_std_A_per_g")) + " A/g",
                 verdict(tr, j.get("scale_verdict")),
             ),
             (
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "Null signal |A0| ≤ 20·10⁻³ g")),
+                tr(QT_TRANSLATE_NOOP("Report", "Null signal |A0| ≤ 20·10⁻³ g")),
                 pm(j.get("A0_mg"), j.get("A0_std_mg")) + " mg",
                 verdict(tr, j.get("bias_verdict")),
             ),
             (
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "Nonlinearity |H| ≤ 0.1 %")),
+                tr(QT_TRANSLATE_NOOP("Report", "Nonlinearity |H| ≤ 0.1 %")),
                 pm(j.get("H_percent"), j.get("H_std_percent")) + " %",
                 verdict(tr, j.get("nonlinearity_verdict")),
             ),
@@ -585,7 +588,7 @@ def datasheet(tr: Translate, data: ReportData) -> Section | None:
         j = data.bandwidth.json
         rows.append(
             (
-                tr(QT_TRANSLATE_NOOP(CONTEXT, "Bandwidth f(−3 dB) ≥ 100 Hz")),
+                tr(QT_TRANSLATE_NOOP("Report", "Bandwidth f(−3 dB) ≥ 100 Hz")),
                 num(j.get("f3dB_Hz"), 4) + " Hz",
                 verdict(tr, j.get("verdict")),
             )
@@ -593,18 +596,18 @@ def datasheet(tr: Translate, data: ReportData) -> Section | None:
     if not rows:
         return None
     head = (
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Datasheet limit")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Value")),
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Verdict")),
+        tr(QT_TRANSLATE_NOOP("Report", "Datasheet limit")),
+        tr(QT_TRANSLATE_NOOP("Report", "Value")),
+        tr(QT_TRANSLATE_NOOP("Report", "Verdict")),
     )
     return Section(
-        tr(QT_TRANSLATE_NOOP(CONTEXT, "Against the datasheet")),
+        tr(QT_TRANSLATE_NOOP("Report", "Against the datasheet")),
         (
-            Table(tr(QT_TRANSLATE_NOOP(CONTEXT, "Pass/fail against the datasheet")), head, tuple(rows)),
+            Table(tr(QT_TRANSLATE_NOOP("Report", "Pass/fail against the datasheet")), head, tuple(rows)),
             Paragraph(
                 tr(
                     QT_TRANSLATE_NOOP(
-                        CONTEXT,
+                        "Report",
                         "A verdict is “pass” only when the value is inside the limit by more than two "
                         "standard uncertainties, “fail” when outside by as much.",
                     )

@@ -1421,6 +1421,10 @@
         <translation>Сохранить сеанс как…</translation>
     </message>
     <message>
+        <source>Lab report…</source>
+        <translation>Лабораторный отчёт…</translation>
+    </message>
+    <message>
         <source>Import a table…</source>
         <translation>Импортировать таблицу…</translation>
     </message>
@@ -1571,6 +1575,26 @@ The {1} samples recorded before this are kept.</source>
     <message>
         <source>Export failed</source>
         <translation>Экспорт не удался</translation>
+    </message>
+    <message>
+        <source>Lab report</source>
+        <translation>Лабораторный отчёт</translation>
+    </message>
+    <message>
+        <source>PDF document (*.pdf);;HTML page (*.html)</source>
+        <translation>Документ PDF (*.pdf);;Страница HTML (*.html)</translation>
+    </message>
+    <message>
+        <source>Building the lab report…</source>
+        <translation>Составление лабораторного отчёта…</translation>
+    </message>
+    <message>
+        <source>Wrote the lab report to {0}</source>
+        <translation>Лабораторный отчёт записан в {0}</translation>
+    </message>
+    <message>
+        <source>Lab report cancelled; no file was written.</source>
+        <translation>Лабораторный отчёт отменён; файл не записан.</translation>
     </message>
     <message>
         <source>Gyrosoft {0}
@@ -2664,6 +2688,505 @@ h = {0:g}°,  δ = {1:g}°</translation>
     <message>
         <source>Settle after a turn:</source>
         <translation>Успокоение после поворота:</translation>
+    </message>
+</context>
+<context>
+    <name>Report</name>
+    <message>
+        <source>Factory method</source>
+        <translation>Заводская методика</translation>
+    </message>
+    <message>
+        <source>Static characteristic</source>
+        <translation>Статическая характеристика</translation>
+    </message>
+    <message>
+        <source>Noise analysis (statistics, histogram, ACF, PSD, models, shaping filter)</source>
+        <translation>Анализ шума (статистика, гистограмма, АКФ, СПМ, модели, формирующий фильтр)</translation>
+    </message>
+    <message>
+        <source>Allan deviation</source>
+        <translation>Девиация Аллана</translation>
+    </message>
+    <message>
+        <source>Least squares</source>
+        <translation>Метод наименьших квадратов</translation>
+    </message>
+    <message>
+        <source>Bandwidth</source>
+        <translation>Полоса пропускания</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>Сеанс</translation>
+    </message>
+    <message>
+        <source>Sensor serial number</source>
+        <translation>Серийный номер датчика</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>Оператор</translation>
+    </message>
+    <message>
+        <source>Date (UTC)</source>
+        <translation>Дата (UTC)</translation>
+    </message>
+    <message>
+        <source>Local g</source>
+        <translation>Местное g</translation>
+    </message>
+    <message>
+        <source>Amplifier gain</source>
+        <translation>Коэффициент усиления</translation>
+    </message>
+    <message>
+        <source>ADC input range</source>
+        <translation>Входной диапазон АЦП</translation>
+    </message>
+    <message>
+        <source>Step, points</source>
+        <translation>Шаг, точки</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Устройство</translation>
+    </message>
+    <message>
+        <source>Device identification</source>
+        <translation>Идентификация устройства</translation>
+    </message>
+    <message>
+        <source>Recordings</source>
+        <translation>Записи</translation>
+    </message>
+    <message>
+        <source>Program</source>
+        <translation>Программа</translation>
+    </message>
+    <message>
+        <source>Lab report</source>
+        <translation>Лабораторный отчёт</translation>
+    </message>
+    <message>
+        <source>AT-1104 accelerometer on an optical dividing head</source>
+        <translation>Акселерометр AT-1104 на оптической делительной головке</translation>
+    </message>
+    <message>
+        <source>Procedures without data in this session</source>
+        <translation>Методики без данных в этом сеансе</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>соответствует</translation>
+    </message>
+    <message>
+        <source>fail</source>
+        <translation>не соответствует</translation>
+    </message>
+    <message>
+        <source>inconclusive</source>
+        <translation>не определено</translation>
+    </message>
+    <message>
+        <source>As stored in the session: “{0}”.</source>
+        <translation>Как сохранено в сеансе: «{0}».</translation>
+    </message>
+    <message>
+        <source>Computed from the session&apos;s recordings for this report.</source>
+        <translation>Вычислено по записям сеанса для этого отчёта.</translation>
+    </message>
+    <message>
+        <source>Note: {0}</source>
+        <translation>Примечание: {0}</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Величина</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Значение</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Единица</translation>
+    </message>
+    <message>
+        <source>Scale factor Ki, 1 mA/g ± 15 %</source>
+        <translation>Масштабный коэффициент Ki, 1 мА/g ± 15 %</translation>
+    </message>
+    <message>
+        <source>Null signal |A0| ≤ 20·10⁻³ g</source>
+        <translation>Нулевой сигнал |A0| ≤ 20·10⁻³ g</translation>
+    </message>
+    <message>
+        <source>Nonlinearity |H| ≤ 0.1 %</source>
+        <translation>Нелинейность |H| ≤ 0,1 %</translation>
+    </message>
+    <message>
+        <source>Datasheet limit</source>
+        <translation>Допуск по паспорту</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Заключение</translation>
+    </message>
+    <message>
+        <source>Positions 1–4: h = 0°; δ = 0°, 180°, 90°, 270°; readings per position: {0}.</source>
+        <translation>Положения 1–4: h = 0°; δ = 0°, 180°, 90°, 270°; отсчётов на положение: {0}.</translation>
+    </message>
+    <message>
+        <source>Factory method: results</source>
+        <translation>Заводская методика: результаты</translation>
+    </message>
+    <message>
+        <source>Factory method: against the datasheet</source>
+        <translation>Заводская методика: сравнение с паспортом</translation>
+    </message>
+    <message>
+        <source>bias</source>
+        <translation>смещение</translation>
+    </message>
+    <message>
+        <source>nonlinearity</source>
+        <translation>нелинейность</translation>
+    </message>
+    <message>
+        <source>residual std</source>
+        <translation>СКО остатков</translation>
+    </message>
+    <message>
+        <source>hysteresis</source>
+        <translation>гистерезис</translation>
+    </message>
+    <message>
+        <source>Static characteristic: the line U = K0 + K1·a</source>
+        <translation>Статическая характеристика: прямая U = K0 + K1·a</translation>
+    </message>
+    <message>
+        <source>Static characteristic U(a)</source>
+        <translation>Статическая характеристика U(a)</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>измеренная</translation>
+    </message>
+    <message>
+        <source>fitted line</source>
+        <translation>аппроксимирующая прямая</translation>
+    </message>
+    <message>
+        <source>input a, g</source>
+        <translation>вход a, g</translation>
+    </message>
+    <message>
+        <source>output U, V</source>
+        <translation>выход U, В</translation>
+    </message>
+    <message>
+        <source>Static characteristic: residuals from the line</source>
+        <translation>Статическая характеристика: остатки относительно прямой</translation>
+    </message>
+    <message>
+        <source>residual, mV</source>
+        <translation>остаток, мВ</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>число отсчётов</translation>
+    </message>
+    <message>
+        <source>sample rate</source>
+        <translation>частота дискретизации</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>среднее</translation>
+    </message>
+    <message>
+        <source>standard deviation</source>
+        <translation>среднеквадратическое отклонение</translation>
+    </message>
+    <message>
+        <source>RMS instability</source>
+        <translation>среднеквадратическая нестабильность</translation>
+    </message>
+    <message>
+        <source>minimum</source>
+        <translation>минимум</translation>
+    </message>
+    <message>
+        <source>maximum</source>
+        <translation>максимум</translation>
+    </message>
+    <message>
+        <source>normality test p-value</source>
+        <translation>p-значение теста на нормальность</translation>
+    </message>
+    <message>
+        <source>Recording “{0}”, channel {1}: {2} samples at {3} Hz, {4} lost, {5} segment(s).</source>
+        <translation>Запись «{0}», канал {1}: {2} отсчётов при {3} Гц, потеряно {4}, сегментов: {5}.</translation>
+    </message>
+    <message>
+        <source>Statistics</source>
+        <translation>Статистика</translation>
+    </message>
+    <message>
+        <source>Statistics of the signal</source>
+        <translation>Статистика сигнала</translation>
+    </message>
+    <message>
+        <source>Histogram</source>
+        <translation>Гистограмма</translation>
+    </message>
+    <message>
+        <source>Histogram of the error and the normal density</source>
+        <translation>Гистограмма погрешности и нормальная плотность</translation>
+    </message>
+    <message>
+        <source>normal</source>
+        <translation>нормальная</translation>
+    </message>
+    <message>
+        <source>signal − mean, mV</source>
+        <translation>сигнал − среднее, мВ</translation>
+    </message>
+    <message>
+        <source>density, 1/V</source>
+        <translation>плотность, 1/В</translation>
+    </message>
+    <message>
+        <source>Autocorrelation function</source>
+        <translation>Автокорреляционная функция</translation>
+    </message>
+    <message>
+        <source>Autocorrelation function (biased estimate)</source>
+        <translation>Автокорреляционная функция (смещённая оценка)</translation>
+    </message>
+    <message>
+        <source>lag, s</source>
+        <translation>сдвиг, с</translation>
+    </message>
+    <message>
+        <source>R(τ), mV²</source>
+        <translation>R(τ), мВ²</translation>
+    </message>
+    <message>
+        <source>Welch&apos;s estimate: {0}-sample {1} frames, {2} % overlap, {3} frames; area / variance = {4}.</source>
+        <translation>Оценка Уэлча: кадры по {0} отсчётов, окно {1}, перекрытие {2} %, кадров: {3}; площадь / дисперсия = {4}.</translation>
+    </message>
+    <message>
+        <source>Power spectral density</source>
+        <translation>Спектральная плотность мощности</translation>
+    </message>
+    <message>
+        <source>Power spectral density (Welch)</source>
+        <translation>Спектральная плотность мощности (по Уэлчу)</translation>
+    </message>
+    <message>
+        <source>frequency, Hz</source>
+        <translation>частота, Гц</translation>
+    </message>
+    <message>
+        <source>PSD, V²/Hz</source>
+        <translation>СПМ, В²/Гц</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Модель</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Параметры</translation>
+    </message>
+    <message>
+        <source>Best</source>
+        <translation>Лучшая</translation>
+    </message>
+    <message>
+        <source>Fitted correlation models</source>
+        <translation>Аппроксимированные корреляционные модели</translation>
+    </message>
+    <message>
+        <source>The manual&apos;s models fitted to the PSD</source>
+        <translation>Модели методички, аппроксимированные по СПМ</translation>
+    </message>
+    <message>
+        <source>Chosen model: {0}.</source>
+        <translation>Выбранная модель: {0}.</translation>
+    </message>
+    <message>
+        <source>Shaping filter of the model {0}: {1}</source>
+        <translation>Формирующий фильтр модели {0}: {1}</translation>
+    </message>
+    <message>
+        <source>Autocorrelation: measured and simulated by the shaping filter</source>
+        <translation>Автокорреляция: измеренная и смоделированная формирующим фильтром</translation>
+    </message>
+    <message>
+        <source>simulated</source>
+        <translation>смоделированная</translation>
+    </message>
+    <message>
+        <source>PSD: measured and simulated by the shaping filter</source>
+        <translation>СПМ: измеренная и смоделированная формирующим фильтром</translation>
+    </message>
+    <message>
+        <source>Shaping filter and simulated noise</source>
+        <translation>Формирующий фильтр и смоделированный шум</translation>
+    </message>
+    <message>
+        <source>Overlapping Allan deviation with its confidence interval</source>
+        <translation>Девиация Аллана с перекрытием и её доверительный интервал</translation>
+    </message>
+    <message>
+        <source>interval, low</source>
+        <translation>интервал, нижняя граница</translation>
+    </message>
+    <message>
+        <source>interval, high</source>
+        <translation>интервал, верхняя граница</translation>
+    </message>
+    <message>
+        <source>τ, s</source>
+        <translation>τ, с</translation>
+    </message>
+    <message>
+        <source>σ(τ), V</source>
+        <translation>σ(τ), В</translation>
+    </message>
+    <message>
+        <source>Noise term</source>
+        <translation>Составляющая шума</translation>
+    </message>
+    <message>
+        <source>read at τ, s</source>
+        <translation>снято при τ, с</translation>
+    </message>
+    <message>
+        <source>upper bound</source>
+        <translation>верхняя оценка</translation>
+    </message>
+    <message>
+        <source>Noise terms read from the Allan deviation</source>
+        <translation>Составляющие шума по девиации Аллана</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Параметр</translation>
+    </message>
+    <message>
+        <source>Estimable</source>
+        <translation>Оцениваемый</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>да</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>нет</translation>
+    </message>
+    <message>
+        <source>{0} positions; rank {1} of {2} columns; condition number {3}; residual RMS {4} V.</source>
+        <translation>Положений: {0}; ранг {1} из {2} столбцов; число обусловленности {3}; СКЗ остатков {4} В.</translation>
+    </message>
+    <message>
+        <source>Least squares: estimates</source>
+        <translation>Метод наименьших квадратов: оценки</translation>
+    </message>
+    <message>
+        <source>Not identifiable apart (they enter only together): {0}.</source>
+        <translation>Не идентифицируются по отдельности (входят только вместе): {0}.</translation>
+    </message>
+    <message>
+        <source>Estimable combination {0} = {1} {2}.</source>
+        <translation>Оцениваемая комбинация {0} = {1} {2}.</translation>
+    </message>
+    <message>
+        <source>Terms this plan would also identify: {0}.</source>
+        <translation>Члены, которые этот план также идентифицировал бы: {0}.</translation>
+    </message>
+    <message>
+        <source>Least squares: residuals by position</source>
+        <translation>Метод наименьших квадратов: остатки по положениям</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <translation>положение</translation>
+    </message>
+    <message>
+        <source>Least squares and identifiability</source>
+        <translation>Метод наименьших квадратов и идентифицируемость</translation>
+    </message>
+    <message>
+        <source>Frequency, Hz</source>
+        <translation>Частота, Гц</translation>
+    </message>
+    <message>
+        <source>Amplitude, V</source>
+        <translation>Амплитуда, В</translation>
+    </message>
+    <message>
+        <source>Ratio</source>
+        <translation>Отношение</translation>
+    </message>
+    <message>
+        <source>−3 dB frequency: {0} Hz (reference {1} Hz); the datasheet asks for at least {2} Hz: {3}.</source>
+        <translation>Частота −3 дБ: {0} Гц (опорная {1} Гц); паспорт требует не менее {2} Гц: {3}.</translation>
+    </message>
+    <message>
+        <source>Amplitude at each generator frequency</source>
+        <translation>Амплитуда на каждой частоте генератора</translation>
+    </message>
+    <message>
+        <source>Amplitude-frequency response</source>
+        <translation>Амплитудно-частотная характеристика</translation>
+    </message>
+    <message>
+        <source>ratio, dB</source>
+        <translation>отношение, дБ</translation>
+    </message>
+    <message>
+        <source>null signal {0}</source>
+        <translation>нулевой сигнал {0}</translation>
+    </message>
+    <message>
+        <source>noise standard deviation</source>
+        <translation>СКО шума</translation>
+    </message>
+    <message>
+        <source>at the output</source>
+        <translation>на выходе</translation>
+    </message>
+    <message>
+        <source>Scale factor {0} V/g, local g = {1} m/s².</source>
+        <translation>Масштабный коэффициент {0} В/g, местное g = {1} м/с².</translation>
+    </message>
+    <message>
+        <source>Conversion to m/s²</source>
+        <translation>Пересчёт в м/с²</translation>
+    </message>
+    <message>
+        <source>The results in units of acceleration</source>
+        <translation>Результаты в единицах ускорения</translation>
+    </message>
+    <message>
+        <source>Bandwidth f(−3 dB) ≥ 100 Hz</source>
+        <translation>Полоса пропускания f(−3 дБ) ≥ 100 Гц</translation>
+    </message>
+    <message>
+        <source>Against the datasheet</source>
+        <translation>Сравнение с паспортом</translation>
+    </message>
+    <message>
+        <source>Pass/fail against the datasheet</source>
+        <translation>Соответствие паспорту</translation>
+    </message>
+    <message>
+        <source>A verdict is “pass” only when the value is inside the limit by more than two standard uncertainties, “fail” when outside by as much.</source>
+        <translation>Заключение «соответствует» даётся, только когда значение лежит внутри допуска с запасом более двух стандартных неопределённостей, «не соответствует» — когда оно настолько же вне допуска.</translation>
     </message>
 </context>
 <context>

@@ -1421,6 +1421,10 @@
         <translation>Зберегти сеанс як…</translation>
     </message>
     <message>
+        <source>Lab report…</source>
+        <translation>Лабораторний звіт…</translation>
+    </message>
+    <message>
         <source>Import a table…</source>
         <translation>Імпортувати таблицю…</translation>
     </message>
@@ -1571,6 +1575,26 @@ The {1} samples recorded before this are kept.</source>
     <message>
         <source>Export failed</source>
         <translation>Експорт не вдався</translation>
+    </message>
+    <message>
+        <source>Lab report</source>
+        <translation>Лабораторний звіт</translation>
+    </message>
+    <message>
+        <source>PDF document (*.pdf);;HTML page (*.html)</source>
+        <translation>Документ PDF (*.pdf);;Сторінка HTML (*.html)</translation>
+    </message>
+    <message>
+        <source>Building the lab report…</source>
+        <translation>Складання лабораторного звіту…</translation>
+    </message>
+    <message>
+        <source>Wrote the lab report to {0}</source>
+        <translation>Лабораторний звіт записано у {0}</translation>
+    </message>
+    <message>
+        <source>Lab report cancelled; no file was written.</source>
+        <translation>Лабораторний звіт скасовано; файл не записано.</translation>
     </message>
     <message>
         <source>Gyrosoft {0}
@@ -2664,6 +2688,505 @@ h = {0:g}°,  δ = {1:g}°</translation>
     <message>
         <source>Settle after a turn:</source>
         <translation>Усталення після повороту:</translation>
+    </message>
+</context>
+<context>
+    <name>Report</name>
+    <message>
+        <source>Factory method</source>
+        <translation>Заводська методика</translation>
+    </message>
+    <message>
+        <source>Static characteristic</source>
+        <translation>Статична характеристика</translation>
+    </message>
+    <message>
+        <source>Noise analysis (statistics, histogram, ACF, PSD, models, shaping filter)</source>
+        <translation>Аналіз шуму (статистика, гістограма, АКФ, СГП, моделі, формувальний фільтр)</translation>
+    </message>
+    <message>
+        <source>Allan deviation</source>
+        <translation>Девіація Аллана</translation>
+    </message>
+    <message>
+        <source>Least squares</source>
+        <translation>Метод найменших квадратів</translation>
+    </message>
+    <message>
+        <source>Bandwidth</source>
+        <translation>Смуга пропускання</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>Сеанс</translation>
+    </message>
+    <message>
+        <source>Sensor serial number</source>
+        <translation>Серійний номер датчика</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>Оператор</translation>
+    </message>
+    <message>
+        <source>Date (UTC)</source>
+        <translation>Дата (UTC)</translation>
+    </message>
+    <message>
+        <source>Local g</source>
+        <translation>Місцеве g</translation>
+    </message>
+    <message>
+        <source>Amplifier gain</source>
+        <translation>Коефіцієнт підсилення</translation>
+    </message>
+    <message>
+        <source>ADC input range</source>
+        <translation>Вхідний діапазон АЦП</translation>
+    </message>
+    <message>
+        <source>Step, points</source>
+        <translation>Крок, точки</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Пристрій</translation>
+    </message>
+    <message>
+        <source>Device identification</source>
+        <translation>Ідентифікація пристрою</translation>
+    </message>
+    <message>
+        <source>Recordings</source>
+        <translation>Записи</translation>
+    </message>
+    <message>
+        <source>Program</source>
+        <translation>Програма</translation>
+    </message>
+    <message>
+        <source>Lab report</source>
+        <translation>Лабораторний звіт</translation>
+    </message>
+    <message>
+        <source>AT-1104 accelerometer on an optical dividing head</source>
+        <translation>Акселерометр AT-1104 на оптичній ділильній головці</translation>
+    </message>
+    <message>
+        <source>Procedures without data in this session</source>
+        <translation>Методики без даних у цьому сеансі</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>відповідає</translation>
+    </message>
+    <message>
+        <source>fail</source>
+        <translation>не відповідає</translation>
+    </message>
+    <message>
+        <source>inconclusive</source>
+        <translation>невизначено</translation>
+    </message>
+    <message>
+        <source>As stored in the session: “{0}”.</source>
+        <translation>Як збережено в сеансі: «{0}».</translation>
+    </message>
+    <message>
+        <source>Computed from the session&apos;s recordings for this report.</source>
+        <translation>Обчислено із записів сеансу для цього звіту.</translation>
+    </message>
+    <message>
+        <source>Note: {0}</source>
+        <translation>Примітка: {0}</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Величина</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Значення</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Одиниця</translation>
+    </message>
+    <message>
+        <source>Scale factor Ki, 1 mA/g ± 15 %</source>
+        <translation>Масштабний коефіцієнт Ki, 1 мА/g ± 15 %</translation>
+    </message>
+    <message>
+        <source>Null signal |A0| ≤ 20·10⁻³ g</source>
+        <translation>Нульовий сигнал |A0| ≤ 20·10⁻³ g</translation>
+    </message>
+    <message>
+        <source>Nonlinearity |H| ≤ 0.1 %</source>
+        <translation>Нелінійність |H| ≤ 0,1 %</translation>
+    </message>
+    <message>
+        <source>Datasheet limit</source>
+        <translation>Межа за паспортом</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Висновок</translation>
+    </message>
+    <message>
+        <source>Positions 1–4: h = 0°; δ = 0°, 180°, 90°, 270°; readings per position: {0}.</source>
+        <translation>Положення 1–4: h = 0°; δ = 0°, 180°, 90°, 270°; відліків на положення: {0}.</translation>
+    </message>
+    <message>
+        <source>Factory method: results</source>
+        <translation>Заводська методика: результати</translation>
+    </message>
+    <message>
+        <source>Factory method: against the datasheet</source>
+        <translation>Заводська методика: порівняння з паспортом</translation>
+    </message>
+    <message>
+        <source>bias</source>
+        <translation>зміщення</translation>
+    </message>
+    <message>
+        <source>nonlinearity</source>
+        <translation>нелінійність</translation>
+    </message>
+    <message>
+        <source>residual std</source>
+        <translation>СКВ залишків</translation>
+    </message>
+    <message>
+        <source>hysteresis</source>
+        <translation>гістерезис</translation>
+    </message>
+    <message>
+        <source>Static characteristic: the line U = K0 + K1·a</source>
+        <translation>Статична характеристика: пряма U = K0 + K1·a</translation>
+    </message>
+    <message>
+        <source>Static characteristic U(a)</source>
+        <translation>Статична характеристика U(a)</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>виміряна</translation>
+    </message>
+    <message>
+        <source>fitted line</source>
+        <translation>апроксимувальна пряма</translation>
+    </message>
+    <message>
+        <source>input a, g</source>
+        <translation>вхід a, g</translation>
+    </message>
+    <message>
+        <source>output U, V</source>
+        <translation>вихід U, В</translation>
+    </message>
+    <message>
+        <source>Static characteristic: residuals from the line</source>
+        <translation>Статична характеристика: залишки відносно прямої</translation>
+    </message>
+    <message>
+        <source>residual, mV</source>
+        <translation>залишок, мВ</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>кількість відліків</translation>
+    </message>
+    <message>
+        <source>sample rate</source>
+        <translation>частота дискретизації</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>середнє</translation>
+    </message>
+    <message>
+        <source>standard deviation</source>
+        <translation>середньоквадратичне відхилення</translation>
+    </message>
+    <message>
+        <source>RMS instability</source>
+        <translation>середньоквадратична нестабільність</translation>
+    </message>
+    <message>
+        <source>minimum</source>
+        <translation>мінімум</translation>
+    </message>
+    <message>
+        <source>maximum</source>
+        <translation>максимум</translation>
+    </message>
+    <message>
+        <source>normality test p-value</source>
+        <translation>p-значення тесту нормальності</translation>
+    </message>
+    <message>
+        <source>Recording “{0}”, channel {1}: {2} samples at {3} Hz, {4} lost, {5} segment(s).</source>
+        <translation>Запис «{0}», канал {1}: {2} відліків при {3} Гц, втрачено {4}, сегментів: {5}.</translation>
+    </message>
+    <message>
+        <source>Statistics</source>
+        <translation>Статистика</translation>
+    </message>
+    <message>
+        <source>Statistics of the signal</source>
+        <translation>Статистика сигналу</translation>
+    </message>
+    <message>
+        <source>Histogram</source>
+        <translation>Гістограма</translation>
+    </message>
+    <message>
+        <source>Histogram of the error and the normal density</source>
+        <translation>Гістограма похибки та нормальна густина</translation>
+    </message>
+    <message>
+        <source>normal</source>
+        <translation>нормальна</translation>
+    </message>
+    <message>
+        <source>signal − mean, mV</source>
+        <translation>сигнал − середнє, мВ</translation>
+    </message>
+    <message>
+        <source>density, 1/V</source>
+        <translation>густина, 1/В</translation>
+    </message>
+    <message>
+        <source>Autocorrelation function</source>
+        <translation>Автокореляційна функція</translation>
+    </message>
+    <message>
+        <source>Autocorrelation function (biased estimate)</source>
+        <translation>Автокореляційна функція (зміщена оцінка)</translation>
+    </message>
+    <message>
+        <source>lag, s</source>
+        <translation>зсув, с</translation>
+    </message>
+    <message>
+        <source>R(τ), mV²</source>
+        <translation>R(τ), мВ²</translation>
+    </message>
+    <message>
+        <source>Welch&apos;s estimate: {0}-sample {1} frames, {2} % overlap, {3} frames; area / variance = {4}.</source>
+        <translation>Оцінка Велча: кадри по {0} відліків, вікно {1}, перекриття {2} %, кадрів: {3}; площа / дисперсія = {4}.</translation>
+    </message>
+    <message>
+        <source>Power spectral density</source>
+        <translation>Спектральна густина потужності</translation>
+    </message>
+    <message>
+        <source>Power spectral density (Welch)</source>
+        <translation>Спектральна густина потужності (за Велчем)</translation>
+    </message>
+    <message>
+        <source>frequency, Hz</source>
+        <translation>частота, Гц</translation>
+    </message>
+    <message>
+        <source>PSD, V²/Hz</source>
+        <translation>СГП, В²/Гц</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Модель</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Параметри</translation>
+    </message>
+    <message>
+        <source>Best</source>
+        <translation>Найкраща</translation>
+    </message>
+    <message>
+        <source>Fitted correlation models</source>
+        <translation>Апроксимовані кореляційні моделі</translation>
+    </message>
+    <message>
+        <source>The manual&apos;s models fitted to the PSD</source>
+        <translation>Моделі посібника, апроксимовані за СГП</translation>
+    </message>
+    <message>
+        <source>Chosen model: {0}.</source>
+        <translation>Вибрана модель: {0}.</translation>
+    </message>
+    <message>
+        <source>Shaping filter of the model {0}: {1}</source>
+        <translation>Формувальний фільтр моделі {0}: {1}</translation>
+    </message>
+    <message>
+        <source>Autocorrelation: measured and simulated by the shaping filter</source>
+        <translation>Автокореляція: виміряна та змодельована формувальним фільтром</translation>
+    </message>
+    <message>
+        <source>simulated</source>
+        <translation>змодельована</translation>
+    </message>
+    <message>
+        <source>PSD: measured and simulated by the shaping filter</source>
+        <translation>СГП: виміряна та змодельована формувальним фільтром</translation>
+    </message>
+    <message>
+        <source>Shaping filter and simulated noise</source>
+        <translation>Формувальний фільтр і змодельований шум</translation>
+    </message>
+    <message>
+        <source>Overlapping Allan deviation with its confidence interval</source>
+        <translation>Девіація Аллана з перекриттям і її довірчий інтервал</translation>
+    </message>
+    <message>
+        <source>interval, low</source>
+        <translation>інтервал, нижня межа</translation>
+    </message>
+    <message>
+        <source>interval, high</source>
+        <translation>інтервал, верхня межа</translation>
+    </message>
+    <message>
+        <source>τ, s</source>
+        <translation>τ, с</translation>
+    </message>
+    <message>
+        <source>σ(τ), V</source>
+        <translation>σ(τ), В</translation>
+    </message>
+    <message>
+        <source>Noise term</source>
+        <translation>Складова шуму</translation>
+    </message>
+    <message>
+        <source>read at τ, s</source>
+        <translation>зчитано при τ, с</translation>
+    </message>
+    <message>
+        <source>upper bound</source>
+        <translation>верхня оцінка</translation>
+    </message>
+    <message>
+        <source>Noise terms read from the Allan deviation</source>
+        <translation>Складові шуму за девіацією Аллана</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Параметр</translation>
+    </message>
+    <message>
+        <source>Estimable</source>
+        <translation>Оцінюваний</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>так</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>ні</translation>
+    </message>
+    <message>
+        <source>{0} positions; rank {1} of {2} columns; condition number {3}; residual RMS {4} V.</source>
+        <translation>Положень: {0}; ранг {1} з {2} стовпців; число обумовленості {3}; СКЗ залишків {4} В.</translation>
+    </message>
+    <message>
+        <source>Least squares: estimates</source>
+        <translation>Метод найменших квадратів: оцінки</translation>
+    </message>
+    <message>
+        <source>Not identifiable apart (they enter only together): {0}.</source>
+        <translation>Не ідентифікуються окремо (входять лише разом): {0}.</translation>
+    </message>
+    <message>
+        <source>Estimable combination {0} = {1} {2}.</source>
+        <translation>Оцінювана комбінація {0} = {1} {2}.</translation>
+    </message>
+    <message>
+        <source>Terms this plan would also identify: {0}.</source>
+        <translation>Члени, які цей план також ідентифікував би: {0}.</translation>
+    </message>
+    <message>
+        <source>Least squares: residuals by position</source>
+        <translation>Метод найменших квадратів: залишки за положеннями</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <translation>положення</translation>
+    </message>
+    <message>
+        <source>Least squares and identifiability</source>
+        <translation>Метод найменших квадратів та ідентифіковність</translation>
+    </message>
+    <message>
+        <source>Frequency, Hz</source>
+        <translation>Частота, Гц</translation>
+    </message>
+    <message>
+        <source>Amplitude, V</source>
+        <translation>Амплітуда, В</translation>
+    </message>
+    <message>
+        <source>Ratio</source>
+        <translation>Відношення</translation>
+    </message>
+    <message>
+        <source>−3 dB frequency: {0} Hz (reference {1} Hz); the datasheet asks for at least {2} Hz: {3}.</source>
+        <translation>Частота −3 дБ: {0} Гц (опорна {1} Гц); паспорт вимагає щонайменше {2} Гц: {3}.</translation>
+    </message>
+    <message>
+        <source>Amplitude at each generator frequency</source>
+        <translation>Амплітуда на кожній частоті генератора</translation>
+    </message>
+    <message>
+        <source>Amplitude-frequency response</source>
+        <translation>Амплітудно-частотна характеристика</translation>
+    </message>
+    <message>
+        <source>ratio, dB</source>
+        <translation>відношення, дБ</translation>
+    </message>
+    <message>
+        <source>null signal {0}</source>
+        <translation>нульовий сигнал {0}</translation>
+    </message>
+    <message>
+        <source>noise standard deviation</source>
+        <translation>СКВ шуму</translation>
+    </message>
+    <message>
+        <source>at the output</source>
+        <translation>на виході</translation>
+    </message>
+    <message>
+        <source>Scale factor {0} V/g, local g = {1} m/s².</source>
+        <translation>Масштабний коефіцієнт {0} В/g, місцеве g = {1} м/с².</translation>
+    </message>
+    <message>
+        <source>Conversion to m/s²</source>
+        <translation>Перерахунок у м/с²</translation>
+    </message>
+    <message>
+        <source>The results in units of acceleration</source>
+        <translation>Результати в одиницях прискорення</translation>
+    </message>
+    <message>
+        <source>Bandwidth f(−3 dB) ≥ 100 Hz</source>
+        <translation>Смуга пропускання f(−3 дБ) ≥ 100 Гц</translation>
+    </message>
+    <message>
+        <source>Against the datasheet</source>
+        <translation>Порівняння з паспортом</translation>
+    </message>
+    <message>
+        <source>Pass/fail against the datasheet</source>
+        <translation>Відповідність паспорту</translation>
+    </message>
+    <message>
+        <source>A verdict is “pass” only when the value is inside the limit by more than two standard uncertainties, “fail” when outside by as much.</source>
+        <translation>Висновок «відповідає» дається лише тоді, коли значення лежить усередині межі із запасом понад дві стандартні невизначеності, «не відповідає» — коли воно настільки ж поза межею.</translation>
     </message>
 </context>
 <context>
