@@ -232,10 +232,13 @@ def build_parser() -> Parser:
         help="the lab report of a session, as PDF or HTML",
         description="The lab report of SESSION: the sensor and bench, then every task its data allow "
         "(results stored by the window or --save, or computed from the recordings), with tables, plots "
-        "and the datasheet's pass/fail. --out chooses the format by extension: .pdf or .html (one file).",
+        "and the datasheet's pass/fail. --out chooses the format by extension: .pdf or .html (one file); "
+        "--language the report's language (en, uk, ru).",
     )
     add_report_arguments(rep)
-    rep.set_defaults(run=report_command, command_parser=rep, write_pdf=_report_pdf)
+    rep.set_defaults(
+        run=report_command, command_parser=rep, write_pdf=_report_pdf, translator=_report_translator
+    )
     return parser
 
 
@@ -248,6 +251,10 @@ def _window_module():
 
 def _report_pdf(report, path: Path) -> None:
     _window_module().report_pdf(report, path)
+
+
+def _report_translator(code: str):
+    return _window_module().report_translator(code)
 
 
 def _calibration_parser(sub, name: str, help_text: str, description: str, gravity: bool = True) -> Parser:

@@ -1,6 +1,6 @@
 """The lab report: a session through every procedure gives every section and figure, in PDF
-(read back) and HTML (one file); sections without data are left out and named; bad input gives
-one sentence and the documented exit status."""
+(read back) and HTML (one file), in English, Ukrainian and Russian; sections without data are left
+out and named; bad input gives one sentence and the documented exit status."""
 
 from __future__ import annotations
 
@@ -16,6 +16,7 @@ import pytest
 from report_session import every_procedure, noise_record
 
 from gyrosoft.cli import main
+from gyrosoft.commands.report import LANGUAGES
 from gyrosoft.report.build import build_report
 from gyrosoft.report.document import Table
 from gyrosoft.report.html import report_html
@@ -24,6 +25,7 @@ from gyrosoft.settings import SettingsFile
 from gyrosoft.storage.session import Session
 from gyrosoft.studies.noise import run as run_noise
 from gyrosoft.studies.noise_store import save_noise
+from gyrosoft.ui.language import CODES, TRANSLATIONS
 from gyrosoft.ui.main_window import MainWindow
 
 SECTIONS = [
@@ -53,6 +55,61 @@ FIGURES = [
     "Least squares: residuals by position",
     "Amplitude-frequency response",
 ]
+
+# What a translator of the report reads, written out here rather than looked up in the .ts files.
+UKRAINIAN_SECTIONS = [
+    "Заводська методика",
+    "Статична характеристика",
+    "Статистика",
+    "Гістограма",
+    "Автокореляційна функція",
+    "Спектральна густина потужності",
+    "Апроксимовані кореляційні моделі",
+    "Формувальний фільтр і змодельований шум",
+    "Девіація Аллана",
+    "Метод найменших квадратів та ідентифіковність",
+    "Смуга пропускання",
+    "Перерахунок у м/с²",
+    "Порівняння з паспортом",
+]
+UKRAINIAN_FIGURES = [
+    "Статична характеристика U(a)",
+    "Гістограма похибки та нормальна густина",
+    "Спектральна густина потужності (за Велчем)",
+    "СГП: виміряна та змодельована формувальним фільтром",
+    "Девіація Аллана з перекриттям і її довірчий інтервал",
+    "Амплітудно-частотна характеристика",
+]
+RUSSIAN_SECTIONS = [
+    "Заводская методика",
+    "Статическая характеристика",
+    "Статистика",
+    "Гистограмма",
+    "Автокорреляционная функция",
+    "Спектральная плотность мощности",
+    "Аппроксимированные корреляционные модели",
+    "Формирующий фильтр и смоделированный шум",
+    "Девиация Аллана",
+    "Метод наименьших квадратов и идентифицируемость",
+    "Полоса пропускания",
+    "Пересчёт в м/с²",
+    "Сравнение с паспортом",
+]
+RUSSIAN_FIGURES = [
+    "Статическая характеристика U(a)",
+    "Гистограмма погрешности и нормальная плотность",
+    "Спектральная плотность мощности (по Уэлчу)",
+    "СПМ: измеренная и смоделированная формирующим фильтром",
+    "Девиация Аллана с перекрытием и её доверительный интервал",
+    "Амплитудно-частотная характеристика",
+]
+
+
+@pytest.fixture
+def english_after():
+    """Whatever language a test installed, the next test starts in English."""
+    yield
+    TRANSLATIONS.install("en")
 
 
 LIGATURES = str.maketrans({"ﬀ": "ff", "ﬁ": "fi", "ﬂ": "fl", "ﬃ": "ffi", "ﬄ": "ffl"})
@@ -233,3 +290,95 @@ def test_a_noise_result_kept_in_the_session_is_the_one_reported(tmp_path):
     stats = next(s for s in report.sections if s.title == "Statistics")
     assert stats.blocks[0].text == "As stored in the session: “Ten seconds”."
     assert "1000 samples at 100 Hz" in stats.blocks[1].text  # the stored span, not the whole record
+
+
+def test_the_window_writes_the_report_in_its_language(
+    monkeypatch, qtbot, full_session, tmp_path, config_dir, english_after
+):
+    copy = tmp_path / "lab.gyro"
+    shutil.copy(full_session, copy)
+    monkeypatch.setenv("GYROSOFT_LANGUAGE", "uk")  # the window's language, as a user's choice would be
+    window = MainWindow(device_spec="sim:seed=5", settings_file=SettingsFile(config_dir / "settings.json"))
+    qtbot.addWidget(window)
+    assert TRANSLATIONS.language == "uk"
+    assert window.sessions.open(copy)
+    out = tmp_path / "звіт.pdf"
+    window.write_report(out)
+    qtbot.waitUntil(lambda: window.report_job is None, timeout=60_000)
+    pages = pdf_text(out)
+    assert (
+        "Лабораторний звіт" in pages[0] and "Акселерометр AT-1104 на оптичній ділильній головці" in pages[0]
+    )
+    assert "Серійний номер датчика" in pages[0] and "AT-0042" in pages[0]
+    text = " ".join(pages)
+    for number, title in enumerate(UKRAINIAN_SECTIONS, start=1):
+        assert f"{number}. {title}" in text, title
+    for caption in UKRAINIAN_FIGURES:
+        assert caption in text, caption
+    assert "Як збережено в сеансі: «Factory, first try»." in text
+    assert "Висновок «відповідає» дається лише тоді" in text
+    assert "Lab report" not in text and "Factory method" not in text  # nothing left in English
+    window.close()
+
+
+def test_the_command_writes_the_report_in_the_language_asked_for(full_session, tmp_path, english_after):
+    out = tmp_path / "report.pdf"
+    status, stdout, err = run("report", str(full_session), "--out", str(out), "--language", "ru")
+    assert status == 0, err
+    summary = json.loads(stdout)
+    assert summary["sections"] == RUSSIAN_SECTIONS and summary["absent"] == []
+    assert all(caption in summary["figures"] for caption in RUSSIAN_FIGURES)
+    pages = pdf_text(out)
+    assert "Лабораторный отчёт" in pages[0] and "Серийный номер датчика" in pages[0]
+    text = " ".join(pages)
+    for number, title in enumerate(RUSSIAN_SECTIONS, start=1):
+        assert f"{number}. {title}" in text, title
+    for caption in RUSSIAN_FIGURES:
+        assert caption in text, caption
+    assert "Вычислено по записям сеанса для этого отчёта." in text
+
+
+def test_the_html_report_says_its_language(full_session, tmp_path, english_after):
+    out = tmp_path / "report.html"
+    status, _, err = run("report", str(full_session), "--out", str(out), "--language", "uk")
+    assert status == 0, err
+    html = out.read_text(encoding="utf-8")
+    assert '<html lang="uk">' in html
+    assert all(title in html for title in UKRAINIAN_SECTIONS)
+    assert all(f"<figcaption>{caption}</figcaption>" in html for caption in UKRAINIAN_FIGURES)
+
+
+def test_the_report_is_in_english_unless_asked(full_session, tmp_path):
+    out = tmp_path / "report.html"
+    status, stdout, err = run("report", str(full_session), "--out", str(out), "--language", "en")
+    assert status == 0, err
+    assert json.loads(stdout)["sections"] == SECTIONS and '<html lang="en">' in out.read_text(
+        encoding="utf-8"
+    )
+
+
+@pytest.mark.parametrize("code", ["de", "UK", ""])
+def test_an_unknown_language_is_a_bad_argument(full_session, tmp_path, code):
+    status, stdout, err = run(
+        "report", str(full_session), "--out", str(tmp_path / "r.html"), "--language", code
+    )
+    assert (status, stdout) == (2, "")
+    sentence = f"argument --language: expected en, uk or ru, not {code!r}"
+    assert err == f"gyrosoft report: error: {sentence} (see gyrosoft report --help)\n"
+    assert not (tmp_path / "r.html").exists()
+
+
+def test_a_missing_compiled_translation_gives_status_1(monkeypatch, full_session, tmp_path, english_after):
+    import gyrosoft.ui.language as language
+
+    monkeypatch.setattr(language, "translations_folder", lambda: tmp_path)  # an installation without .qm
+    status, stdout, err = run(
+        "report", str(full_session), "--out", str(tmp_path / "r.pdf"), "--language", "uk"
+    )
+    assert (status, stdout) == (1, "")
+    assert err == "gyrosoft report: this installation has no compiled uk translation\n"
+    assert not (tmp_path / "r.pdf").exists()
+
+
+def test_the_report_speaks_the_languages_of_the_interface():
+    assert LANGUAGES == CODES

@@ -1,8 +1,11 @@
-"""``gyrosoft report SESSION --out report.pdf|report.html``: the lab report without the window.
+"""``gyrosoft report SESSION --out report.pdf|report.html [--language uk]``: the lab report
+without the window.
 
 The document is built here (:mod:`gyrosoft.report`); HTML is written here too, while PDF is
 painted through Qt, which only :mod:`gyrosoft.ui` may load — so the entry point hands this
-command the PDF writer (``args.write_pdf``), loading Qt only when a PDF is asked for.
+command the PDF writer (``args.write_pdf``) and, for a language other than English, the
+translator (``args.translator``: Qt's, installed on a windowless application), loading Qt only
+when one of them is asked for.
 """
 
 from __future__ import annotations
@@ -13,13 +16,16 @@ import sys
 from pathlib import Path
 
 from gyrosoft.report.build import build_report
-from gyrosoft.report.document import Report
+from gyrosoft.report.document import Report, english
 from gyrosoft.report.html import write_html
 from gyrosoft.report.sources import report_data
 from gyrosoft.storage.output_check import OutputError, check_output, reason
 from gyrosoft.storage.session import Session, SessionError
 
 FORMATS = (".pdf", ".html", ".htm")
+#: The report's languages: the interface's (gyrosoft.ui.language.CODES, which this layer may not
+#: import; a test keeps the two equal).
+LANGUAGES = ("en", "uk", "ru")
 
 
 def add_report_arguments(parser: argparse.ArgumentParser) -> None:
@@ -29,6 +35,9 @@ def add_report_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--channel", type=int, default=0, metavar="N", help="the sensor's channel (default 0)"
+    )
+    parser.add_argument(
+        "--language", default="en", metavar="CODE", help="the report's language: en, uk or ru (default en)"
     )
 
 
@@ -50,6 +59,8 @@ def report_command(args: argparse.Namespace, parser: argparse.ArgumentParser) ->
         parser.error(f"argument --out: {out.name}: expected .pdf or .html, not {what}")
     if args.channel < 0:
         parser.error(f"argument --channel: must be 0 or more (got {args.channel})")
+    if args.language not in LANGUAGES:
+        parser.error(f"argument --language: expected en, uk or ru, not {args.language!r}")
     try:
         check_output(out)
     except OutputError as exc:
@@ -68,14 +79,21 @@ def report_command(args: argparse.Namespace, parser: argparse.ArgumentParser) ->
         channels = max(s.channels for s in recordings)
         if args.channel >= channels:
             parser.error(f"argument --channel: the session has {channels} channel(s), 0…{channels - 1}")
-        report = build_report(report_data(session, channel=args.channel))
+        tr = english if args.language == "en" else args.translator(args.language)
+        if tr is None:
+            print(
+                f"gyrosoft report: this installation has no compiled {args.language} translation",
+                file=sys.stderr,
+            )
+            return 1
+        report = build_report(report_data(session, channel=args.channel), tr)
     finally:
         session.close()
     try:
         if out.suffix.lower() == ".pdf":
             args.write_pdf(report, out)
         else:
-            write_html(report, out)
+            write_html(report, out, args.language)
     except OSError as exc:
         print(f"gyrosoft report: {out}: cannot be written: {reason(exc)}", file=sys.stderr)
         return 1

@@ -10,8 +10,11 @@ from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import QApplication
 
 from gyrosoft import __version__
+from gyrosoft.report.document import Translate
+from gyrosoft.ui import report_flow
 from gyrosoft.ui.gui_gc import collect_on_gui_thread
 from gyrosoft.ui.icons import app_icon
+from gyrosoft.ui.language import TRANSLATIONS
 from gyrosoft.ui.main_window import MainWindow
 from gyrosoft.ui.platform_check import xcb_problem
 from gyrosoft.ui.report_pdf import write_report_pdf
@@ -66,11 +69,23 @@ def run_gui(device_spec: str | None = None, smoke_test: Path | None = None) -> i
     return app.exec()
 
 
-def report_pdf(report, path) -> None:
-    """``gyrosoft report --out x.pdf``: paint *report* with Qt's PDF writer, starting a
-    windowless Qt (the offscreen platform, unless the user chose one) when none runs yet. It is
-    a QApplication, as the window's would be, so that a window may still open in this process."""
+def windowless_application() -> None:
+    """A windowless Qt (the offscreen platform, unless the user chose one) when none runs yet. It
+    is a QApplication, as the window's would be, so that a window may still open in this process."""
     if QApplication.instance() is None:
         os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
         make_application()
+
+
+def report_pdf(report, path) -> None:
+    """``gyrosoft report --out x.pdf``: paint *report* with Qt's PDF writer."""
+    windowless_application()
     write_report_pdf(report, path)
+
+
+def report_translator(code: str) -> Translate | None:
+    """``gyrosoft report --language uk``: the report's texts in *code*, through the translators
+    the window would install (the application's, for the rest of the process); None when this
+    installation lacks the compiled translation."""
+    windowless_application()
+    return report_flow.translate if TRANSLATIONS.install(code) else None
