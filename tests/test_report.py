@@ -14,6 +14,7 @@ from xml.etree import ElementTree
 import pypdf
 import pytest
 from report_session import every_procedure, noise_record
+from sim_plans import record_plan, two_tilt_plan
 
 from gyrosoft.cli import main
 from gyrosoft.commands.report import LANGUAGES
@@ -378,6 +379,20 @@ def test_a_missing_compiled_translation_gives_status_1(monkeypatch, full_session
     assert (status, stdout) == (1, "")
     assert err == "gyrosoft report: this installation has no compiled uk translation\n"
     assert not (tmp_path / "r.pdf").exists()
+
+
+def test_a_calibration_command_closes_the_session(tmp_path):
+    """``factory --save`` closes the session, whether it succeeds or fails: no -wal is left beside
+    it, so a copy of the file holds the kept result (the window's report tests copy the session)."""
+    good, bad = tmp_path / "good", tmp_path / "bad"
+    good.mkdir(), bad.mkdir()
+    record_plan(good / "lab.gyro", two_tilt_plan(90.0), seconds=1.0)
+    status, _, err = run("factory", str(good / "lab.gyro"), "--save", "kept")
+    assert status == 0, err
+    noise_record(bad / "lab.gyro", seconds=2)  # one position: not the factory four
+    status, _, err = run("factory", str(bad / "lab.gyro"), "--save", "kept")
+    assert status == 1, err
+    assert [p.name for p in good.iterdir()] == [p.name for p in bad.iterdir()] == ["lab.gyro"]
 
 
 def test_the_report_speaks_the_languages_of_the_interface():

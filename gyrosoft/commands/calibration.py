@@ -92,6 +92,7 @@ def load_positions(path: Path, args: argparse.Namespace) -> tuple[LoadedPosition
     session = _open_session(path)
     loaded = positions_from_session(session, channel=args.channel, settle_s=args.settle)
     if not loaded.positions:
+        session.close()
         why = loaded.notes[0].english if loaded.notes else "it holds no recordings"
         raise Failed(f"{path}: no positions ({why})")
     return loaded, session
@@ -106,6 +107,7 @@ def _emit(out: dict[str, Any], args: argparse.Namespace, text: str) -> None:
 
 def _calibration(args: argparse.Namespace, parser: argparse.ArgumentParser, params: Params) -> int:
     path = _check_file(args, parser)
+    session = None
     try:
         loaded, session = load_positions(path, args)
         try:
@@ -124,6 +126,9 @@ def _calibration(args: argparse.Namespace, parser: argparse.ArgumentParser, para
     except Failed as exc:
         print(f"gyrosoft {args.command}: {exc}", file=sys.stderr)
         return 1
+    finally:
+        if session is not None:
+            session.close()  # its result committed, the -wal folded back into the file
     _emit(out, args, calibration_text(out))
     return 0
 
@@ -152,8 +157,8 @@ def bandwidth_command(args: argparse.Namespace, parser: argparse.ArgumentParser)
     path = _check_file(args, parser)
     if not args.reference_hz > 0:
         parser.error(f"argument --reference-hz: must be above 0 (got {args.reference_hz:g})")
+    session = None
     try:
-        session = None
         if path.suffix.lower() == ".csv":
             try:
                 inputs, notes = inputs_from_csv(path), ()
@@ -173,5 +178,8 @@ def bandwidth_command(args: argparse.Namespace, parser: argparse.ArgumentParser)
     except Failed as exc:
         print(f"gyrosoft bandwidth: {exc}", file=sys.stderr)
         return 1
+    finally:
+        if session is not None:
+            session.close()
     _emit(out, args, bandwidth_text(out))
     return 0
