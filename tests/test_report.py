@@ -318,6 +318,7 @@ def test_the_window_writes_the_report_in_its_language(
         assert caption in text, caption
     assert "Як збережено в сеансі: «Factory, first try»." in text
     assert "Висновок «відповідає» дається лише тоді" in text
+    assert "випадкове блукання швидкості" in text  # a noise term by its key, not its JSON name
     assert "Lab report" not in text and "Factory method" not in text  # nothing left in English
     window.close()
 

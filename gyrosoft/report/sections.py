@@ -25,6 +25,19 @@ VERDICTS = {
     "inconclusive": QT_TRANSLATE_NOOP("Report", "inconclusive"),
 }
 
+NOISE_TERMS = {  # the Allan deviation's noise terms by key: their JSON "name" is English
+    "quantisation": QT_TRANSLATE_NOOP("Report", "quantisation noise"),
+    "vrw": QT_TRANSLATE_NOOP("Report", "velocity random walk"),
+    "bias_instability": QT_TRANSLATE_NOOP("Report", "bias instability"),
+    "acceleration_random_walk": QT_TRANSLATE_NOOP("Report", "acceleration random walk"),
+}
+
+
+def term_name(tr: Translate, term: Json) -> str:
+    """A noise term's name in the reader's language (a term this report does not know: as stored)."""
+    key = term.get("key")
+    return tr(NOISE_TERMS[key]) if key in NOISE_TERMS else term["name"]
+
 
 def num(value: Any, digits: int = 5) -> str:
     """A number for a table: *digits* significant figures, "—" where there is none."""
@@ -375,7 +388,7 @@ def allan(tr: Translate, j: Json) -> Section | None:
     )
     rows = tuple(
         (
-            t["name"]
+            term_name(tr, t)
             + (" (" + tr(QT_TRANSLATE_NOOP("Report", "upper bound")) + ")" if t.get("upper_bound") else ""),
             num(t.get("value"), 4),
             t["unit"],
@@ -544,7 +557,7 @@ def conversion(tr: Translate, data: ReportData) -> Section | None:
         volts(tr(QT_TRANSLATE_NOOP("Report", "noise standard deviation")), j.get("std"), "V")
         for t in j.get("noise_terms", []):
             if t.get("value") is not None:
-                volts(t["name"], t["value"], t["unit"])
+                volts(term_name(tr, t), t["value"], t["unit"])
     head = (
         tr(QT_TRANSLATE_NOOP("Report", "Quantity")),
         tr(QT_TRANSLATE_NOOP("Report", "at the output")),

@@ -2789,6 +2789,22 @@ h = {0:g}°,  δ = {1:g}°</translation>
         <translation>не определено</translation>
     </message>
     <message>
+        <source>quantisation noise</source>
+        <translation>шум квантования</translation>
+    </message>
+    <message>
+        <source>velocity random walk</source>
+        <translation>случайное блуждание скорости</translation>
+    </message>
+    <message>
+        <source>bias instability</source>
+        <translation>нестабильность смещения</translation>
+    </message>
+    <message>
+        <source>acceleration random walk</source>
+        <translation>случайное блуждание ускорения</translation>
+    </message>
+    <message>
         <source>As stored in the session: “{0}”.</source>
         <translation>Как сохранено в сеансе: «{0}».</translation>
     </message>

@@ -2789,6 +2789,22 @@ h = {0:g}°,  δ = {1:g}°</translation>
         <translation>невизначено</translation>
     </message>
     <message>
+        <source>quantisation noise</source>
+        <translation>шум квантування</translation>
+    </message>
+    <message>
+        <source>velocity random walk</source>
+        <translation>випадкове блукання швидкості</translation>
+    </message>
+    <message>
+        <source>bias instability</source>
+        <translation>нестабільність зміщення</translation>
+    </message>
+    <message>
+        <source>acceleration random walk</source>
+        <translation>випадкове блукання прискорення</translation>
+    </message>
+    <message>
         <source>As stored in the session: “{0}”.</source>
         <translation>Як збережено в сеансі: «{0}».</translation>
     </message>
