@@ -315,3 +315,34 @@ def test_a_worker_thread_lists_the_recordings_and_reads_them(tmp_path):
     worker.start()
     worker.join()
     assert seen == [("h 0°, δ 0°", 100)]
+
+
+def _steps_to_read(chunks: int, r0: int) -> tuple[int, np.ndarray]:
+    """SQLite's virtual-machine steps to read one row at *r0* of a recording of *chunks* chunks of
+    100 rows (counted by a progress handler: a measure of work, not of time)."""
+    con = sqlite3.connect(":memory:")
+    con.executescript(session_schema.SCHEMA)
+    con.execute("PRAGMA foreign_keys = OFF")  # chunks alone, without their recording
+    rows = [
+        (1, k * 100, k * 100, 100, np.full((100, 1), k, "<u2").tobytes(), b"", b"") for k in range(chunks)
+    ]
+    con.executemany(
+        "INSERT INTO chunks (recording_id, first_row, first_index, n, data, ov_index, ov_values)"
+        " VALUES (?, ?, ?, ?, ?, ?, ?)",
+        rows,
+    )
+    steps = [0]
+    con.set_progress_handler(lambda: steps.__setitem__(0, steps[0] + 1), 10)
+    index, values = session_schema.read_rows(con, 1, r0, r0 + 1, np.uint16)
+    assert index.tolist() == [r0] and values.tolist() == [[r0 // 100]]
+    return steps[0], values
+
+
+def test_reading_a_row_costs_the_same_however_long_the_recording():
+    """The chunk holding a row is found through the primary key: reading the last row of ten
+    times as many chunks takes about the same work (it once visited every chunk before it, and
+    a binary search made of such reads — the live statistics at a cursor the display buffer no
+    longer holds — grew with the recording)."""
+    short, _ = _steps_to_read(1_000, 99_950)
+    long, _ = _steps_to_read(10_000, 999_950)
+    assert long <= 2 * short + 10

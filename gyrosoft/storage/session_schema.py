@@ -141,10 +141,14 @@ def connect(path: Path) -> sqlite3.Connection:
 
 def read_rows(con: sqlite3.Connection, rid: int, r0: int, r1: int, dtype) -> tuple[np.ndarray, np.ndarray]:
     """Sample indices and values of rows r0 … r1 − 1 of recording *rid*."""
+    # From the chunk that holds row r0 (found through the primary key) on: "first_row + n > r0"
+    # alone cannot use the key, and would visit every chunk before r0 — a binary search over a
+    # long recording made of such reads grew with its length.
     chunks = con.execute(
         "SELECT first_row, first_index, n, data FROM chunks WHERE recording_id = ? AND first_row < ?"
-        " AND first_row + n > ? ORDER BY first_row",
-        (rid, r1, r0),
+        " AND first_row >= COALESCE((SELECT first_row FROM chunks WHERE recording_id = ? AND first_row <= ?"
+        " ORDER BY first_row DESC LIMIT 1), 0) AND first_row + n > ? ORDER BY first_row",
+        (rid, r1, rid, r0, r0),
     ).fetchall()
     stored = np.dtype("<u2") if np.dtype(dtype) == np.uint16 else np.dtype("<f8")
     parts_index, parts_values = [], []
