@@ -8,14 +8,13 @@ rows at the same angles being one position, as when it is calibrated).
 
 from __future__ import annotations
 
-import csv
-import io
 import math
 import re
 from pathlib import Path
 
 from gyrosoft.analysis.calibration.common import CalibrationError, angle_key, note
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
+from gyrosoft.studies.positions_csv import read_csv_rows
 
 Plan = list[tuple[float, float]]
 MAX_PLAN_BYTES = 50 * 2**20
@@ -70,32 +69,7 @@ def parse_plan(text: str) -> Plan:
 
 def read_plan_csv(path: Path) -> Plan:
     """The positions of a plan from a CSV with ``h_deg`` and ``delta_deg`` columns."""
-    path = Path(path)
-    try:
-        if path.stat().st_size > MAX_PLAN_BYTES:
-            raise CalibrationError(
-                note(
-                    QT_TRANSLATE_NOOP("Calibration", "The file is larger than {mb} MB."),
-                    mb=MAX_PLAN_BYTES >> 20,
-                )
-            )
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise CalibrationError(
-            note(
-                QT_TRANSLATE_NOOP("Calibration", "It cannot be read ({reason})."), reason=exc.strerror or exc
-            )
-        ) from None
-    try:
-        text = raw.decode("utf-8-sig")
-    except UnicodeDecodeError:
-        text = raw.decode("cp1251")
-    lines = text.splitlines()
-    first = next((i for i, line in enumerate(lines) if line.strip()), None)
-    if first is None:
-        raise CalibrationError(note(QT_TRANSLATE_NOOP("Calibration", "The file is empty.")))
-    delimiter = max(",;\t", key=lambda d: lines[first].count(d))
-    rows = list(csv.reader(io.StringIO("\n".join(lines[first:])), delimiter=delimiter))
+    rows, first, delimiter = read_csv_rows(path, MAX_PLAN_BYTES)
     header = [h.strip() for h in rows[0]]
     for column in ("h_deg", "delta_deg"):
         if column not in header:

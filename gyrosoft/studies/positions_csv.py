@@ -28,15 +28,17 @@ def _float(text: str, decimal_comma: bool) -> float:
     return float(text)
 
 
-def read_positions_csv(path: Path) -> tuple[Position, ...]:
-    """Positions from the positions CSV. Raises CalibrationError naming the row that is wrong."""
+def read_csv_rows(path: Path, max_bytes: int) -> tuple[list[list[str]], int, str]:
+    """The rows of a small CSV a user made (UTF-8 or the cp1251 of Russian Windows; ``,``, ``;``
+    or tab, as its first line uses most) from its first non-empty line, with that line's index
+    and the delimiter; refused with one sentence when it is too large, unreadable or empty."""
     path = Path(path)
     try:
-        if path.stat().st_size > MAX_CSV_BYTES:
+        if path.stat().st_size > max_bytes:
             raise CalibrationError(
                 note(
                     QT_TRANSLATE_NOOP("Calibration", "The file is larger than {mb} MB."),
-                    mb=MAX_CSV_BYTES >> 20,
+                    mb=max_bytes >> 20,
                 )
             )
         raw = path.read_bytes()
@@ -56,6 +58,12 @@ def read_positions_csv(path: Path) -> tuple[Position, ...]:
         raise CalibrationError(note(QT_TRANSLATE_NOOP("Calibration", "The file is empty.")))
     delimiter = max(",;\t", key=lambda d: lines[first].count(d))
     rows = list(csv.reader(io.StringIO("\n".join(lines[first:])), delimiter=delimiter))
+    return rows, first, delimiter
+
+
+def read_positions_csv(path: Path) -> tuple[Position, ...]:
+    """Positions from the positions CSV. Raises CalibrationError naming the row that is wrong."""
+    rows, first, delimiter = read_csv_rows(path, MAX_CSV_BYTES)
     header = [h.strip() for h in rows[0]]
     missing = [c for c in CSV_COLUMNS if c not in header]
     if missing:
