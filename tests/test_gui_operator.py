@@ -269,3 +269,45 @@ def test_the_row_header_is_as_wide_as_the_last_sample_index(qtbot, window):
     last = str(window.recording.n_samples - 1)
     assert header.sizeHint().width() > four_digits
     assert header.sizeHint().width() >= header.fontMetrics().horizontalAdvance(last)
+
+
+def test_axis_texts_fit_their_axes_when_the_text_is_enlarged(qtbot, config_dir):
+    """Windows' "Make text bigger" enlarges the font: axis sizes fixed in pixels clipped the
+    tick labels (64 px for a label of a 16-point font is too narrow)."""
+    from PySide6.QtGui import QFont, QGuiApplication
+
+    old = QGuiApplication.font()
+    big = QFont(old)
+    big.setPointSizeF(old.pointSizeF() * 1.8)
+    QGuiApplication.setFont(big)
+    w = MainWindow(device_spec="sim:seed=5", settings_file=SettingsFile(config_dir / "settings.json"))
+    try:
+        w.show()
+        qtbot.waitExposed(w)
+        record_for(qtbot, w, 600, AcquisitionSettings(step_ms=100, points=50, channels=2))
+        qtbot.waitUntil(lambda: w.plots.points_drawn() > 100, timeout=3000)
+        from PySide6.QtGui import QImage, QPainter
+
+        image = QImage(4, 4, QImage.Format.Format_ARGB32)
+        painter = QPainter(image)
+        checked = 0
+        try:
+            for plot in w.plots.plots:
+                for name in ("left", "bottom"):
+                    axis = plot.getAxis(name)
+                    if not axis.isVisible():
+                        continue
+                    bounds = axis.boundingRect()
+                    texts = axis.generateDrawSpecs(painter)[2]
+                    # pyqtgraph leaves out the labels that do not fit: an axis without numbers.
+                    assert len(texts) >= 2, f"{name} axis shows {[t for *_, t in texts]}"
+                    for rect, _flags, text in texts:
+                        checked += 1
+                        assert bounds.contains(rect), f"{name} tick {text!r} {rect} outside {bounds}"
+        finally:
+            painter.end()
+        assert checked >= 6
+    finally:
+        w.close()
+        w.deleteLater()
+        QGuiApplication.setFont(old)

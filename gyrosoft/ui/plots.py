@@ -29,7 +29,9 @@ from gyrosoft.analysis.envelope import Run
 from gyrosoft.channels import PALETTE, ChannelSpec
 from gyrosoft.storage.svg_figure import Axis, Curve, Panel
 from gyrosoft.ui.language import localized
+from gyrosoft.ui.text_scale import scaled_px
 
+# Axis sizes for the default font (scaled with the font in use: :mod:`.text_scale`).
 LEFT_AXIS_PX = 64
 BOTTOM_AXIS_PX = 40
 MIN_SPAN_CODES = 16
@@ -238,14 +240,14 @@ class LivePlots(pg.GraphicsLayoutWidget):
             plot.setMenuEnabled(True)
             plot.hideButtons()
             left = plot.getAxis("left")
-            left.setWidth(LEFT_AXIS_PX)  # equal widths keep the linked time axes aligned
+            left.setWidth(scaled_px(LEFT_AXIS_PX))  # equal widths keep the linked time axes aligned
             left.setStyle(
                 tickTextOffset=3, autoExpandTextSpace=False, hideOverlappingLabels=True, maxTextLevel=0
             )
             if p < n_plots - 1:
                 plot.hideAxis("bottom")  # one time axis for all: ticks on the bottom plot only
             else:
-                plot.getAxis("bottom").setHeight(BOTTOM_AXIS_PX)
+                plot.getAxis("bottom").setHeight(scaled_px(BOTTOM_AXIS_PX))
                 plot.setLabel("bottom", self.tr("Time"), units="s")
             if self.plots:
                 plot.setXLink(self.plots[0])
@@ -274,7 +276,7 @@ class LivePlots(pg.GraphicsLayoutWidget):
             self.curves.append(curve)
         self._label_plots(shown)
         if self.plots:
-            self.plots[-1].getAxis("bottom").setHeight(BOTTOM_AXIS_PX)
+            self.plots[-1].getAxis("bottom").setHeight(scaled_px(BOTTOM_AXIS_PX))
         self._make_cursors()
         self._make_markers()
         self.apply_axes(self.axes)

@@ -14,6 +14,7 @@ from PySide6.QtCore import Qt
 
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.svg_figure import Axis, Curve, Panel, figure_svg
+from gyrosoft.ui.text_scale import scaled_px
 
 LEFT_AXIS_PX = 64
 BOTTOM_AXIS_PX = 44
@@ -48,9 +49,9 @@ class Figure(pg.GraphicsLayoutWidget):
             axis.enableAutoSIPrefix(False)  # fixed units: a residual axis never turns from mV to µV
             axis.setLabel(text)
             if side == "left":
-                axis.setWidth(size)
+                axis.setWidth(scaled_px(size))
             else:
-                axis.setHeight(size)
+                axis.setHeight(scaled_px(size))
         number = len(self.panels)
         self.panels.append(plot)
         self._items[number] = []

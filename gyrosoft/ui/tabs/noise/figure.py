@@ -21,6 +21,7 @@ from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.svg_figure import Axis, Curve, Panel, figure_svg
 from gyrosoft.ui.language import fill, localized
 from gyrosoft.ui.plots import LocalizedAxis
+from gyrosoft.ui.text_scale import scaled_px
 
 SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
@@ -109,7 +110,7 @@ class PlotPanel(QWidget):
             axis.enableAutoSIPrefix(False)
             axis.setTextPen("#333333")
             axis.setPen("#888888")
-        self.item.getAxis("left").setWidth(72)
+        self.item.getAxis("left").setWidth(scaled_px(72))
         offset = (6, -6) if legend_at == "bottom left" else (-6, 6)
         self.legend = self.item.addLegend(offset=offset, labelTextSize="8pt", labelTextColor="#333333")
         self.legend.setBrush(pg.mkBrush(255, 255, 255, 210))
