@@ -5,8 +5,9 @@ the window open (offscreen) and drawing; every ``--every`` seconds a ``gyrosoft 
 last minute to .mat and a ``gyrosoft info`` of the session, each a separate process reading the
 file being written, as a user would run them. Printed every minute: samples recorded, samples
 lost (the engine's count, the gaps' sum, and what the clock says is due), the window process's
-memory (RSS) and the session file's size; at the end a JSON summary with the RSS trend (MB per
-hour, a least-squares slope over the second half) and whether every export and info succeeded.
+memory (RSS) and where it is (:func:`memory_parts`), and the session file's size; at the end a
+JSON summary with the RSS trend (MB per hour, a least-squares slope over the second half) and
+whether every export and info succeeded.
 
 Goal (issue 11): nothing lost, memory flat, over 2 hours. Usage:
 ``python benchmarks/soak.py [--minutes 120] [--every 60]``
@@ -53,6 +54,38 @@ def rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
+def memory_parts(window: MainWindow) -> dict[str, float]:
+    """Where the memory is, for tracing a trend: the display's envelope levels, SQLite's own
+    allocations (all connections in the process), and the C heap's bytes in use and free (the
+    free part is fragmentation the RSS still counts). Linux with glibc; empty elsewhere."""
+    parts: dict[str, float] = {}
+    ring = window.engine.ring
+    if ring is not None:
+        parts["levels_mb"] = round(ring.levels.nbytes / 1e6, 2)
+    try:
+        import _sqlite3
+        import ctypes
+
+        used = ctypes.CDLL(_sqlite3.__file__).sqlite3_memory_used
+        used.restype = ctypes.c_int64
+        parts["sqlite_mb"] = round(used() / 1e6, 2)
+
+        fields = "arena ordblks smblks hblks hblkhd usmblks fsmblks uordblks fordblks keepcost"
+
+        class MallInfo2(ctypes.Structure):
+            _fields_ = [(name, ctypes.c_size_t) for name in fields.split(" ")]
+
+        libc = ctypes.CDLL("libc.so.6")
+        libc.mallinfo2.restype = MallInfo2
+        info = libc.mallinfo2()
+        parts["heap_in_use_mb"] = round(info.uordblks / 1e6, 1)
+        parts["heap_free_mb"] = round(info.fordblks / 1e6, 1)
+        parts["mmapped_mb"] = round(info.hblkhd / 1e6, 1)
+    except (OSError, AttributeError):
+        pass
+    return parts
+
+
 def gyrosoft(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "gyrosoft", *args], capture_output=True, text=True)
 
@@ -86,6 +119,7 @@ def main() -> None:
             "gaps_lost": rec.samples_lost,
             "rss_mb": round(rss_mb(), 1),
             "session_mb": round(session_path.stat().st_size / 1e6, 1),
+            **memory_parts(window),
         }
         rows.append(row)
         worker = threading.Thread(target=export_and_info, args=(row, status.samples_recorded / RATE_HZ))

@@ -93,3 +93,73 @@ def test_overlapping_samples_are_refused():
     levels.append(0, np.zeros((10, 1), np.uint16))
     with pytest.raises(ValueError, match="overlap"):
         levels.append(5, np.zeros((10, 1), np.uint16))
+
+
+def test_levels_coarsen_instead_of_growing_and_stay_exact():
+    """Past ``max_bins`` bins the finest level is dropped: memory stays bounded, and what the
+    coarser levels give is still the exact envelope and statistics of every sample."""
+    rng = np.random.default_rng(7)
+    codes, present, parts = blocks(rng, 400_000, 3, gaps=[(123_456, 7_000)])
+    levels = EnvelopeLevels(3, base=256, sum_bin=1024, max_bins=64)
+    sizes = []
+    for index, block in parts:
+        levels.append(index, block)
+        sizes.append(levels.nbytes)
+    assert levels.base == 8192 and levels.sum_bin == 32768  # 400,000 samples in ≤ 64 bins
+    half = len(sizes) // 2
+    assert max(sizes) <= 2 * max(sizes[:half])  # bounded, not growing with the samples
+    for bin_size in (8192, 16384, 65536):
+        runs = levels.envelope(1000, 390_000, bin_size)
+        a = 1000 // bin_size * bin_size
+        b = -(-390_000 // bin_size) * bin_size
+        kept = present[a:b]
+        x, y = minmax_envelope(codes[a:b][kept], a, bin_size)  # present samples only
+        got_x = np.concatenate([r.index for r in runs])
+        got_y = np.concatenate([r.codes for r in runs])
+        full_bins = np.unique((np.arange(a, b)[kept]) // bin_size)
+        assert got_x.size == 2 * full_bins.size
+        direct = [
+            codes[k * bin_size : (k + 1) * bin_size][present[k * bin_size : (k + 1) * bin_size]]
+            for k in full_bins
+        ]
+        np.testing.assert_array_equal(got_y[0::2], [d.min(0) for d in direct])
+        np.testing.assert_array_equal(got_y[1::2], [d.max(0) for d in direct])
+        del x, y
+    # A finer size than the levels now hold is read at their finest.
+    (fine,) = levels.envelope(0, 100_000, 512)[:1]
+    assert np.all(np.diff(fine.index[0::2]) >= 8192)
+
+    def raw(i0, i1):
+        return codes[i0:i1][present[i0:i1]]
+
+    for i0, i1 in ((0, 400_000), (12_345, 387_654), (120_000, 131_000), (100, 900)):
+        got = levels.stats(i0, i1, raw)
+        want = raw(i0, i1).astype(np.float64)
+        assert got.n == want.shape[0]
+        np.testing.assert_allclose(got.mean, want.mean(0), rtol=1e-12)
+        np.testing.assert_allclose(got.std, want.std(0, ddof=1), rtol=1e-9)
+        np.testing.assert_array_equal(got.min, want.min(0))
+        np.testing.assert_array_equal(got.max, want.max(0))
+
+
+def test_statistics_read_while_the_levels_coarsen_are_still_exact():
+    """The raw ends of a span are read outside the lock; if the writer coarsens the sums
+    meanwhile, the statistics are taken again with the new bins, never mixed."""
+    rng = np.random.default_rng(8)
+    codes = rng.integers(0, 4096, size=(40_000, 2)).astype(np.uint16)
+    levels = EnvelopeLevels(2, base=256, sum_bin=1024, max_bins=64)
+    levels.append(0, codes[:16_000])  # 62.5 bins of 256: just under the limit
+    calls = []
+
+    def raw(i0, i1):
+        if not calls:
+            levels.append(16_000, codes[16_000:])  # the writer coarsens the levels meanwhile
+        calls.append((i0, i1))
+        return codes[i0:i1]
+
+    got = levels.stats(300, 15_900, raw)
+    assert levels.sum_bin > 1024
+    want = codes[300:15_900].astype(np.float64)
+    assert got.n == want.shape[0]
+    np.testing.assert_allclose(got.mean, want.mean(0), rtol=1e-12)
+    np.testing.assert_allclose(got.std, want.std(0, ddof=1), rtol=1e-9)

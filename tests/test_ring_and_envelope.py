@@ -170,3 +170,24 @@ def test_a_following_view_reduces_only_the_bins_that_came_into_view(monkeypatch)
         x, y = minmax_envelope(data[end - 4_096 : end], end - 4_096, 64)
         assert len(runs) == 1 and np.array_equal(runs[0].index, x) and np.array_equal(runs[0].codes, y)
     assert reduced[0] >= 4_000 and max(reduced[1:]) <= 300 + 64
+
+
+def test_samples_pushed_out_of_the_ring_are_drawn_from_the_levels():
+    """Zoomed in on data the ring no longer holds (recorded long ago), the view drew nothing;
+    it draws the levels' finest bins there, and the held samples at full detail."""
+    rng = np.random.default_rng(9)
+    ring = RingBuffer(10_000, 2)
+    data = rng.integers(0, 4096, (100_000, 2), dtype=np.uint16)
+    for first in range(0, 100_000, 2_500):
+        ring.write(first, data[first : first + 2_500])
+    assert ring.span() == (90_000, 100_000)
+    base = ring.levels.base
+    (old,) = ring.envelope(20_000, 40_000, max_bins=1_000)  # 20 samples a bin wanted
+    a, z = 20_000 // base * base, -(-40_000 // base) * base
+    x, y = minmax_envelope(data[a:z], a, base)
+    assert np.array_equal(old.index, x) and np.array_equal(old.codes, y)
+    older, held = ring.envelope(85_000, 95_000, max_bins=1_000)  # across the ring's start
+    assert older.index[0] < 85_000 + base and older.index[-1] < 90_000 + base
+    b = bin_size_for(10_000, 1_000)
+    x, y = minmax_envelope(data[90_000:95_000], 90_000, b)
+    assert np.array_equal(held.index, x) and np.array_equal(held.codes, y)

@@ -90,9 +90,21 @@ class RingBuffer:
         bins that may hold overwritten samples are dropped.
         """
         first, last = self.levels.span()
-        b = bin_size_for(min(i1, last) - max(i0, first), max_bins)
+        i0, i1 = max(i0, first), min(i1, last)
+        b = bin_size_for(i1 - i0, max_bins)
         if b >= self.levels.base:
-            return self.levels.envelope(max(i0, first), min(i1, last), b)
+            return self.levels.envelope(i0, i1, b)
+        with self._lock:
+            start = self._start
+        if i0 >= start:
+            return self._held_envelope(i0, i1, b)
+        # Samples pushed out of the buffer are drawn from the levels' finest bins (coarser than
+        # asked for: the recording still holds every sample), the rest from the buffer.
+        older = self.levels.envelope(i0, min(i1, start), b)
+        return older + (self._held_envelope(start, i1, b) if i1 > start else [])
+
+    def _held_envelope(self, i0: int, i1: int, b: int) -> list[Run]:
+        """Min/max envelopes of the held samples of [i0, i1) in bins of *b*."""
         with self._bins_lock:  # one reader at a time uses the cache of whole bins
             with self._lock:
                 i0, i1 = max(i0, self._start), min(i1, self._end)

@@ -11,6 +11,11 @@ the mean and standard deviation of any span are these sums over its whole bins p
 of its two partial bins, read raw — exact, and as cheap after a day as after a minute.
 
 Empty bins (a gap the device reported) have a count of 0 and are never drawn as data.
+
+Memory is bounded: once level 0 would need more than ``max_bins`` bins, it is dropped — level 1
+becomes level 0, the base and the sum bin double (the sums of each pair of bins added), and a
+new top level is built — so a recording of a day holds as much as one of an hour, only in
+coarser bins. Readers ask for a bin size and get the finest level at least that coarse.
 """
 
 from __future__ import annotations
@@ -98,6 +103,12 @@ class StatsAccumulator:
         return _stats_from(self.n, self._s1, self._s2, self._lo, self._hi)
 
 
+#: Bins of level 0 at most (when reached, the levels coarsen): 64 k bins of 1,024 samples hold
+#: 67 M samples (45 minutes at 25 kS/s) in 3 MB at 4 channels, and later ones in coarser bins.
+MAX_BINS = 1 << 16
+_COARSENED = object()
+
+
 class _Grow:
     """A 2-D array that grows by doubling (amortised O(1) per appended bin)."""
 
@@ -117,11 +128,19 @@ class EnvelopeLevels:
     """Min/max levels and sums of a growing recording; appended from one thread, read from any."""
 
     def __init__(
-        self, channels: int, base: int = 1024, levels: int = 20, sum_bin: int = 4096, dtype=np.uint16
+        self,
+        channels: int,
+        base: int = 1024,
+        levels: int = 20,
+        sum_bin: int = 4096,
+        dtype=np.uint16,
+        max_bins: int = MAX_BINS,
     ) -> None:
         if base < 1 or base & (base - 1) or sum_bin % base:
             raise ValueError("base must be a power of two that divides sum_bin")
-        self.channels, self.base, self.sum_bin = channels, base, sum_bin
+        if max_bins < 2 * (sum_bin // base):
+            raise ValueError("max_bins must hold at least two sum bins")
+        self.channels, self.base, self.sum_bin, self.max_bins = channels, base, sum_bin, max_bins
         self.dtype = np.dtype(dtype)
         info = np.iinfo(self.dtype) if np.issubdtype(self.dtype, np.integer) else np.finfo(self.dtype)
         self._lo = [_Grow(channels, self.dtype, info.max) for _ in range(levels)]
@@ -132,11 +151,19 @@ class EnvelopeLevels:
         self._s2 = _Grow(channels, wide, 0)
         self._bins = [0] * levels  # bins in use per level (one past the last touched)
         self._end = 0  # index one past the last sample
+        self._first = 0  # index of the first sample
         self._lock = threading.Lock()
 
     @property
     def levels(self) -> int:
         return len(self._lo)
+
+    @property
+    def nbytes(self) -> int:
+        """Memory held by the levels and sums (bounded by ``max_bins``, however long the run)."""
+        with self._lock:
+            stores = [*self._lo, *self._hi, *self._count, self._s1, self._s2]
+            return sum(store.data.nbytes for store in stores)
 
     def append(self, first_index: int, codes: np.ndarray) -> None:
         """Take in consecutive samples from *first_index* on (never before the last one)."""
@@ -145,9 +172,15 @@ class EnvelopeLevels:
             return
         if first_index < self._end:
             raise ValueError(f"samples at {first_index} overlap those up to {self._end}")
+        if (first_index + n - 1) // self.base >= self.max_bins:
+            with self._lock:
+                while (first_index + n - 1) // self.base >= self.max_bins:
+                    self._coarsen()
         lo, hi, count, bins = _reduce(codes, first_index, self.base)
         s_bins, s1, s2 = _sum_bins(codes, first_index, self.sum_bin)
         with self._lock:
+            if not self._end:
+                self._first = first_index
             self._merge(0, bins, lo, hi, count)
             self._s1.ensure(s_bins[-1] + 1)
             self._s2.ensure(s_bins[-1] + 1)
@@ -181,21 +214,46 @@ class EnvelopeLevels:
         self._count[k].data[a : b + 1] = cnt[2 * a : child : 2] + cnt[2 * a + 1 : child : 2]
         self._bins[k] = max(self._bins[k], b + 1)
 
+    def _coarsen(self) -> None:
+        """Drop level 0 (level 1 takes its place), pair the sum bins, add a coarser top level."""
+        for stores in (self._lo, self._hi, self._count):
+            del stores[0]
+        del self._bins[0]
+        info = np.iinfo(self.dtype) if np.issubdtype(self.dtype, np.integer) else np.finfo(self.dtype)
+        self._lo.append(_Grow(self.channels, self.dtype, info.max))
+        self._hi.append(_Grow(self.channels, self.dtype, info.min))
+        self._count.append(_Grow(0, np.int64, 0))
+        self._bins.append(0)
+        top = self.levels - 1
+        if self._bins[top - 1]:
+            self._rebuild(top, 0, (self._bins[top - 1] - 1) >> 1)
+        pairs = -(-(self._end // self.sum_bin + 1) // 2)
+        for sums in (self._s1, self._s2):
+            sums.ensure(2 * pairs)
+            paired = sums.data[0 : 2 * pairs : 2] + sums.data[1 : 2 * pairs : 2]
+            sums.data[:pairs] = paired
+            sums.data[pairs:] = 0
+        self.base *= 2
+        self.sum_bin *= 2
+
     def span(self) -> tuple[int, int]:
-        """[first, end) of the indices covered (first: the first non-empty bin's start)."""
+        """[first, end) of the indices covered (first: the start of the first sample's bin)."""
         with self._lock:
             if not self._end:
                 return 0, 0
-            nonzero = np.flatnonzero(self._count[0].data[: self._bins[0]])
-            return (int(nonzero[0]) * self.base if nonzero.size else 0), self._end
+            return self._first // self.base * self.base, self._end
 
     def envelope(self, i0: int, i1: int, bin_size: int) -> list[Run]:
-        """Min/max of [i0, i1) in bins of *bin_size* (a power of two, at least ``base``), as runs
-        split at empty bins, in the format of :func:`~gyrosoft.analysis.envelope.minmax_envelope`."""
-        k = int(np.log2(bin_size // self.base))
-        if bin_size < self.base or self.base << k != bin_size or k >= self.levels:
+        """Min/max of [i0, i1) in bins of *bin_size* (a power of two; a size finer than ``base``,
+        which grows as the recording does, is read at ``base``), as runs split at empty bins, in
+        the format of :func:`~gyrosoft.analysis.envelope.minmax_envelope`."""
+        if bin_size < 1 or bin_size & (bin_size - 1):
             raise ValueError(f"no level with bins of {bin_size} samples")
         with self._lock:
+            bin_size = max(bin_size, self.base)
+            k = (bin_size // self.base).bit_length() - 1
+            if k >= self.levels:
+                raise ValueError(f"no level with bins of {bin_size} samples")
             a = max(0, i0 // bin_size)
             b = min(self._bins[k], -(-i1 // bin_size))
             if b <= a:
@@ -219,14 +277,23 @@ class EnvelopeLevels:
         i0, i1 = max(0, i0), min(i1, self._end)
         if i1 <= i0:
             return None
-        b = self.sum_bin
-        a_full, b_full = -(-i0 // b), i1 // b  # whole bins a_full … b_full − 1
-        parts: list[np.ndarray] = []
-        if b_full <= a_full:
-            parts.append(read_raw(i0, i1))
-            return code_stats(np.concatenate(parts)) if parts[0].size else None
-        parts = [read_raw(i0, a_full * b), read_raw(b_full * b, i1)]
+        while True:
+            b = self.sum_bin
+            a_full, b_full = -(-i0 // b), i1 // b  # whole bins a_full … b_full − 1
+            if b_full <= a_full:
+                raw = read_raw(i0, i1)
+                return code_stats(raw) if raw.size else None
+            parts = [read_raw(i0, a_full * b), read_raw(b_full * b, i1)]
+            result = self._stats_of_bins(b, a_full, b_full, parts)
+            if result is not _COARSENED:
+                return result
+
+    def _stats_of_bins(self, b: int, a_full: int, b_full: int, parts: list[np.ndarray]):
+        """The sums of whole bins a_full … b_full − 1 of *b* samples with the raw *parts* at the
+        ends; ``_COARSENED`` if the bins were coarsened since *b* was read (the caller retries)."""
         with self._lock:
+            if self.sum_bin != b:
+                return _COARSENED
             s1 = self._s1.data[a_full:b_full].sum(0)
             s2 = self._s2.data[a_full:b_full].sum(0)
             base_a, base_b = a_full * (b // self.base), b_full * (b // self.base)
