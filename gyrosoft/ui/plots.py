@@ -149,9 +149,60 @@ class ViewCurve(pg.PlotCurveItem):
     so its rectangle bounds all that can show; pyqtgraph's own bound (the data's extremes and
     the pixel size) was recomputed for every curve in every paint."""
 
+    #: While set (during :meth:`show_points`): the left edge of what changed, in data units.
+    _repaint_from: float | None = None
+
     def boundingRect(self) -> QRectF:
         view = self.getViewBox()
         return super().boundingRect() if view is None else view.viewRect()
+
+    def show_points(self, x: np.ndarray, y: np.ndarray, gaps: bool) -> None:
+        """Set the points drawn; only the part of the view right of the first point that changed
+        is repainted, and nothing when none did. While the view stays put (the time axis of "all
+        data" moves in steps), a frame changes the last bins only: repainting the whole plot,
+        its grid and its labels for them cost most of a frame at 8 channels. A new view
+        transform repaints everything anyway."""
+        start = _first_change(self.xData, self.yData, x, y)
+        if start is None:
+            return
+        view = self.getViewBox()
+        if start > 0 and view is not None:
+            margin = 3 * view.viewPixelSize()[0]  # the pen's width and pixel rounding
+            self._repaint_from = float(x[start - 1]) - margin
+        try:
+            self.setData(x, y, connect="finite" if gaps else "all", skipFiniteCheck=not gaps)
+        finally:
+            self._repaint_from = None
+
+    def prepareGeometryChange(self) -> None:
+        # The bounding rectangle is the view's: it changes only with the view, which repaints.
+        if self._repaint_from is None:
+            super().prepareGeometryChange()
+
+    def update(self, *args) -> None:
+        view = self.getViewBox()
+        if args or self._repaint_from is None or view is None:
+            super().update(*args)
+            return
+        rect = view.viewRect()
+        left = max(rect.left(), self._repaint_from)
+        super().update(QRectF(left, rect.top(), max(0.0, rect.right() - left), rect.height()))
+
+
+def _first_change(old_x, old_y, x: np.ndarray, y: np.ndarray) -> int | None:
+    """Index of the first point that differs between the old and new points (NaNs equal), the
+    length of the shorter if one extends the other, or None if they are the same."""
+    if old_x is None or old_y is None:
+        return 0
+    n = min(len(old_x), len(x))
+    with np.errstate(invalid="ignore"):
+        same = ((old_x[:n] == x[:n]) | (np.isnan(old_x[:n]) & np.isnan(x[:n]))) & (
+            (old_y[:n] == y[:n]) | (np.isnan(old_y[:n]) & np.isnan(y[:n]))
+        )
+    differ = np.flatnonzero(~same)
+    if differ.size:
+        return int(differ[0])
+    return None if len(old_x) == len(x) else n
 
 
 class LivePlots(pg.GraphicsLayoutWidget):
@@ -407,7 +458,7 @@ class LivePlots(pg.GraphicsLayoutWidget):
             if self._plot_of[c] < 0:
                 continue
             values[c] = np.asarray(self.spec(c).value(volts[:, c]), dtype=np.float64)
-            curve.setData(t, values[c], connect="finite" if gaps else "all", skipFiniteCheck=not gaps)
+            curve.show_points(t, values[c], gaps)
         self._fit_y(values)
         # The views' new transforms now, not in the next paint: done there, they invalidate the
         # scene again and every frame is painted twice.
