@@ -45,7 +45,7 @@ def test_the_settings_dialog_builds_a_serial_device_spec(qtbot, monkeypatch):
     d.baud.setCurrentText("115200")
     d.format.setCurrentIndex(1)
     d.values.setCurrentIndex(1)
-    d.dtr.setCurrentIndex(2)
+    d.dtr.setCurrentIndex(d.dtr.findData(False))
     d.reconnect.setChecked(True)
     assert dialog.device_spec() == (
         "serial:/dev/ttyACM0?baud=115200&format=ascii&values=volts&dtr=0&reconnect=1"
@@ -60,7 +60,7 @@ def test_the_settings_dialog_builds_a_serial_device_spec(qtbot, monkeypatch):
 
 
 def test_a_stored_serial_spec_opens_in_the_dialog_as_it_was(qtbot):
-    spec = "serial:socket://lab:7000?logging=debug&baud=57600&format=ascii&rts=1&oversample=4"
+    spec = "serial:socket://lab:7000?logging=debug&baud=57600&format=ascii&rts=0&oversample=4"
     dialog = SettingsDialog(SETTINGS, spec)
     qtbot.addWidget(dialog)
     assert dialog.device_spec() == spec

@@ -11,6 +11,8 @@ with ``reconnect``, is reopened as soon as it returns.
 from __future__ import annotations
 
 import contextlib
+import re
+import sys
 import time
 from collections import deque
 from collections.abc import Callable
@@ -30,6 +32,15 @@ IDN_TIMEOUT_S = 0.5  # the contract: no answer within 0.5 s means a listen-only 
 ANSWER_TIMEOUT_S = 2.0
 RECONNECT_EVERY_S = 0.5
 OFF_GRID_LSB = 0.25  # ASCII volts further than this from an ADC code are counted
+# Windows gives a port a 4 KiB receive buffer unless asked: 44 ms of a 921600-baud stream, which a
+# busy machine can overrun. Asked for more where pyserial can ask (its Windows ports only).
+RX_BUFFER_BYTES = 1 << 20
+# What Windows says when another program holds a port open (ERROR_ACCESS_DENIED, WinError 5),
+# as pyserial words it: "could not open port 'COM4': PermissionError(13, 'Access is denied.',
+# None, 5)" — the middle text is in the system's language, the numbers are not.
+WINDOWS_ACCESS_DENIED = re.compile(r"PermissionError\(13,.*,\s*5\)")
+PLATFORM = sys.platform  # read when a port fails to open (tests set it)
+PORT_HOLDERS = "the Arduino IDE, Thonny, PuTTY, a serial monitor or another Gyrosoft"
 
 
 @dataclass(frozen=True)
@@ -39,8 +50,11 @@ class SerialOptions:
     format: str = "binary"  # "binary" frames or "ascii" lines
     values: str = "codes"  # ascii only: the numbers are ADC "codes" or "volts"
     bits: int = 12  # ADC resolution (binary frames must say the same)
-    dtr: bool | None = None  # None leaves the line as the driver sets it
-    rts: bool | None = None
+    # DTR and RTS are on unless turned off: pyserial asserts both whenever it opens a port (on
+    # Windows it writes them into the port's DCB, elsewhere it sets them by ioctl), so there is
+    # no "leave them as the driver has them" to offer.
+    dtr: bool = True
+    rts: bool = True
     reconnect: bool = False
     oversample: int = 1
     silence_s: float = 5.0  # no data for this long ends the run with a message
@@ -68,28 +82,71 @@ def _printable(text: bytes) -> bool:
     return 0 < len(text) <= 200 and all(32 <= b < 127 or b == 13 for b in text)
 
 
+# Boards a lab plugs in, by USB vendor (and product) ID: Windows' own driver names every CDC port
+# "USB Serial Device" and reports no product string, so the IDs are all it says of the board.
+USB_PRODUCTS = {(0x2E8A, 0x0005): "Raspberry Pi Pico", (0x2E8A, 0x000A): "Raspberry Pi Pico"}
+USB_VENDORS = {
+    0x2E8A: "Raspberry Pi",
+    0x2341: "Arduino",
+    0x2A03: "Arduino",
+    0x0403: "FTDI",
+    0x10C4: "Silicon Labs",
+    0x1A86: "WCH",
+    0x303A: "Espressif",
+    0x239A: "Adafruit",
+}
+DRIVER_MAKERS = ("microsoft",)  # Windows' inbox usbser.sys: the driver's maker, not the board's
+
+
 def list_ports() -> list[tuple[str, str]]:
-    """(device, description) of the serial ports present now, the description one an operator
-    recognises ("Raspberry Pi Pico"), or '' when the system knows nothing about the port."""
+    """(device, description) of the serial ports present now, in natural order (COM2 before
+    COM10), the description one an operator recognises ("Raspberry Pi Pico (2E8A:0005)"), or ''
+    when the system knows nothing about the port."""
     return [(p.device, port_description(p)) for p in sorted(serial.tools.list_ports.comports())]
 
 
 def port_description(port: object) -> str:
-    """What a port is, from what pyserial knows of it: the USB manufacturer and product when the
-    system reports them ("Raspberry Pi" + "Pico"), else its description, without the filler pyserial
-    and Windows put there ("n/a", the port's own name, a trailing "(COM4)")."""
+    """What a port is, from what pyserial knows of it, with its USB VID:PID when it has one.
+
+    The USB product and manufacturer when the system reports them (Linux, macOS: "Raspberry Pi" +
+    "Pico"); else a board known by its IDs (Windows reports no product string); else the port's
+    description without the filler pyserial and Windows put there ("n/a", the port's own name, a
+    trailing "(COM4)"), led by the board's maker when the IDs name one."""
+    vid, pid = getattr(port, "vid", None), getattr(port, "pid", None)
+    ids = f"({vid:04X}:{pid:04X})" if isinstance(vid, int) and isinstance(pid, int) else ""
+    return " ".join(part for part in (_board_name(port, vid, pid), ids) if part)
+
+
+def _board_name(port: object, vid: object, pid: object) -> str:
     device = str(getattr(port, "device", "") or "")
     manufacturer = str(getattr(port, "manufacturer", "") or "").strip()
     product = str(getattr(port, "product", "") or "").strip()
     if product:  # the maker once: "Arduino Uno" from "Arduino (www.arduino.cc)" + "Arduino Uno"
         maker = manufacturer.split(" ", 1)[0].lower()
         return product if not maker or maker in product.lower() else f"{manufacturer} {product}"
+    if (vid, pid) in USB_PRODUCTS:
+        return USB_PRODUCTS[(vid, pid)]  # type: ignore[index]
+    if manufacturer.lower() in DRIVER_MAKERS:
+        manufacturer = ""
+    vendor = USB_VENDORS.get(vid, "") if isinstance(vid, int) else ""
     description = str(getattr(port, "description", "") or "").strip()
     name = device.rsplit("/", 1)[-1]
     description = description.removesuffix(f"({name})").strip()
     if description.lower() in ("", "n/a", device.lower(), name.lower()):
-        return manufacturer
+        return manufacturer or vendor
+    if vendor and vendor.split(" ", 1)[0].lower() not in description.lower():
+        return f"{vendor} {description}"
     return description
+
+
+def open_failure(url: str, exc: BaseException) -> str:
+    """One sentence saying why *url* did not open: on Windows "in use by another program" for
+    the access refusal that means so (a port there is open to one program at a time; on Linux
+    the same errno means a missing permission, and pyserial's words say so)."""
+    in_use = isinstance(exc, PermissionError) or WINDOWS_ACCESS_DENIED.search(str(exc))
+    if PLATFORM == "win32" and in_use:
+        return f"{url} is in use by another program (close {PORT_HOLDERS} that has it open)."
+    return f"Cannot open {url}: {exc}"
 
 
 class SerialDevice:
@@ -234,13 +291,15 @@ class SerialDevice:
         o = self.options
         try:
             port = self._open_port_fn(o.url, baudrate=o.baud, timeout=0.05, do_not_open=True)
-            if o.dtr is not None:
-                port.dtr = o.dtr
-            if o.rts is not None:
-                port.rts = o.rts
+            port.dtr = o.dtr
+            port.rts = o.rts
             port.open()
         except (serial.SerialException, OSError, ValueError) as exc:
-            raise DeviceError(f"Cannot open {o.url}: {exc}") from exc
+            raise DeviceError(open_failure(o.url, exc)) from exc
+        set_buffer_size = getattr(port, "set_buffer_size", None)
+        if set_buffer_size is not None:
+            with contextlib.suppress(serial.SerialException, OSError, ValueError):
+                set_buffer_size(rx_size=RX_BUFFER_BYTES)  # a request the driver may refuse
         return port
 
     def _identify(self) -> None:

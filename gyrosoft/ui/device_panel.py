@@ -5,7 +5,7 @@ that whatever is chosen here can also be typed as ``gyrosoft --device …``; but
 operator in terms of its fields ("Choose the port the board is connected to."), never in spec
 syntax, and shows every problem at once, each under its field. The serial port list refreshes
 itself while the dialog is open, as boards are plugged in and out, and names each port as the
-system knows it ("COM4 — Raspberry Pi Pico"); choosing Serial picks the first port found.
+system knows it ("COM10 — Raspberry Pi Pico (2E8A:0005)"); choosing Serial picks the first port found.
 """
 
 from __future__ import annotations
@@ -168,8 +168,9 @@ class DevicePanel(QWidget):
         self._on_change()
 
     def _line_state(self, name: str) -> QComboBox:
+        """On or Off: pyserial turns both lines on when it opens a port, on every system, so
+        there is no third state "as the driver sets it" (SerialOptions.dtr)."""
         box = QComboBox(objectName=name)
-        box.addItem(self.tr("As the driver sets it"), None)
         box.addItem(self.tr("On"), True)
         box.addItem(self.tr("Off"), False)
         return box

@@ -1089,10 +1089,6 @@
         <translation>Файл:</translation>
     </message>
     <message>
-        <source>As the driver sets it</source>
-        <translation>Как устанавливает драйвер</translation>
-    </message>
-    <message>
         <source>On</source>
         <translation>Вкл.</translation>
     </message>

@@ -1089,10 +1089,6 @@
         <translation>Файл:</translation>
     </message>
     <message>
-        <source>As the driver sets it</source>
-        <translation>Як встановлює драйвер</translation>
-    </message>
-    <message>
         <source>On</source>
         <translation>Увімк.</translation>
     </message>
