@@ -9,8 +9,11 @@ docs/cli.md. Each sub-command lives in :mod:`gyrosoft.commands`.
 from __future__ import annotations
 
 import argparse
+import contextlib
+import io
 import math
 import re
+import subprocess
 import sys
 from pathlib import Path
 from typing import NoReturn
@@ -33,6 +36,7 @@ from gyrosoft.commands.noise import (
 )
 from gyrosoft.commands.record import record_command
 from gyrosoft.commands.report import add_report_arguments, report_command
+from gyrosoft.console import has_output, tell
 from gyrosoft.devices import DeviceSpecError, open_device
 from gyrosoft.settings import AcquisitionSettings
 
@@ -80,6 +84,7 @@ class Parser(argparse.ArgumentParser):
     def __init__(self, *args, **kwargs) -> None:
         super().__init__(*args, **kwargs)
         self._negative_number_matcher = NEGATIVE_NUMBER
+        self.commands: dict[str, argparse.ArgumentParser] = {}  # the sub-commands, by name
 
     def error(self, message: str) -> NoReturn:
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
@@ -101,6 +106,7 @@ def build_parser() -> Parser:
         "--smoke-test", type=Path, metavar="OUT.xlsx", default=None, help=argparse.SUPPRESS
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=Parser)
+    parser.commands = sub.choices  # filled as they are added below
     defaults = AcquisitionSettings()
     rec = sub.add_parser(
         "record",
@@ -347,3 +353,40 @@ def main(argv: list[str] | None = None) -> int:
         except DeviceSpecError as exc:
             parser.error(f"argument --device: {exc}")
     return _window_module().run_gui(args.gui_device, args.smoke_test)
+
+
+CONSOLE_PROGRAM = "gyrosoft-cli"  # the console program beside the window's (pyproject, gyrosoft.spec)
+CONSOLE_OPTIONS = ("-h", "--help", "--version")
+
+
+def window_main(argv: list[str] | None = None) -> int:
+    """The window's program (``gyrosoft``): on Windows a GUI program without a console, so that
+    no console window opens with it and closing one cannot end a running acquisition.
+
+    Where it has an output (Linux, a console, the frozen console program) it is :func:`main`.
+    Without one, a sub-command, ``--help`` or ``--version`` is not run (nobody would see its
+    output or exit status, and the shell would not wait for it): it says, in the console it was
+    typed in or a message box, to run them with ``gyrosoft-cli``, and exits 2. Anything else
+    opens the window, and what it writes on stderr before failing is shown the same way.
+    """
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if has_output():
+        return main(argv)
+    commands = build_parser().commands
+    asked = [word for word in argv if word in commands or word in CONSOLE_OPTIONS]
+    if asked:
+        tell(
+            f"gyrosoft is the window's program, without a console: run "
+            f"“{CONSOLE_PROGRAM} {subprocess.list2cmdline(argv)}” in Command Prompt or PowerShell "
+            f"for {asked[0]} (the sub-commands, --help and --version are {CONSOLE_PROGRAM}'s)."
+        )
+        return 2
+    errors = io.StringIO()
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(errors):
+        try:
+            status = main(argv)
+        except SystemExit as exc:  # argparse: a bad option, its message written to stderr
+            status = exc.code if isinstance(exc.code, int) else 2
+    if status and errors.getvalue().strip():
+        tell(errors.getvalue().strip())
+    return status

@@ -16,7 +16,9 @@
 #
 # Windows gets two programs in the one folder: gyrosoft.exe without a console (the window; a
 # double-click opens no black box) and gyrosoft-cli.exe with one (the sub-commands, --version:
-# a windowed program has no stdout to print to). Linux gets gyrosoft alone: it is both.
+# a windowed program has no stdout to print to; given one, gyrosoft.exe says to use
+# gyrosoft-cli.exe). Linux gets gyrosoft alone: it is both. The names are those of the pip
+# install's entry points (pyproject.toml: gui-scripts gyrosoft, scripts gyrosoft-cli).
 
 import sys
 from pathlib import Path

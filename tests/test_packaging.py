@@ -1,7 +1,9 @@
-"""The Linux desktop entry installs for the user and points at the program."""
+"""The Linux desktop entry installs for the user and points at the program; the wheel holds
+every module, the package data and both programs' entry points."""
 
 from __future__ import annotations
 
+import configparser
 import os
 import shutil
 import subprocess
@@ -18,9 +20,16 @@ ROOT = Path(__file__).resolve().parents[1]
 LINUX = ROOT / "packaging" / "linux"
 SCRIPT = LINUX / "install-desktop-entry.sh"
 METAINFO = LINUX / "org.gyrosoft.Gyrosoft.metainfo.xml"
+# The Linux desktop entry's script is bash: not on Windows (where a bash.exe may be WSL's, in
+# another file system) nor where there is none.
+NEEDS_BASH = pytest.mark.skipif(
+    sys.platform == "win32" or shutil.which("bash") is None,
+    reason="the Linux desktop entry's script needs bash",
+)
 QM_MAGIC = bytes.fromhex("3cb86418caef9c95cd211cbf60a1bddd")  # the first bytes of every Qt .qm file
 
 
+@NEEDS_BASH
 def test_desktop_entry_installs_with_the_programs_path(tmp_path):
     program = tmp_path / "bin" / "gyrosoft"
     program.parent.mkdir()
@@ -34,6 +43,7 @@ def test_desktop_entry_installs_with_the_programs_path(tmp_path):
     assert (tmp_path / "share" / "metainfo" / METAINFO.name).read_bytes() == METAINFO.read_bytes()
 
 
+@NEEDS_BASH
 def test_in_the_built_folder_the_entry_points_at_the_program_beside_it(tmp_path):
     """The one-folder build keeps the script, entry, metadata and icon in gyrosoft/linux/ (as
     packaging/build.py lays them out): without an argument it takes that folder's program."""
@@ -68,6 +78,7 @@ def test_the_appstream_metadata_is_valid():
     assert result.returncode == 0, result.stdout + result.stderr
 
 
+@NEEDS_BASH
 def test_desktop_entry_refuses_a_missing_program(tmp_path):
     env = {**os.environ, "XDG_DATA_HOME": str(tmp_path / "share")}
     result = subprocess.run(
@@ -77,16 +88,39 @@ def test_desktop_entry_refuses_a_missing_program(tmp_path):
     assert not (tmp_path / "share").exists()
 
 
-def test_the_wheel_holds_every_module_and_the_package_data(tmp_path):
-    """Built as a user's pip builds it: every module of gyrosoft/ and the resources folder
-    (icons, firmware, translations with their compiled .qm) as gyrosoft.resources, found there
-    by importlib.resources."""
+@pytest.fixture(scope="module")
+def wheel(tmp_path_factory) -> Path:
+    """The wheel, built as a user's pip builds it."""
+    folder = tmp_path_factory.mktemp("wheel")
     subprocess.run(
-        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(ROOT)],
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(folder), str(ROOT)],
         check=True,
         capture_output=True,
     )
-    (wheel,) = tmp_path.glob("gyrosoft-*.whl")
+    (built,) = folder.glob("gyrosoft-*.whl")
+    return built
+
+
+def test_the_wheel_declares_the_window_and_the_console_program(wheel):
+    """gyrosoft a gui-scripts entry point (on Windows: no console), gyrosoft-cli a console one;
+    the names of the frozen build's gyrosoft.exe and gyrosoft-cli.exe (gyrosoft.spec)."""
+    book = zipfile.ZipFile(wheel)
+    [name] = [n for n in book.namelist() if n.endswith(".dist-info/entry_points.txt")]
+    points = configparser.ConfigParser()
+    points.read_string(book.read(name).decode("utf-8"))
+    assert dict(points["gui_scripts"]) == {"gyrosoft": "gyrosoft.cli:window_main"}
+    assert dict(points["console_scripts"]) == {"gyrosoft-cli": "gyrosoft.cli:main"}
+    spec = (ROOT / "packaging" / "gyrosoft.spec").read_text(encoding="utf-8")
+    assert (
+        'program("gyrosoft", console=not WINDOWS)' in spec and 'program("gyrosoft-cli", console=True)' in spec
+    )
+    assert "window_main()" in (ROOT / "packaging" / "entry.py").read_text(encoding="utf-8")
+
+
+def test_the_wheel_holds_every_module_and_the_package_data(tmp_path, wheel):
+    """Built as a user's pip builds it: every module of gyrosoft/ and the resources folder
+    (icons, firmware, translations with their compiled .qm) as gyrosoft.resources, found there
+    by importlib.resources."""
     names = set(zipfile.ZipFile(wheel).namelist())
     modules = {p.relative_to(ROOT).as_posix() for p in (ROOT / "gyrosoft").rglob("*.py")}
     missing = sorted(modules - names)
