@@ -21,9 +21,7 @@ import re
 import signal
 import subprocess
 import sys
-import threading
 import time
-import tty
 import warnings
 from dataclasses import dataclass
 from datetime import datetime, timezone
@@ -32,6 +30,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from fakes import ramp
+from processes import KILLED, POSIX_SIGNALS, send, stop_recorder
 from serial_emulator import EmulatedDevice
 
 from gyrosoft.acquisition.adc import Conversion
@@ -321,6 +320,7 @@ def test_replaying_a_bad_file_says_why(tmp_path):
     assert result.status == 1 and "bad.txt" in result.err and not (tmp_path / "r.csv").exists()
 
 
+@pytest.mark.skipif(sys.platform == "win32", reason="limits the address space with POSIX setrlimit")
 def test_an_xlsx_claiming_the_whole_sheet_takes_the_memory_of_its_cells(inputs, tmp_path):
     """The <dimension> is a hint: 20,000 rows claimed as A1:XFD1048576 read within 1.5 GB of
     address space (openpyxl would pad them to 16,384 columns and a million rows: 7.8 GB)."""
@@ -381,9 +381,12 @@ def small_disk(tmp_path):
     """A 320 KiB tmpfs: a disk that fills within seconds; skipped where mounting is not allowed."""
     target = tmp_path / "small"
     target.mkdir()
-    done = subprocess.run(
-        ["mount", "-t", "tmpfs", "-o", "size=320k", "tmpfs", str(target)], capture_output=True
-    )
+    try:
+        done = subprocess.run(
+            ["mount", "-t", "tmpfs", "-o", "size=320k", "tmpfs", str(target)], capture_output=True
+        )
+    except OSError as exc:  # no mount program (Windows)
+        pytest.skip(f"cannot mount a small tmpfs here ({exc}); see the injected test")
     if done.returncode != 0:
         pytest.skip(
             f"cannot mount a small tmpfs here ({done.stderr.decode().strip()}); see the injected test"
@@ -523,7 +526,7 @@ def handlers_installed(pid: int, sig: int) -> bool:
     return bool(mask >> (sig - 1) & 1)
 
 
-def start_and_signal(argv: list[str], sig: int, ready) -> subprocess.CompletedProcess:
+def start_and_signal(argv: list[str], name: str, ready) -> subprocess.CompletedProcess:
     proc = subprocess.Popen(
         [sys.executable, "-m", "gyrosoft", *argv], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
     )
@@ -533,7 +536,7 @@ def start_and_signal(argv: list[str], sig: int, ready) -> subprocess.CompletedPr
     # The handlers are in place before the first sample: let some arrive (the simulator releases
     # 100 a second), else a run ended at once has rightly recorded nothing.
     time.sleep(1.0)
-    proc.send_signal(sig)
+    send(proc, name)
     out, err = proc.communicate(timeout=60)
     return subprocess.CompletedProcess(argv, proc.returncode, out, err)
 
@@ -544,17 +547,16 @@ SIGNALS = ["SIGINT", "SIGTERM", "SIGHUP", "SIGKILL"]
 @pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="needs Linux /proc to see the handlers")
 @pytest.mark.parametrize("name", SIGNALS)
 def test_a_signal_during_record_writes_what_was_recorded(tmp_path, name):
-    sig = getattr(signal, name)
     out = tmp_path / "run.txt"
     argv = ["record", "--device", "sim:seed=1", "--seconds", "60", "--out", str(out)]
     # Once SIGTERM is caught the run's handlers are in place (SIGINT is caught from the start).
-    done = start_and_signal(argv, sig, lambda p: handlers_installed(p.pid, signal.SIGTERM))
-    if sig == signal.SIGKILL:  # nothing can catch it: the text file is lost, nothing else is left
-        assert done.returncode == -signal.SIGKILL and sorted(tmp_path.iterdir()) == []
+    done = start_and_signal(argv, name, lambda p: handlers_installed(p.pid, signal.SIGTERM))
+    if name == "SIGKILL":  # nothing can catch it: the text file is lost, nothing else is left
+        assert done.returncode == KILLED and sorted(tmp_path.iterdir()) == []
         return
     assert done.returncode == 0, done.stderr
     summary = json.loads(done.stdout)
-    reason = "stopped by the user" if sig == signal.SIGINT else f"stopped by {name}"
+    reason = "stopped by the user" if name == "SIGINT" else f"stopped by {name}"
     assert summary["stop_reason"] == reason and summary["samples_per_channel"] > 0
     assert f"# stop_reason: {reason}" in out.read_text()
 
@@ -568,15 +570,16 @@ def big_session(tmp_path_factory) -> Path:
     return path
 
 
-@pytest.mark.parametrize("name", SIGNALS)
+@pytest.mark.parametrize(
+    "name", [pytest.param(name, marks=[] if name == "SIGKILL" else [POSIX_SIGNALS]) for name in SIGNALS]
+)
 def test_a_signal_during_export_leaves_nothing_half_written(big_session, tmp_path, name):
-    sig = getattr(signal, name)
     out = tmp_path / "big.csv"  # a text writer streams: its partial file appears at once
     argv = ["export", str(big_session), str(out)]
-    done = start_and_signal(argv, sig, lambda p: any(".partial" in f.name for f in tmp_path.iterdir()))
+    done = start_and_signal(argv, name, lambda p: any(".partial" in f.name for f in tmp_path.iterdir()))
     assert not out.exists()
-    if sig == signal.SIGKILL:
-        assert done.returncode == -signal.SIGKILL
+    if name == "SIGKILL":
+        assert done.returncode == KILLED
         [left] = tmp_path.iterdir()  # the killed export's partial file…
         result = run("export", big_session, tmp_path / "small.csv", "--to", "0.01")
         assert result.status == 0 and not left.exists()  # …removed by the next export there
@@ -601,35 +604,14 @@ def test_a_partial_file_being_written_is_never_removed(tmp_path, inputs):
 # --- each link fault --------------------------------------------------------------------------------
 
 
-@pytest.fixture
-def garbage_port():
-    """A pseudo-terminal whose far end streams random bytes and never a valid frame (a board at
-    the wrong baud rate), answering nothing."""
-    master, slave = os.openpty()
-    tty.setraw(slave)
-    stop = threading.Event()
-
-    def stream() -> None:
-        rng = np.random.default_rng(5)
-        while not stop.is_set():
-            with contextlib.suppress(OSError):
-                os.write(master, rng.integers(0, 256, 256, dtype=np.uint8).tobytes())
-            time.sleep(0.01)
-
-    thread = threading.Thread(target=stream, daemon=True)
-    thread.start()
-    yield os.ttyname(slave)
-    stop.set()
-    thread.join()
-    os.close(master)
-    os.close(slave)
-
-
-def test_a_port_of_garbage_ends_the_run_with_a_reason(garbage_port, tmp_path):
+def test_a_port_of_garbage_ends_the_run_with_a_reason(board, tmp_path):
+    """A port whose far end streams random bytes and never a valid frame (a board at the wrong
+    baud rate), answering nothing."""
+    noise = board(commands=False, streaming_from_open=True, fmt="noise")
     result = run(
         "record",
         "--device",
-        f"serial:{garbage_port}?silence_s=1",
+        f"serial:{noise.link}?silence_s=1",
         "--seconds",
         "3",
         "--out",
@@ -642,22 +624,17 @@ def test_a_port_of_garbage_ends_the_run_with_a_reason(garbage_port, tmp_path):
     )
 
 
-def test_a_silent_port_ends_the_run_with_a_reason(tmp_path):
-    master, slave = os.openpty()
-    tty.setraw(slave)
-    try:
-        result = run(
-            "record",
-            "--device",
-            f"serial:{os.ttyname(slave)}?silence_s=1",
-            "--seconds",
-            "3",
-            "--out",
-            tmp_path / "r.txt",
-        )
-    finally:
-        os.close(master)
-        os.close(slave)
+def test_a_silent_port_ends_the_run_with_a_reason(board, tmp_path):
+    silent = board(commands=False)  # answers nothing, sends nothing
+    result = run(
+        "record",
+        "--device",
+        f"serial:{silent.link}?silence_s=1",
+        "--seconds",
+        "3",
+        "--out",
+        tmp_path / "r.txt",
+    )
     well_behaved(result)
     assert result.status == 1 and "No data from" in result.err and "for 1 s" in result.err
 
@@ -681,7 +658,7 @@ def record_on_board(
 ) -> tuple[subprocess.CompletedProcess, Path]:
     """``gyrosoft record`` from an emulated board in a process of its own; *fault(board)* is
     applied once samples flow."""
-    out = board.link.parent / "run.txt"
+    out = board.folder / "run.txt"
     argv = [sys.executable, "-m", "gyrosoft", "record", "--device", f"serial:{board.link}{spec_options}",
             "--seconds", str(seconds), "--step-ms", "500", "--points", "1000", "--out", str(out)]  # fmt: skip
     proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -775,5 +752,4 @@ def test_a_copy_of_a_recording_still_being_written_is_labelled_partial(tmp_path)
         assert summary.state == "partial"
         assert copy.recording(summary.id).end.reason == "still recording when copied"
     finally:
-        proc.send_signal(signal.SIGINT)
-        proc.communicate(timeout=30)
+        stop_recorder(proc, 60)

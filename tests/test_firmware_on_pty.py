@@ -13,16 +13,18 @@ import select
 import sys
 import threading
 import time
-import tty
 from pathlib import Path
 
 import numpy as np
 import pytest
+from serial_emulator import HAVE_PTY, NEEDS_PTY, tty
 
 from gyrosoft.acquisition.engine import Engine, State
 from gyrosoft.acquisition.recording import MemoryRecording
 from gyrosoft.devices import open_device
 from gyrosoft.settings import AcquisitionSettings
+
+pytestmark = pytest.mark.skipif(not HAVE_PTY, reason=f"the firmware on a real serial line {NEEDS_PTY}")
 
 FIRMWARE = Path(__file__).resolve().parents[1] / "resources" / "firmware"
 TICKS_PERIOD = 1 << 30  # MicroPython's ticks wrap here

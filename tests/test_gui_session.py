@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import os
-import signal
 import subprocess
 import sys
 from datetime import datetime, timezone
@@ -148,7 +146,7 @@ def test_opening_a_session_left_by_a_crash_says_what_was_recovered(
         ]
     )
     wait_for_rows(path, 100)[0].close()
-    os.kill(proc.pid, signal.SIGKILL)
+    proc.kill()  # SIGKILL; TerminateProcess on Windows
     proc.wait()
     window = make_window()
     assert window.sessions.open(path)

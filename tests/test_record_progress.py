@@ -11,6 +11,11 @@ import sys
 
 import pytest
 
+try:
+    import pty  # POSIX only
+except ImportError:
+    pty = None
+
 from gyrosoft.commands.progress import ProgressLine, record_progress
 
 RECORD = ("record", "--device", "sim:seed=4,pace=fast", "--seconds", "3")
@@ -75,8 +80,6 @@ def test_the_line_says_time_of_total_samples_and_lost():
 
 def run_on_pty(*args: str) -> tuple[subprocess.CompletedProcess, str]:
     """Run gyrosoft with stderr on a pseudo-terminal; its stdout and what the terminal got."""
-    import pty  # POSIX only
-
     leader, follower = pty.openpty()
     try:
         process = subprocess.Popen(
@@ -108,7 +111,7 @@ def summary_without_file(stdout: str) -> dict:
     return summary
 
 
-@pytest.mark.skipif(sys.platform == "win32", reason="pseudo-terminals are POSIX")
+@pytest.mark.skipif(pty is None, reason="needs a pseudo-terminal (pty), which this system lacks")
 def test_record_on_a_terminal_shows_progress_and_prints_the_same_json(tmp_path):
     piped = subprocess.run(
         [sys.executable, "-m", "gyrosoft", *RECORD, "--out", str(tmp_path / "piped.txt")],
@@ -124,7 +127,7 @@ def test_record_on_a_terminal_shows_progress_and_prints_the_same_json(tmp_path):
     assert summary_without_file(result.stdout) == summary_without_file(piped.stdout)
 
 
-@pytest.mark.skipif(sys.platform == "win32", reason="pseudo-terminals are POSIX")
+@pytest.mark.skipif(pty is None, reason="needs a pseudo-terminal (pty), which this system lacks")
 def test_quiet_silences_the_progress_on_a_terminal(tmp_path):
     result, terminal = run_on_pty(*RECORD, "--quiet", "--out", str(tmp_path / "quiet.txt"))
     assert result.returncode == 0 and terminal == ""

@@ -5,6 +5,8 @@ list_ports_windows do (docs/windows.md says how each was checked)."""
 
 from __future__ import annotations
 
+from typing import ClassVar
+
 import pytest
 import serial
 import serial.tools.list_ports
@@ -41,7 +43,7 @@ class WindowsPort(serial.SerialBase):
     from the object's state (fDtrControl ENABLE or DISABLE, never "leave as it is"); and
     set_buffer_size recommends the driver's buffers, which must come after opening."""
 
-    held: dict[str, str] = {}  # port -> the error its opener gets (another program has it)
+    held: ClassVar[dict[str, str]] = {}  # port -> the error its opener gets (another program has it)
 
     def open(self) -> None:
         if self.port in self.held:

@@ -3,9 +3,7 @@
 from __future__ import annotations
 
 import json
-import os
 import shutil
-import signal
 import sqlite3
 import subprocess
 import sys
@@ -16,6 +14,7 @@ import numpy as np
 import pytest
 from conftest import wait_for_rows
 from fakes import ScriptedDevice, ramp
+from processes import stop_recorder
 
 from gyrosoft.acquisition.device import Block, EndOfStream, Event
 from gyrosoft.acquisition.engine import Engine, State
@@ -168,8 +167,7 @@ def test_a_session_can_be_read_while_it_is_being_written(tmp_path):
         later, _ = wait_for_rows(path, first + 1000)
         assert later.recordings()[0].n_samples > first
     finally:
-        proc.send_signal(signal.SIGINT)
-        proc.communicate(timeout=20)
+        stop_recorder(proc, 60)
     assert proc.returncode == 0
     assert Session.open(path).recordings()[0].state == "complete"
 
@@ -183,7 +181,7 @@ def test_a_killed_recording_is_recovered_bit_identical_to_what_the_device_sent(t
     session, summary = wait_for_rows(path, 2500)
     started = datetime.fromisoformat(session.recording(summary.id).info.started_utc.isoformat())
     session.close()
-    os.kill(proc.pid, signal.SIGKILL)
+    proc.kill()  # SIGKILL; TerminateProcess on Windows
     killed_at = datetime.now(started.tzinfo)
     proc.communicate(timeout=10)
     reopened = Session.open(path)
