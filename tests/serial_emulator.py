@@ -14,10 +14,10 @@ can compare what the host recorded and counted with what really happened.
 
 from __future__ import annotations
 
-import contextlib
 import os
 import select
 import socket
+import struct
 import threading
 import time
 from dataclasses import dataclass, field
@@ -106,8 +106,10 @@ class SocketLine:
     def close(self) -> None:
         conn, self.conn = self.conn, None  # the board's thread may be dropping it too
         if conn is not None:
-            with contextlib.suppress(OSError):
-                conn.shutdown(socket.SHUT_RDWR)
+            # Reset, not a polite close: as abrupt as a pulled cable, and it leaves no TIME_WAIT
+            # that would keep plug_in from listening on the same port again (on any system).
+            linger = struct.pack("HH" if os.name == "nt" else "ii", 1, 0)  # struct linger: on, 0 s
+            conn.setsockopt(socket.SOL_SOCKET, socket.SO_LINGER, linger)
             conn.close()
         self.listener.close()
 
