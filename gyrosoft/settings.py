@@ -13,11 +13,14 @@ from __future__ import annotations
 import json
 import math
 import os
+import secrets
 import sys
 from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 from typing import Any
 
+from gyrosoft.files import in_use
+from gyrosoft.files.in_use import FileInUseError
 from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 
 CONTEXT = "Settings"
@@ -257,7 +260,9 @@ class SettingsFile:
     """A JSON file of named sections (``acquisition``, ``ui`` …), written atomically.
 
     A damaged file never stops the program: :meth:`read` falls back to defaults and says why,
-    and the damaged file is kept beside the new one for the user to inspect.
+    and the damaged file is kept beside the new one for the user to inspect. Nor does a file
+    that cannot be written (another program holding it open, a full disk): :meth:`write` and
+    :meth:`update` say why and leave the file as it was.
     """
 
     def __init__(self, path: Path | None = None) -> None:
@@ -281,7 +286,18 @@ class SettingsFile:
                 raise ValueError("not a JSON object")
         except ValueError as exc:
             kept = self.path.with_suffix(".damaged.json")
-            os.replace(self.path, kept)
+            try:
+                in_use.replace(self.path, kept)
+            except OSError as why:
+                return {}, Message(
+                    CONTEXT,
+                    QT_TRANSLATE_NOOP(
+                        "Settings",
+                        "Settings file {path} is damaged ({reason}) and cannot be set aside ({why}); "
+                        "using defaults.",
+                    ),
+                    {"path": self.path, "reason": str(exc), "why": _words(why)},
+                )
             return {}, Message(
                 CONTEXT,
                 QT_TRANSLATE_NOOP(
@@ -292,11 +308,24 @@ class SettingsFile:
             )
         return data, None
 
-    def write(self, sections: dict[str, Any]) -> None:
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = self.path.with_name(self.path.name + ".tmp")
-        tmp.write_text(json.dumps(sections, indent=2, sort_keys=True), encoding="utf-8")
-        os.replace(tmp, self.path)
+    def write(self, sections: dict[str, Any]) -> Message | None:
+        """Store *sections*; None, or why they could not be stored (the file is left as it was,
+        and no temporary file is left beside it)."""
+        tmp = self.path.with_name(f".{self.path.name}.{secrets.token_hex(4)}.tmp")
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            in_use.check_not_in_use(self.path)
+            tmp.write_text(json.dumps(sections, indent=2, sort_keys=True), encoding="utf-8")
+            in_use.replace(tmp, self.path)
+        except OSError as exc:
+            return Message(
+                CONTEXT,
+                QT_TRANSLATE_NOOP("Settings", "Settings not saved to {path}: {reason}."),
+                {"path": self.path, "reason": _words(exc)},
+            )
+        finally:
+            in_use.remove(tmp)
+        return None
 
     def load_acquisition(self) -> tuple[AcquisitionSettings, Message | None]:
         """The stored acquisition settings, or the defaults with a warning if they are unusable."""
@@ -326,8 +355,18 @@ class SettingsFile:
             )
         return settings, warning
 
-    def update(self, section: str, values: dict[str, Any]) -> None:
-        """Replace one section, keeping the others."""
-        sections, _ = self.read()
+    def update(self, section: str, values: dict[str, Any]) -> Message | None:
+        """Replace one section, keeping the others; None, or why it could not be done. A file
+        that is there but cannot be read is left alone (writing would lose its other sections)."""
+        sections, warning = self.read()
+        if warning is not None and self.path.exists():
+            return warning
         sections[section] = values
-        self.write(sections)
+        return self.write(sections)
+
+
+def _words(exc: OSError) -> Message | str:
+    """Why a file operation failed: the in-use sentence, or the system's words."""
+    if isinstance(exc, FileInUseError):
+        return exc.message
+    return exc.strerror or str(exc)

@@ -4,6 +4,10 @@ The work in progress is a hidden ``.NAME.XXXXXXXX.partial.EXT`` file beside the 
 killed outright (SIGKILL, a power cut) leaves one behind; the next export into that folder
 removes such leftovers, and only those nobody is writing: on POSIX a writer holds an advisory
 lock on its partial file while it works, on Windows an open file cannot be deleted.
+
+A target another program holds open (Excel, after "open when done") is refused before the
+work, the final replace is retried while a scanner holds it briefly, and the partial file is
+removed on every way out (see :mod:`gyrosoft.files.in_use`).
 """
 
 from __future__ import annotations
@@ -15,6 +19,7 @@ import secrets
 from collections.abc import Iterator
 from pathlib import Path
 
+from gyrosoft.files import in_use
 from gyrosoft.storage.filelock import FileLock
 
 STEM_KEPT = 64  # characters of the name kept in the partial file's name (a long name must still fit)
@@ -35,6 +40,7 @@ def atomic_output(path: Path) -> Iterator[Path]:
     with the user's usual permissions, before the writer opens it.
     """
     path = Path(path)
+    in_use.check_not_in_use(path)
     remove_stale_partials(path.parent)
     tmp = partial_name(path)
     tmp.open("xb").close()
@@ -45,10 +51,11 @@ def atomic_output(path: Path) -> Iterator[Path]:
         yield tmp
         with open(tmp, "rb+") as fh:
             os.fsync(fh.fileno())
-        os.replace(tmp, path)
+        in_use.replace(tmp, path)
         _fsync_folder(path.parent)
     except BaseException:
-        tmp.unlink(missing_ok=True)
+        lock.release(remove=False)  # first: Windows deletes no file that is open
+        in_use.remove(tmp)
         raise
     finally:
         lock.release(remove=False)

@@ -12,6 +12,8 @@ from collections.abc import Callable
 from pathlib import Path
 
 from gyrosoft.acquisition.recording import RecordingView
+from gyrosoft.files.in_use import FileInUseError
+from gyrosoft.i18n import Message
 from gyrosoft.storage.chunks import ChunkReader, ExportCancelled, ExportError, ExportOptions, Progress
 from gyrosoft.storage.csv_export import write_csv
 from gyrosoft.storage.mat_export import write_mat
@@ -55,7 +57,7 @@ def export_recording(
     try:
         check_output(path)
     except OutputError as exc:
-        raise ExportError(str(exc)) from None
+        raise _carrying(ExportError(str(exc)), exc.message) from None
     if options.legacy_layout and path.suffix.lower() != ".xlsx":
         raise ExportError(f"{path.name}: the old program's layout is offered for .xlsx only")
     reader = ChunkReader(rec, progress, cancel, rows=rows)
@@ -63,6 +65,15 @@ def export_recording(
         raise ExportError(f"{path.name}: the span chosen holds no samples")
     try:
         writer(reader, path, options)
+    except FileInUseError as exc:  # taken by another program during the export
+        raise _carrying(ExportError(str(exc)), exc.message) from None
     except OSError as exc:
         raise ExportError(f"{path}: cannot be written: {reason(exc)}") from None
     return path
+
+
+def _carrying(error: ExportError, message: Message | None) -> ExportError:
+    """*error* with the translatable sentence it was made from, for the window."""
+    if message is not None:
+        error.message = message
+    return error

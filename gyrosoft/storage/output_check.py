@@ -3,7 +3,9 @@
 A recording must not be lost at its end because its file cannot be written: ``record`` checks
 its output before it starts, with the same sentences an export gives when the write itself fails.
 The check writes and removes one empty hidden file in the folder, the surest test of a read-only
-folder (or medium) on every system; it also measures the name against the folder's limit.
+folder (or medium) on every system; it also measures the name against the folder's limit,
+refuses on Windows the names Windows refuses (:mod:`gyrosoft.files.names`) and a file another
+program holds open (:mod:`gyrosoft.files.in_use`).
 """
 
 from __future__ import annotations
@@ -13,11 +15,20 @@ import os
 import secrets
 from pathlib import Path
 
+from gyrosoft.files.in_use import FileInUseError, check_not_in_use
+from gyrosoft.files.names import name_problem
+from gyrosoft.i18n import Message
+
 DEFAULT_NAME_MAX = 255  # bytes (POSIX file systems) or UTF-16 units (NTFS): the common limit
 
 
 class OutputError(Exception):
-    """The file cannot be written there; the message names the file and the reason."""
+    """The file cannot be written there; the message names the file and the reason (and
+    :attr:`message` carries it translatably, for the sentences that have been made so)."""
+
+    def __init__(self, text: str, message: Message | None = None) -> None:
+        super().__init__(text)
+        self.message = message
 
 
 def reason(exc: OSError) -> str:
@@ -48,6 +59,9 @@ def check_output(path: Path) -> None:
     """Raise :class:`OutputError` unless a file can be written at *path*: its folder exists and
     takes files, the name fits, and *path* is not a folder."""
     path = Path(path)
+    problem = name_problem(os.path.abspath(path))
+    if problem is not None:
+        raise OutputError(problem.english, problem)
     folder = path.parent if str(path.parent) else Path(".")
     try:
         folder_there = folder.is_dir()
@@ -63,6 +77,10 @@ def check_output(path: Path) -> None:
         )
     if path.is_dir():
         raise OutputError(f"{path}: that is a folder, not a file")
+    try:
+        check_not_in_use(path)
+    except FileInUseError as exc:
+        raise OutputError(str(exc), exc.message) from None
     probe = folder / f".gyrosoft-write-check.{secrets.token_hex(4)}"
     try:
         fd = os.open(probe, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)

@@ -5,7 +5,12 @@ annotates them, imports tables into it, and hands out a :class:`SessionWriter` f
 recording and a :class:`StoredRecording` (a read-only :class:`RecordingView`) for any recording,
 including one another process is still writing. Opening a file also recovers recordings left
 by a crash: a recording still marked ``recording`` whose writer's lock is free is marked
-``recovered``; everything committed before the crash is in it.
+``recovered``; everything committed before the crash is in it. Windows frees a dead process's
+lock only after a while, so opening waits a moment for the lock of a writer that is no longer
+running, and :meth:`Session.recover` (the recording browser's refresh) tries again later.
+
+On a network drive a session uses a rollback journal, not WAL (:mod:`gyrosoft.storage.places`):
+:attr:`Session.journal` says which, :attr:`Session.storage_note` says so to the user.
 """
 
 from __future__ import annotations
@@ -16,6 +21,7 @@ import os
 import secrets
 import sqlite3
 import threading
+import time
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
@@ -35,10 +41,14 @@ from gyrosoft.acquisition.recording import (
     snapshot_of,
 )
 from gyrosoft.analysis.envelope import Run, bin_size_for, coarsen_envelope, minmax_envelope
+from gyrosoft.files import in_use
+from gyrosoft.files.in_use import FileInUseError
 from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 from gyrosoft.settings import AcquisitionSettings
-from gyrosoft.storage.filelock import FileLock
+from gyrosoft.storage.atomic import partial_name
+from gyrosoft.storage.filelock import FileLock, process_alive
 from gyrosoft.storage.output_check import OutputError, check_output, reason
+from gyrosoft.storage.places import journal_mode
 from gyrosoft.storage.session_schema import (
     CHUNK_ROWS,
     FORMAT,
@@ -59,6 +69,9 @@ from gyrosoft.storage.session_writer import SessionWriter, lock_path
 EDITABLE = ("name", "operator", "sensor_serial", "notes")
 RECOVERED_REASON = "recovered after the program ended unexpectedly"
 INTERRUPTED_REASON = "the program recording it ended unexpectedly (not yet marked recovered)"
+RECOVERY_TRIES = 5  # at opening, while a dead writer's lock is still held (Windows frees it late) …
+RECOVERY_WAIT_S = 0.2  # … this far apart
+_pause = time.sleep
 
 
 class SessionError(Exception):
@@ -117,7 +130,7 @@ class Session:
             self.con = connect_read_only(self.path) if read_only else connect(self.path)
             self._check_version()
             if not read_only:
-                self.recovered = self._recover()
+                self.recovered = self._recover_at_open()
         except BaseException as exc:
             if self.con is not None:
                 self.con.close()  # as the last connection, it takes its -wal and -shm with it
@@ -149,6 +162,36 @@ class Session:
     def close(self) -> None:
         if self.con is not None:
             self.con.close()
+
+    @property
+    def journal(self) -> str:
+        """SQLite's journal mode in use: ``wal``, or ``delete`` (a rollback journal)."""
+        return str(self.con.execute("PRAGMA journal_mode").fetchone()[0]).lower()
+
+    @property
+    def storage_note(self) -> Message | None:
+        """What the user should know about where the file is: on a network drive, that it is
+        written with a rollback journal, one program at a time."""
+        if self.read_only or journal_mode(self.path) == "wal":
+            return None
+        return Message(
+            "Session",
+            QT_TRANSLATE_NOOP(
+                "Session",
+                "{file} is on a network drive: it is written with a rollback journal instead of a "
+                "write-ahead log, so only one program at a time should record into it",
+            ),
+            {"file": self.path.name},
+        )
+
+    def recover(self) -> list[int]:
+        """Recover the recordings whose writer has died since the last look (a lock Windows had
+        not yet freed at opening); their ids, also added to :attr:`recovered`."""
+        if self.read_only:
+            return []
+        found = self._recover()
+        self.recovered += found
+        return found
 
     def writer_alive(self, rid: int) -> bool:
         """Whether a live process holds the writer's lock of recording *rid* (never creates it)."""
@@ -190,6 +233,26 @@ class Session:
             )
         if version < SCHEMA_VERSION and not self.read_only:  # a read-only look changes nothing
             migrate(self.con, version)
+
+    def _recover_at_open(self) -> list[int]:
+        """Recover, and wait a moment for the locks of writers that are no longer running."""
+        recovered = self._recover()
+        for _ in range(RECOVERY_TRIES):
+            if not self._dead_writer_locked():
+                break
+            _pause(RECOVERY_WAIT_S)
+            recovered += self._recover()
+        return recovered
+
+    def _dead_writer_locked(self) -> bool:
+        """Whether a recording marked ``recording`` names a writer process that is not running
+        here while its lock is still held (a writer on another computer looks the same, and is
+        waited for as briefly)."""
+        rows = self.con.execute("SELECT id, writer_pid FROM recordings WHERE state = 'recording'").fetchall()
+        return any(
+            pid is not None and pid != os.getpid() and not process_alive(pid) and self.writer_alive(rid)
+            for rid, pid in rows
+        )
 
     def _recover(self) -> list[int]:
         """Mark recordings whose writer died as recovered; their committed samples stand."""
@@ -429,14 +492,21 @@ class Session:
     def save_as(self, target: Path) -> None:
         """Copy the whole session to *target* (SQLite's online backup: consistent while in use).
 
-        A session already at *target* is replaced only if nobody is recording into it; its
-        write-ahead log goes with it, so none of its old pages can creep into the copy.
+        A session already at *target* is replaced only if nobody is recording into it, nor
+        holding it open; its write-ahead log goes with it, so none of its old pages can creep into
+        the copy. The copy is made under a unique hidden name, which no failure leaves behind.
         """
         target = Path(target)
         if target.resolve() == self.path.resolve():
             raise SessionError(
                 QT_TRANSLATE_NOOP("Session", "{path}: that is this session's own file"), path=target
             )
+        try:
+            check_output(target)
+        except OutputError as exc:
+            raise SessionError(
+                QT_TRANSLATE_NOOP("Session", "{reason}"), reason=exc.message or str(exc)
+            ) from None
         if target.exists() and _recording_into(target):
             raise SessionError(
                 QT_TRANSLATE_NOOP(
@@ -444,19 +514,31 @@ class Session:
                 ),
                 path=target,
             )
-        tmp = target.with_name(f".{target.name}.partial")
-        tmp.unlink(missing_ok=True)
-        dest = sqlite3.connect(str(tmp))
+        tmp = partial_name(target)
         try:
-            self.con.backup(dest)
-            dest.execute("PRAGMA journal_mode=DELETE")  # the copy is one self-contained file
+            dest = sqlite3.connect(str(tmp))
+            try:
+                self.con.backup(dest)
+                dest.execute("PRAGMA journal_mode=DELETE")  # the copy is one self-contained file
+            finally:
+                dest.close()
+            with open(tmp, "rb+") as fh:
+                os.fsync(fh.fileno())
+            for suffix in ("-wal", "-shm"):
+                if not in_use.remove(Path(f"{target}{suffix}")):
+                    raise FileInUseError(target)  # another program has the old session open
+            in_use.replace(tmp, target)
+        except FileInUseError as exc:
+            raise SessionError(QT_TRANSLATE_NOOP("Session", "{reason}"), reason=exc.message) from None
+        except sqlite3.Error as exc:
+            raise SessionError(
+                QT_TRANSLATE_NOOP("Session", "{path}: cannot be written: {reason}"),
+                path=target,
+                reason=write_failure(exc),
+            ) from None
         finally:
-            dest.close()
-        with open(tmp, "rb+") as fh:
-            os.fsync(fh.fileno())
-        for suffix in ("-wal", "-shm"):
-            Path(f"{target}{suffix}").unlink(missing_ok=True)
-        tmp.replace(target)
+            in_use.remove(tmp)  # gone already when the copy took its place
+            in_use.remove(Path(f"{tmp}-journal"))
 
 
 def _check_is_session(path: Path) -> None:
@@ -492,7 +574,7 @@ def _create_atomically(path: Path) -> None:
     try:
         check_output(path)
     except OutputError as exc:
-        raise SessionError(QT_TRANSLATE_NOOP("Session", "{reason}"), reason=str(exc)) from None
+        raise SessionError(QT_TRANSLATE_NOOP("Session", "{reason}"), reason=exc.message or str(exc)) from None
     if path.exists():
         return
     tmp = path.with_name(f".{path.stem[:64]}.{secrets.token_hex(4)}.creating")
@@ -510,7 +592,8 @@ def _create_atomically(path: Path) -> None:
 
 
 def _build_empty(tmp: Path) -> None:
-    """An empty session, schema and facts, in WAL mode (kept in the file's header)."""
+    """An empty session, schema and facts, in WAL mode (kept in the file's header); with a
+    rollback journal on a network drive."""
     con = sqlite3.connect(str(tmp), isolation_level=None)
     try:
         con.executescript(SCHEMA)
@@ -523,7 +606,7 @@ def _build_empty(tmp: Path) -> None:
                 ("program", f"Gyrosoft {__version__}"),
             ],
         )
-        con.execute("PRAGMA journal_mode=WAL")  # kept in the file's header
+        con.execute(f"PRAGMA journal_mode={journal_mode(tmp)}")  # WAL is kept in the file's header
     finally:
         con.close()
 

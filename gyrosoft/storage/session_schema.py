@@ -27,6 +27,8 @@ from pathlib import Path
 
 import numpy as np
 
+from gyrosoft.storage.places import journal_mode, sqlite_uri
+
 FORMAT = "Gyrosoft session"
 SCHEMA_VERSION = 2
 CHUNK_ROWS = 65536
@@ -129,11 +131,12 @@ def migrate(con: sqlite3.Connection, version: int) -> None:
 
 
 def connect(path: Path) -> sqlite3.Connection:
-    """A connection with the settings every user of the file needs (WAL, durable commits)."""
+    """A connection with the settings every user of the file needs (WAL, or a rollback journal
+    on a network drive: see :mod:`gyrosoft.storage.places`; durable commits)."""
     if not Path(path).is_file():
         raise FileNotFoundError(path)
     con = sqlite3.connect(str(path), timeout=BUSY_TIMEOUT_S, isolation_level=None, check_same_thread=True)
-    con.execute("PRAGMA journal_mode=WAL")
+    con.execute(f"PRAGMA journal_mode={journal_mode(path)}")
     con.execute("PRAGMA synchronous=FULL")  # a commit survives a power cut, not just a crash
     con.execute("PRAGMA foreign_keys=ON")
     return con
@@ -172,7 +175,7 @@ def connect_read_only(path: Path) -> sqlite3.Connection:
     - The folder takes no files (a read-only medium): the file is read as immutable.
     """
     path = Path(path)
-    uri = path.resolve().as_uri()
+    uri = sqlite_uri(path.resolve())
     if any(Path(f"{path}{suffix}").exists() for suffix in ("-wal", "-shm")):
         con = sqlite3.connect(f"{uri}?mode=ro", uri=True, timeout=BUSY_TIMEOUT_S, isolation_level=None)
     else:

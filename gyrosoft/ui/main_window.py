@@ -82,7 +82,7 @@ class MainWindow(QMainWindow):
         self._next_after_stop = False  # "Next position" waits for the run to end
         self._position_dialog: PositionDialog | None = None
 
-        self.sessions = SessionManager(self, self.prefs, lambda: self.settings_file.update("ui", self.prefs))
+        self.sessions = SessionManager(self, self.prefs, lambda: self._store("ui", self.prefs))
         self.sessions.session_closing.connect(self._release_session)
         self.sessions.session_changed.connect(self._on_session)
         self.sessions.imported.connect(self._on_imported)
@@ -387,7 +387,7 @@ class MainWindow(QMainWindow):
     def _save_geometry(self) -> None:
         self.prefs["geometry"] = bytes(self.saveGeometry().toBase64()).decode()
         self.prefs["window_state"] = bytes(self.saveState().toBase64()).decode()
-        self.settings_file.update("ui", self.prefs)
+        self._store("ui", self.prefs)
 
     # --- channels ------------------------------------------------------------------------------
     def _channel_count(self) -> int:
@@ -650,7 +650,7 @@ class MainWindow(QMainWindow):
         if errors:
             raise ValueError(errors[0].message)
         self.settings = settings
-        self.settings_file.update("acquisition", settings.to_dict())
+        self._store("acquisition", settings.to_dict())
         self._ensure_channels(settings.channels)
         if not self.running:
             self._show_idle_status()
@@ -711,7 +711,13 @@ class MainWindow(QMainWindow):
 
     def _save_pref(self, key: str, value) -> None:
         self.prefs[key] = value
-        self.settings_file.update("ui", self.prefs)
+        self._store("ui", self.prefs)
+
+    def _store(self, section: str, values: dict) -> None:
+        """Keep a section of the settings file; if it cannot be written, say so and go on."""
+        warning = self.settings_file.update(section, values)
+        if warning is not None:
+            self.statusBar().showMessage(translated(warning), 15000)
 
     # --- pictures and exports ------------------------------------------------------------------
     def save_picture_dialog(self) -> None:
