@@ -194,6 +194,11 @@ def build_parser() -> Parser:
         help="samples/s per channel, for tables that do not say",
     )
     exp.add_argument("--legacy-layout", action="store_true", help="xlsx: the old program's layout")
+    exp.add_argument(
+        "--bom",
+        action="store_true",
+        help="csv: begin with UTF-8's byte order mark, for Excel (without it Excel garbles Cyrillic)",
+    )
     exp.set_defaults(run=export_command, command_parser=exp)
 
     inf = sub.add_parser(

@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from gyrosoft.files import in_use
+from gyrosoft.files.folders import documents_folder
 from gyrosoft.files.in_use import FileInUseError
 from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 
@@ -250,7 +251,10 @@ def config_dir() -> Path:
 
 
 def data_dir() -> Path:
-    """Where Gyrosoft keeps its sessions by default: ``$GYROSOFT_DATA_DIR`` or the platform's place."""
+    """Where Gyrosoft keeps its sessions by default: ``$GYROSOFT_DATA_DIR`` or the platform's place
+    (on Windows ``Documents\\Gyrosoft``, where the user sees them: see :mod:`gyrosoft.files.folders`)."""
+    if sys.platform == "win32" and not os.environ.get("GYROSOFT_DATA_DIR"):
+        return documents_folder() / "Gyrosoft"
     return _user_dir(
         "GYROSOFT_DATA_DIR", ("LOCALAPPDATA", "AppData/Local"), ("XDG_DATA_HOME", ".local/share")
     )

@@ -235,3 +235,51 @@ def test_on_linux_only_what_fails_is_refused(tmp_path, monkeypatch):
         check_output(tmp_path / name)  # Linux takes these names
     with pytest.raises(OutputError, match="too long"):
         check_output(tmp_path / ("x" * 300 + ".csv"))
+
+
+# --- where sessions are kept ------------------------------------------------------------------------
+@pytest.fixture
+def on_windows(monkeypatch, tmp_path):
+    """sys.platform says Windows; the per-user variables point into tmp_path."""
+    monkeypatch.setattr("gyrosoft.settings.sys.platform", "win32")
+    monkeypatch.setattr("gyrosoft.files.folders.sys.platform", "win32")
+    monkeypatch.delenv("GYROSOFT_DATA_DIR")
+    monkeypatch.delenv("GYROSOFT_CONFIG_DIR")
+    monkeypatch.setenv("LOCALAPPDATA", str(tmp_path / "AppData" / "Local"))
+    monkeypatch.setenv("APPDATA", str(tmp_path / "AppData" / "Roaming"))
+    monkeypatch.setenv("USERPROFILE", str(tmp_path / "Users" / "lab"))
+    return tmp_path
+
+
+def test_sessions_live_in_documents_on_windows_not_in_appdata(on_windows, monkeypatch):
+    from gyrosoft.files import folders
+    from gyrosoft.settings import config_dir, data_dir
+
+    monkeypatch.setattr(folders, "_known_folder", lambda folder: str(on_windows / "OneDrive" / "Документы"))
+    assert data_dir() == on_windows / "OneDrive" / "Документы" / "Gyrosoft"
+    assert "AppData" not in str(data_dir())  # the Store's Python hides and wipes what is written there
+    assert config_dir() == on_windows / "AppData" / "Roaming" / "Gyrosoft"  # settings may stay
+
+
+def test_documents_falls_back_to_the_profile_when_windows_cannot_say(on_windows, monkeypatch):
+    from gyrosoft.files import folders
+    from gyrosoft.settings import data_dir
+
+    monkeypatch.setattr(folders, "_known_folder", lambda folder: None)
+    assert data_dir() == on_windows / "Users" / "lab" / "Documents" / "Gyrosoft"
+
+
+def test_the_data_folder_variable_still_wins_on_windows(on_windows, monkeypatch):
+    from gyrosoft.settings import data_dir
+
+    monkeypatch.setenv("GYROSOFT_DATA_DIR", str(on_windows / "elsewhere"))
+    assert data_dir() == on_windows / "elsewhere"
+
+
+def test_other_systems_keep_their_data_folder(monkeypatch, tmp_path):
+    from gyrosoft.settings import data_dir
+
+    monkeypatch.delenv("GYROSOFT_DATA_DIR")
+    monkeypatch.setattr("gyrosoft.settings.sys.platform", "linux")
+    monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path / "xdg"))
+    assert data_dir() == tmp_path / "xdg" / "gyrosoft"

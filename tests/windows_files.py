@@ -73,9 +73,14 @@ class HeldOpen:
             raise PermissionError(13, "Permission denied", os.fspath(path))
 
 
-@pytest.fixture
-def held_open(monkeypatch) -> HeldOpen:
+@pytest.fixture(name="held_open")
+def held_open_fixture(monkeypatch) -> HeldOpen:
     """Windows' refusals for the files the test says are held open (and none other)."""
+    return install(monkeypatch)
+
+
+def install(monkeypatch: pytest.MonkeyPatch) -> HeldOpen:
+    """Patch the file calls through *monkeypatch* (a fixture's, or one a child process makes)."""
     state = HeldOpen()
     os_replace, os_rename, os_unlink, os_open = os.replace, os.rename, os.unlink, os.open
     real_open = builtins.open

@@ -71,6 +71,8 @@ def export_command(args: argparse.Namespace, parser: argparse.ArgumentParser) ->
         parser.error(f"argument OUT: unknown format {out.suffix or '(no extension)'!r}; use {known}")
     if out.resolve() == args.input.resolve():
         parser.error("argument OUT: the same file as IN")
+    if args.bom and suffix != ".csv":
+        parser.error("argument --bom: offered for .csv output only")
     try:
         check_output(out)
     except OutputError as exc:
@@ -121,7 +123,9 @@ def write_output(args: argparse.Namespace, rec, r0: int, r1: int) -> None:
             raise CommandFailed(str(exc)) from None
     else:
         try:
-            export_recording(rec, out, ExportOptions(legacy_layout=args.legacy_layout), rows=(r0, r1))
+            export_recording(
+                rec, out, ExportOptions(legacy_layout=args.legacy_layout, bom=args.bom), rows=(r0, r1)
+            )
         except ExportError as exc:
             raise CommandFailed(str(exc)) from None
 

@@ -40,6 +40,9 @@ class ExportOptions:
     #: The channel table: channels not in volts get a column in their own unit after the volts
     #: (which always stay, exact to the code), and the table goes into the metadata.
     channels: tuple[ChannelSpec, ...] = ()
+    #: CSV only: begin with UTF-8's byte order mark, without which Excel reads the file in the
+    #: Windows code page and garbles Cyrillic (the notes, the operator's name).
+    bom: bool = False
 
     def unit_channels(self, count: int) -> list[tuple[int, ChannelSpec]]:
         """(channel, spec) of the channels written in a unit of their own as well."""

@@ -60,6 +60,8 @@ def export_recording(
         raise _carrying(ExportError(str(exc)), exc.message) from None
     if options.legacy_layout and path.suffix.lower() != ".xlsx":
         raise ExportError(f"{path.name}: the old program's layout is offered for .xlsx only")
+    if options.bom and path.suffix.lower() != ".csv":
+        raise ExportError(f"{path.name}: a byte order mark is offered for .csv only")
     reader = ChunkReader(rec, progress, cancel, rows=rows)
     if reader.total == 0:
         raise ExportError(f"{path.name}: the span chosen holds no samples")

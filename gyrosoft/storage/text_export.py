@@ -4,6 +4,7 @@
 ``decimal_mark: ,``). Channels shown in a unit of their own (g, °C) get a column in it after
 the volt columns. Readable by numpy
 (``np.loadtxt(f, skiprows=…)``), pandas (``read_csv(f, sep="\\t", comment="#")``), Excel and MATLAB.
+A CSV for Excel may begin with UTF-8's byte order mark (:attr:`ExportOptions.bom`).
 """
 
 from __future__ import annotations
@@ -54,7 +55,8 @@ def write_delimited(reader: ChunkReader, path: Path, separator: str, options: Ex
     units = options.unit_channels(channels)
     comma = options.decimal == ","
     unit_format = "%.10g"
-    with atomic_output(path) as tmp, open(tmp, "w", encoding="utf-8", newline="\n") as out:
+    encoding = "utf-8-sig" if options.bom else "utf-8"
+    with atomic_output(path) as tmp, open(tmp, "w", encoding=encoding, newline="\n") as out:
         for key, value in reader.metadata(options):
             out.write(f"# {key}: {as_text(value)}\n")
         out.write(separator.join(column_names(channels, options)) + "\n")

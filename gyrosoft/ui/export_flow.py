@@ -20,6 +20,7 @@ from PySide6.QtWidgets import (
     QFileDialog,
     QFormLayout,
     QHBoxLayout,
+    QLabel,
     QLineEdit,
     QPushButton,
     QVBoxLayout,
@@ -29,9 +30,10 @@ from PySide6.QtWidgets import (
 from gyrosoft.acquisition.recording import RecordingView
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.storage.export import ExportCancelled, ExportError, ExportOptions, export_recording
+from gyrosoft.storage.output_check import OutputError, check_output
 from gyrosoft.storage.session_workbook import write_session_workbook
 from gyrosoft.ui.jobs import Cancelled, JobCancelled, JobError, Progress
-from gyrosoft.ui.language import fill
+from gyrosoft.ui.language import fill, translated
 
 
 @dataclass(frozen=True)
@@ -65,6 +67,7 @@ class ExportDialog(QDialog):
         parent: QWidget | None = None,
         recordings_in_session: int = 1,
         decimal: str | None = None,
+        bom: bool | None = None,
     ) -> None:
         super().__init__(parent)
         self.setObjectName("export_dialog")
@@ -108,6 +111,14 @@ class ExportDialog(QDialog):
         self.decimal.addItem(self.tr("Comma: 0,994 (Ukrainian and Russian Excel)"), ",")
         wanted = decimal if decimal in (".", ",") else QLocale().decimalPoint()
         self.decimal.setCurrentIndex(1 if wanted == "," else 0)
+        # Excel reads a CSV without a byte order mark as the Windows code page: Cyrillic garbled.
+        self.encoding = QComboBox(objectName="export_encoding")
+        self.encoding.addItem(self.tr("UTF-8 with BOM (for Excel: Cyrillic reads right)"), True)
+        self.encoding.addItem(self.tr("UTF-8 without BOM (for pandas, numpy, MATLAB)"), False)
+        self.encoding.setCurrentIndex(0 if bom is None or bom else 1)
+        self.problem = QLabel(objectName="export_problem", wordWrap=True)
+        self.problem.setStyleSheet("color: #b00020")
+        self.problem.hide()
         self.open_after = QCheckBox(self.tr("Open the file when done"), objectName="export_open_after")
         self.open_after.setChecked(open_after)
         form = QFormLayout()
@@ -119,6 +130,7 @@ class ExportDialog(QDialog):
         else:
             form.addRow(self.tr("Format:"), self.format)
             form.addRow(self.tr("Decimal mark:"), self.decimal)
+            form.addRow(self.tr("Encoding:"), self.encoding)
         form.addRow("", self.only_span)
         form.addRow("", self.open_after)
         self.buttons = QDialogButtonBox(
@@ -129,9 +141,22 @@ class ExportDialog(QDialog):
         self.buttons.rejected.connect(self.reject)
         layout = QVBoxLayout(self)
         layout.addLayout(form)
+        layout.addWidget(self.problem)
         layout.addWidget(self.buttons)
         self.resize(560, self.sizeHint().height())
+        self.encoding.setEnabled(self.suffix == ".csv")
         self._revalidate()
+
+    def accept(self) -> None:
+        """Export only to a file that can be written: a name Windows takes, a file no other
+        program (Excel) holds open; else say why here, and let the user choose again."""
+        try:
+            check_output(self.request().path)
+        except OutputError as exc:
+            self.problem.setText(translated(exc.message) if exc.message is not None else str(exc))
+            self.problem.show()
+            return
+        super().accept()
 
     def _on_what(self) -> None:
         whole = bool(self.what.currentData())
@@ -146,6 +171,7 @@ class ExportDialog(QDialog):
         return ".xlsx" if self.excel else self.format.currentData()
 
     def _on_format(self) -> None:
+        self.encoding.setEnabled(self.suffix == ".csv")
         path = Path(self.path.text().strip())
         if path.name:
             self.path.setText(str(path.with_suffix(self.suffix)))
@@ -157,6 +183,7 @@ class ExportDialog(QDialog):
             self.path.setText(name)
 
     def _revalidate(self) -> None:
+        self.problem.hide()
         text = self.path.text().strip()
         ok = bool(text) and Path(text).expanduser().parent.is_dir()
         self.buttons.button(QDialogButtonBox.StandardButton.Ok).setEnabled(ok)
@@ -172,9 +199,10 @@ class ExportDialog(QDialog):
         whole = self.excel and bool(self.what.currentData())
         span = self.view_span if self.only_span.isChecked() and not whole else None
         decimal = "." if self.excel else self.decimal.currentData()
+        bom = path.suffix.lower() == ".csv" and bool(self.encoding.currentData())
         return ExportRequest(
             path,
-            ExportOptions(legacy_layout=legacy and not whole, decimal=decimal),
+            ExportOptions(legacy_layout=legacy and not whole, decimal=decimal, bom=bom),
             self.open_after.isChecked(),
             span_s=span,
             whole_session=whole,
@@ -208,7 +236,9 @@ def export_work(
         except ExportCancelled:
             raise JobCancelled() from None
         except ExportError as exc:
-            raise JobError(str(exc)) from None
+            error = JobError(str(exc))
+            error.message = getattr(exc, "message", None)  # translated in the window when it is a Message
+            raise error from None
         return str(request.path)
 
     return work

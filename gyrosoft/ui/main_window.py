@@ -775,6 +775,7 @@ class MainWindow(QMainWindow):
             parent=self,
             recordings_in_session=count,
             decimal=self.prefs.get("export_decimal"),
+            bom=self.prefs.get("export_bom"),
         )
         if rec is None:
             dialog.what.setCurrentIndex(1)
@@ -792,6 +793,7 @@ class MainWindow(QMainWindow):
         )
         if suffix != ".xlsx":
             self.prefs["export_decimal"] = request.options.decimal
+            self.prefs["export_bom"] = dialog.encoding.currentData()
         self.prefs["export_open_after"] = request.open_after
         self._save_pref("export_folder", str(request.path.parent))
         self.run_export(request)
@@ -933,6 +935,8 @@ class MainWindow(QMainWindow):
         self._show_empty()
         self._update_title()
         self._update_actions()
+        if session.storage_note is not None:  # on a network drive: a rollback journal, one writer
+            self.statusBar().showMessage(translated(session.storage_note), 30000)
         summaries = session.recordings()
         if summaries:  # show the latest (select() alone emits nothing if that row was selected already)
             self.browser.select(summaries[-1].id)

@@ -12,7 +12,7 @@ from __future__ import annotations
 from datetime import datetime
 
 import numpy as np
-from PySide6.QtCore import QCoreApplication, Qt, Signal
+from PySide6.QtCore import QCoreApplication, Qt, QTimer, Signal
 from PySide6.QtGui import QKeySequence, QShortcut
 from PySide6.QtWidgets import (
     QAbstractItemView,
@@ -38,6 +38,7 @@ from gyrosoft.ui.readout import format_value
 
 COLUMNS = ("name", "length", "h", "delta", "mean", "state")
 MEAN_CHUNK_ROWS = 1 << 20
+RECOVERY_RETRY_MS = 2000
 
 
 class NotesEdit(QPlainTextEdit):
@@ -56,6 +57,10 @@ class RecordingBrowser(QWidget):
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
+        # A recording its writer left "recording" is recovered once its lock is free, which on
+        # Windows comes a while after the writer died: asked again while one is listed so.
+        self._recovery = QTimer(self, interval=RECOVERY_RETRY_MS, objectName="recovery_retry")
+        self._recovery.timeout.connect(self._retry_recovery)
         self.setObjectName("recording_browser")
         self.session: Session | None = None
         self._ids: list[int] = []
@@ -144,7 +149,13 @@ class RecordingBrowser(QWidget):
     def refresh(self, select: int | None = None) -> None:
         self.save_edits()
         keep = select if select is not None else self.current_id()
+        if self.session is not None:
+            self.session.recover()
         summaries = self.session.recordings() if self.session is not None else []
+        if any(s.state == "recording" for s in summaries):
+            self._recovery.start()
+        else:
+            self._recovery.stop()
         self.table.blockSignals(True)
         self.table.setRowCount(len(summaries))
         self._ids = [s.id for s in summaries]
@@ -155,6 +166,10 @@ class RecordingBrowser(QWidget):
             self.table.selectRow(self._ids.index(keep))
         else:
             self._show_details(None)
+
+    def _retry_recovery(self) -> None:
+        if self.session is not None and self.session.recover():
+            self.refresh()
 
     def _fill(self, row: int, s: RecordingSummary) -> None:
         started = datetime.fromisoformat(s.started_utc).astimezone().strftime("%Y-%m-%d %H:%M:%S")

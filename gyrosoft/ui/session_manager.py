@@ -139,8 +139,10 @@ class SessionManager(QObject):
         return True
 
     def _folder(self) -> Path:
-        folder = Path(self.prefs.get("session_folder", str(Path.home())))
-        return folder if folder.is_dir() else Path.home()
+        """Where Open and Save As start: the last folder used, else the sessions' own folder."""
+        default = data_dir() if data_dir().is_dir() else Path.home()
+        folder = Path(self.prefs.get("session_folder", str(default)))
+        return folder if folder.is_dir() else default
 
     # --- importing -----------------------------------------------------------------------------
     def import_dialog(self, default_rate: float) -> None:
