@@ -283,3 +283,23 @@ def test_other_systems_keep_their_data_folder(monkeypatch, tmp_path):
     monkeypatch.setattr("gyrosoft.settings.sys.platform", "linux")
     monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path / "xdg"))
     assert data_dir() == tmp_path / "xdg" / "gyrosoft"
+
+
+def test_info_says_whether_a_session_is_on_a_network_drive(on_a_share, tmp_path, capsys):
+    import json
+
+    from gyrosoft.cli import main
+
+    Session.create(on_a_share / "shared.gyro").close()
+    assert main(["info", str(on_a_share / "shared.gyro")]) == 0
+    assert json.loads(capsys.readouterr().out)["network_drive"] is True
+
+
+def test_info_says_a_local_session_is_not_on_a_network_drive(tmp_path, capsys):
+    import json
+
+    from gyrosoft.cli import main
+
+    Session.create(tmp_path / "local.gyro").close()
+    assert main(["info", str(tmp_path / "local.gyro")]) == 0
+    assert json.loads(capsys.readouterr().out)["network_drive"] is False

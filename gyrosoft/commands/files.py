@@ -12,6 +12,7 @@ from gyrosoft.commands.signals import stop_on_signals
 from gyrosoft.storage.export import ExportError, ExportOptions, export_recording, writers
 from gyrosoft.storage.importing import import_table
 from gyrosoft.storage.output_check import OutputError, check_output
+from gyrosoft.storage.places import is_remote
 from gyrosoft.storage.reading import FileFormatError
 from gyrosoft.storage.session import Session, SessionError
 from gyrosoft.storage.spans import rows_between
@@ -181,7 +182,9 @@ def info_command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> i
             entry["metadata"] = {"identification": rec.info.device.identification, "counters": rec.counters}
             recordings.append(entry)
         session.close()
-        print_json({"file": str(path), "format": "gyrosoft-session", "recordings": recordings})
+        remote = is_remote(path.resolve())  # then written with a rollback journal, not WAL
+        facts = {"file": str(path), "format": "gyrosoft-session", "network_drive": remote}
+        print_json({**facts, "recordings": recordings})
         interrupted = sum(r["state"] == "interrupted" for r in recordings)
         if interrupted:
             print(

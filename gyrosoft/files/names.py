@@ -22,7 +22,7 @@ RESERVED = frozenset(
 )
 INVALID = '<>:"|?*'
 MAX_PATH = 260  # Windows' limit, the terminating NUL included: at most 259 characters
-#: Room kept for the working files beside the target (".NAME.1a2b3c4d.partial", "-journal").
+# Room kept for the working files beside the target (".NAME.1a2b3c4d.partial", "-journal").
 WORKING_ROOM = 19
 MAX_PATH_CHARS = MAX_PATH - 1 - WORKING_ROOM
 

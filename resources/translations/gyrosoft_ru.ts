@@ -1227,6 +1227,14 @@
         <translation>Запятая: 0,994 (украинский и русский Excel)</translation>
     </message>
     <message>
+        <source>UTF-8 with BOM (for Excel: Cyrillic reads right)</source>
+        <translation>UTF-8 с BOM (для Excel: кириллица читается правильно)</translation>
+    </message>
+    <message>
+        <source>UTF-8 without BOM (for pandas, numpy, MATLAB)</source>
+        <translation>UTF-8 без BOM (для pandas, numpy, MATLAB)</translation>
+    </message>
+    <message>
         <source>Open the file when done</source>
         <translation>Открыть файл по завершении</translation>
     </message>
@@ -1251,12 +1259,39 @@
         <translation>Десятичный знак:</translation>
     </message>
     <message>
+        <source>Encoding:</source>
+        <translation>Кодировка:</translation>
+    </message>
+    <message>
         <source>Excel workbook (*.xlsx)</source>
         <translation>Книга Excel (*.xlsx)</translation>
     </message>
     <message>
         <source>Choose a file in an existing folder.</source>
         <translation>Выберите файл в существующей папке.</translation>
+    </message>
+</context>
+<context>
+    <name>Files</name>
+    <message>
+        <source>{path} is in use by another program (close it in Excel and try again)</source>
+        <translation>{path} открыт другой программой (закройте его в Excel и попробуйте ещё раз)</translation>
+    </message>
+    <message>
+        <source>{name}: {base} is a device name Windows reserves, with any extension; choose another</source>
+        <translation>{name}: {base} — имя устройства, зарезервированное Windows с любым расширением; выберите другое</translation>
+    </message>
+    <message>
+        <source>{name}: Windows does not allow {chars} in a file name</source>
+        <translation>{name}: Windows не допускает {chars} в имени файла</translation>
+    </message>
+    <message>
+        <source>{name}: Windows drops a trailing dot or space from a file name; remove it</source>
+        <translation>{name}: Windows отбрасывает точку или пробел в конце имени файла; уберите их</translation>
+    </message>
+    <message>
+        <source>{name}: the path is {length} characters long; on Windows it can be at most {limit} (choose a shorter folder or name)</source>
+        <translation>{name}: длина пути {length} символов; в Windows — не более {limit} (выберите более короткую папку или имя)</translation>
     </message>
 </context>
 <context>
@@ -3436,6 +3471,10 @@ h = {0:g}°,  δ = {1:g}°</translation>
         <translation>{path}: не удаётся открыть: {reason}</translation>
     </message>
     <message>
+        <source>{file} is on a network drive: it is written with a rollback journal instead of a write-ahead log, so only one program at a time should record into it</source>
+        <translation>{file} находится на сетевом диске: он записывается с журналом отката вместо журнала упреждающей записи, поэтому записывать в него должна только одна программа одновременно</translation>
+    </message>
+    <message>
         <source>{path}: its schema version {version!r} is not a number</source>
         <translation>{path}: его версия схемы {version!r} не является числом</translation>
     </message>
@@ -3601,8 +3640,16 @@ Samples per second per channel:</source>
         <translation>Не удаётся прочитать файл параметров {path}: {reason}; используются значения по умолчанию.</translation>
     </message>
     <message>
+        <source>Settings file {path} is damaged ({reason}) and cannot be set aside ({why}); using defaults.</source>
+        <translation>Файл настроек {path} повреждён ({reason}), и его не удаётся отложить ({why}); используются значения по умолчанию.</translation>
+    </message>
+    <message>
         <source>Settings file {path} is damaged ({reason}); kept it as {kept}, using defaults.</source>
         <translation>Файл параметров {path} повреждён ({reason}); он сохранён как {kept}, используются значения по умолчанию.</translation>
+    </message>
+    <message>
+        <source>Settings not saved to {path}: {reason}.</source>
+        <translation>Настройки не сохранены в {path}: {reason}.</translation>
     </message>
     <message>
         <source>Stored acquisition settings are unusable ({reason}); using defaults.</source>

@@ -1227,6 +1227,14 @@
         <translation>Кома: 0,994 (український і російський Excel)</translation>
     </message>
     <message>
+        <source>UTF-8 with BOM (for Excel: Cyrillic reads right)</source>
+        <translation>UTF-8 з BOM (для Excel: кирилиця читається правильно)</translation>
+    </message>
+    <message>
+        <source>UTF-8 without BOM (for pandas, numpy, MATLAB)</source>
+        <translation>UTF-8 без BOM (для pandas, numpy, MATLAB)</translation>
+    </message>
+    <message>
         <source>Open the file when done</source>
         <translation>Відкрити файл після завершення</translation>
     </message>
@@ -1251,12 +1259,39 @@
         <translation>Десятковий знак:</translation>
     </message>
     <message>
+        <source>Encoding:</source>
+        <translation>Кодування:</translation>
+    </message>
+    <message>
         <source>Excel workbook (*.xlsx)</source>
         <translation>Книга Excel (*.xlsx)</translation>
     </message>
     <message>
         <source>Choose a file in an existing folder.</source>
         <translation>Виберіть файл в існуючій теці.</translation>
+    </message>
+</context>
+<context>
+    <name>Files</name>
+    <message>
+        <source>{path} is in use by another program (close it in Excel and try again)</source>
+        <translation>{path} відкрито іншою програмою (закрийте його в Excel і спробуйте ще раз)</translation>
+    </message>
+    <message>
+        <source>{name}: {base} is a device name Windows reserves, with any extension; choose another</source>
+        <translation>{name}: {base} — ім’я пристрою, зарезервоване Windows з будь-яким розширенням; виберіть інше</translation>
+    </message>
+    <message>
+        <source>{name}: Windows does not allow {chars} in a file name</source>
+        <translation>{name}: Windows не дозволяє {chars} в імені файлу</translation>
+    </message>
+    <message>
+        <source>{name}: Windows drops a trailing dot or space from a file name; remove it</source>
+        <translation>{name}: Windows відкидає крапку або пробіл у кінці імені файлу; приберіть їх</translation>
+    </message>
+    <message>
+        <source>{name}: the path is {length} characters long; on Windows it can be at most {limit} (choose a shorter folder or name)</source>
+        <translation>{name}: шлях має довжину {length} символів; у Windows — не більше {limit} (виберіть коротшу теку або ім’я)</translation>
     </message>
 </context>
 <context>
@@ -3436,6 +3471,10 @@ h = {0:g}°,  δ = {1:g}°</translation>
         <translation>{path}: не вдається відкрити: {reason}</translation>
     </message>
     <message>
+        <source>{file} is on a network drive: it is written with a rollback journal instead of a write-ahead log, so only one program at a time should record into it</source>
+        <translation>{file} лежить на мережевому диску: він записується з журналом відкату замість журналу попереднього запису, тож записувати в нього має лише одна програма водночас</translation>
+    </message>
+    <message>
         <source>{path}: its schema version {version!r} is not a number</source>
         <translation>{path}: його версія схеми {version!r} не є числом</translation>
     </message>
@@ -3601,8 +3640,16 @@ Samples per second per channel:</source>
         <translation>Не вдається прочитати файл параметрів {path}: {reason}; використано типові.</translation>
     </message>
     <message>
+        <source>Settings file {path} is damaged ({reason}) and cannot be set aside ({why}); using defaults.</source>
+        <translation>Файл налаштувань {path} пошкоджено ({reason}), і його не вдається відкласти ({why}); використовуються типові.</translation>
+    </message>
+    <message>
         <source>Settings file {path} is damaged ({reason}); kept it as {kept}, using defaults.</source>
         <translation>Файл параметрів {path} пошкоджено ({reason}); його збережено як {kept}, використано типові.</translation>
+    </message>
+    <message>
+        <source>Settings not saved to {path}: {reason}.</source>
+        <translation>Налаштування не збережено в {path}: {reason}.</translation>
     </message>
     <message>
         <source>Stored acquisition settings are unusable ({reason}); using defaults.</source>
