@@ -89,6 +89,24 @@ def test_an_export_waits_out_a_scanner(short_recording, tmp_path, held_open, no_
     assert len(no_waiting) == 3
 
 
+def test_the_check_before_an_export_waits_out_a_scanner_too(short_recording, tmp_path, held_open, no_waiting):
+    target = tmp_path / "run.xlsx"
+    target.write_bytes(b"old")
+    held_open.scan(target, 2, writes=True)  # denies writing for two looks, then lets go
+    export_recording(short_recording, target)
+    assert target.read_bytes()[:2] == b"PK" and len(no_waiting) == 2
+    assert [op for op, _ in held_open.refused] == ["os.open", "os.open"]
+
+
+def test_an_excel_hold_outlasts_the_checks_retries(short_recording, tmp_path, held_open, no_waiting):
+    target = tmp_path / "run.csv"
+    target.write_bytes(b"old")
+    held_open.hold_as_excel(target)
+    with pytest.raises(ExportError, match="in use by another program"):
+        export_recording(short_recording, target)
+    assert len(no_waiting) == in_use.TRIES - 1 and target.read_bytes() == b"old"
+
+
 def test_a_partial_file_a_scanner_holds_is_still_removed(short_recording, tmp_path, held_open, monkeypatch):
     from gyrosoft.storage import atomic
 

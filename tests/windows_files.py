@@ -35,6 +35,7 @@ class HeldOpen:
         self.excel: set[str] = set()  # held as Excel holds a file: no writing, renaming, deleting
         self.held: set[str] = set()  # held by a program that lets others write (no renaming, deleting)
         self.scans: dict[str, int] = {}  # a scanner's refusals still to come, per path
+        self.write_scans: dict[str, int] = {}  # the same, of opening for writing (a scanner denying it)
         self.refused: list[tuple[str, str]] = []  # (operation, path), in order
 
     def hold_as_excel(self, path) -> None:
@@ -43,13 +44,16 @@ class HeldOpen:
     def hold(self, path) -> None:
         self.held.add(_key(path))
 
-    def scan(self, path, refusals: int) -> None:
-        self.scans[_key(path)] = refusals
+    def scan(self, path, refusals: int, writes: bool = False) -> None:
+        """A scanner holding *path* for its next *refusals* renames or deletes (or, with
+        *writes*, openings for writing)."""
+        (self.write_scans if writes else self.scans)[_key(path)] = refusals
 
     def release(self, path) -> None:
         self.excel.discard(_key(path))
         self.held.discard(_key(path))
         self.scans.pop(_key(path), None)
+        self.write_scans.pop(_key(path), None)
 
     def check_change(self, operation: str, *paths) -> None:
         """Refuse renaming or deleting a held path, as Windows does (WinError 32)."""
@@ -68,7 +72,9 @@ class HeldOpen:
         if isinstance(path, int):
             return
         key = _key(path)
-        if key in self.excel:
+        if key in self.excel or self.write_scans.get(key, 0) > 0:
+            if self.write_scans.get(key, 0) > 0:
+                self.write_scans[key] -= 1
             self.refused.append((operation, key))
             raise PermissionError(13, "Permission denied", os.fspath(path))
 

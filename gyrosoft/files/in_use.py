@@ -52,24 +52,30 @@ def held_open(exc: OSError) -> bool:
     )
 
 
-def check_not_in_use(path: Path) -> None:
+def check_not_in_use(path: Path, tries: int = TRIES) -> None:
     """Raise :class:`FileInUseError` if *path* exists and another program holds it open.
 
     Opening it for writing (appending, and closing at once: neither the file nor its times
     change) is refused exactly when Excel has it open, so an export fails before its work, not
-    after. Windows' C runtime says only "permission denied" then, without the WinError: a file
-    that is not read-only yet refuses writing is taken as held open. Other refusals (a read-only
-    file) are left to the writing, which names them."""
+    after; it is tried again for about a second, as long as a scanner may hold a file. Windows'
+    C runtime says only "permission denied" then, without the WinError: a file that is not
+    read-only yet refuses writing is taken as held open. Other refusals (a read-only file) are
+    left to the writing, which names them."""
     flags = os.O_WRONLY | os.O_APPEND | getattr(os, "O_BINARY", 0) | getattr(os, "O_NONBLOCK", 0)
-    try:
-        fd = os.open(path, flags)
-    except PermissionError as exc:
-        if held_open(exc) or os.access(path, os.W_OK):
-            raise FileInUseError(path) from None
-        return
-    except OSError:  # not there, a folder …: for the caller's own checks
-        return
-    os.close(fd)
+    for attempt in range(tries):
+        try:
+            fd = os.open(path, flags)
+        except PermissionError as exc:
+            if not (held_open(exc) or os.access(path, os.W_OK)):
+                return
+            if attempt == tries - 1:
+                raise FileInUseError(path) from None
+            time.sleep(WAIT_S)  # a scanner lets go within a second; Excel does not
+        except OSError:  # not there, a folder …: for the caller's own checks
+            return
+        else:
+            os.close(fd)
+            return
 
 
 def replace(src: Path, dst: Path, tries: int = TRIES) -> None:
