@@ -12,6 +12,7 @@ from gyrosoft.commands.signals import stop_on_signals
 from gyrosoft.storage.export import ExportError, ExportOptions, export_recording, writers
 from gyrosoft.storage.importing import import_table
 from gyrosoft.storage.output_check import OutputError, check_output
+from gyrosoft.storage.places import is_remote
 from gyrosoft.storage.reading import FileFormatError
 from gyrosoft.storage.session import Session, SessionError
 from gyrosoft.storage.spans import rows_between
@@ -71,6 +72,8 @@ def export_command(args: argparse.Namespace, parser: argparse.ArgumentParser) ->
         parser.error(f"argument OUT: unknown format {out.suffix or '(no extension)'!r}; use {known}")
     if out.resolve() == args.input.resolve():
         parser.error("argument OUT: the same file as IN")
+    if args.bom and suffix != ".csv":
+        parser.error("argument --bom: offered for .csv output only")
     try:
         check_output(out)
     except OutputError as exc:
@@ -121,7 +124,9 @@ def write_output(args: argparse.Namespace, rec, r0: int, r1: int) -> None:
             raise CommandFailed(str(exc)) from None
     else:
         try:
-            export_recording(rec, out, ExportOptions(legacy_layout=args.legacy_layout), rows=(r0, r1))
+            export_recording(
+                rec, out, ExportOptions(legacy_layout=args.legacy_layout, bom=args.bom), rows=(r0, r1)
+            )
         except ExportError as exc:
             raise CommandFailed(str(exc)) from None
 
@@ -177,7 +182,9 @@ def info_command(args: argparse.Namespace, parser: argparse.ArgumentParser) -> i
             entry["metadata"] = {"identification": rec.info.device.identification, "counters": rec.counters}
             recordings.append(entry)
         session.close()
-        print_json({"file": str(path), "format": "gyrosoft-session", "recordings": recordings})
+        remote = is_remote(path.resolve())  # then written with a rollback journal, not WAL
+        facts = {"file": str(path), "format": "gyrosoft-session", "network_drive": remote}
+        print_json({**facts, "recordings": recordings})
         interrupted = sum(r["state"] == "interrupted" for r in recordings)
         if interrupted:
             print(
