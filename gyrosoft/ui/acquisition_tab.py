@@ -26,7 +26,7 @@ from gyrosoft.ui.row_header import RowIndexHeader
 from gyrosoft.ui.table_model import SamplesTableModel
 from gyrosoft.ui.workspace import Workspace
 
-TABLE_EVERY_TICKS = 6  # numbers scrolling by cannot be read: the table follows new rows at 5 Hz
+TABLE_EVERY_TICKS = 12  # numbers scrolling by cannot be read: the table follows new rows at 2.5 Hz
 READOUT_EVERY_TICKS = 8  # statistics while recording: about 4 times a second
 MARKERS_EVERY_TICKS = 10
 INLINE_STATS_ROWS = 2_000_000  # a stored span longer than this is summed in the background
@@ -135,10 +135,16 @@ class AcquisitionTab(QWidget):
         drawn = self.plots.redraw()
         self.ticks += 1
         table_turn = self.ticks % TABLE_EVERY_TICKS == 0 or not running
-        if table_turn and self.table.isVisible() and self.table_model.refresh() and self.table_follows:
-            bar = self.table.verticalScrollBar()  # as scrollToBottom, without its relayout
-            bar.setValue(bar.maximum())
-        elif table_turn and not self.table.isVisible():
+        if table_turn and self.table.isVisible():
+            # New rows and the scroll to them in one repaint of the table, not two.
+            self.table.setUpdatesEnabled(False)
+            try:
+                if self.table_model.refresh() and self.table_follows:
+                    bar = self.table.verticalScrollBar()  # as scrollToBottom, without its relayout
+                    bar.setValue(bar.maximum())
+            finally:
+                self.table.setUpdatesEnabled(True)
+        elif table_turn:
             self.table_model.refresh()
         if running and self.ticks % MARKERS_EVERY_TICKS == 0:
             self.update_markers()

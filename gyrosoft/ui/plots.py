@@ -578,19 +578,18 @@ class LivePlots(pg.GraphicsLayoutWidget):
         return list(self._markers)
 
     def _make_markers(self) -> None:
+        """A curve per kind of marker and plot, made when that kind first shows and then kept:
+        removing and adding scene items at every head turn cost more than the frame drawing."""
+        kinds = {m.kind for m in self._markers}
+        while len(self._marker_lines) < len(self.plots):
+            self._marker_lines.append({})
         for plot, curves in zip(self.plots, self._marker_lines, strict=False):
-            for curve in curves.values():
-                plot.removeItem(curve)
-        self._marker_lines = []
-        self._marker_y = [None] * len(self.plots)
-        for plot in self.plots:
-            curves = {}
             for kind, colour in MARKER_COLOURS.items():
-                if any(m.kind == kind for m in self._markers):
+                if kind in kinds and kind not in curves:
                     curve = pg.PlotCurveItem(pen=pg.mkPen(colour, width=1, style=Qt.PenStyle.DotLine))
                     plot.addItem(curve, ignoreBounds=True)
                     curves[kind] = curve
-            self._marker_lines.append(curves)
+        self._marker_y = [None] * len(self.plots)
         self._marker_times = [m.time_s for m in self._markers]
         self._label_markers(force=True)
 
