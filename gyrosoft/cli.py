@@ -12,6 +12,7 @@ import argparse
 import contextlib
 import io
 import math
+import os
 import re
 import subprocess
 import sys
@@ -348,9 +349,16 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"argument --smoke-test: the file must end in .xlsx (got {args.smoke_test})")
     if args.command is not None:
         try:
-            return args.run(args, args.command_parser)
+            code = args.run(args, args.command_parser)
+            sys.stdout.flush()
+            return code
         except CommandFailed as exc:  # one rule and one style for every command: see docs/cli.md
             print(f"gyrosoft {args.command}: {exc}", file=sys.stderr)
+            return 1
+        except BrokenPipeError:
+            # The reader of the output went away (`… | head`): stop quietly, as a shell tool does;
+            # standard output goes to nowhere so that Python's own last flush cannot fail again.
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
             return 1
     if args.gui_device is not None:
         try:

@@ -134,3 +134,18 @@ def test_comma_decimals_and_a_clipping_warning(tmp_path, capsys):
     captured = capsys.readouterr()
     assert json.loads(captured.out)["clipped_samples"] == [50, 50]
     assert "clipped" in captured.err and "--gain" in captured.err
+
+
+def test_a_reader_that_stops_early_ends_the_command_quietly(tmp_path):
+    """`gyrosoft info … | head` printed a BrokenPipeError traceback when head had gone."""
+    out = tmp_path / "s.gyro"
+    assert (
+        gyrosoft("record", "--device", "sim:pace=fast", "--seconds", "1", "--out", str(out)).returncode == 0
+    )
+    child = subprocess.Popen(
+        [sys.executable, "-m", "gyrosoft", "info", str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE
+    )
+    child.stdout.close()  # the reader is gone before the command writes (its start takes a second)
+    stderr = child.stderr.read().decode()
+    assert child.wait(timeout=120) == 1
+    assert stderr == ""
