@@ -358,3 +358,21 @@ def test_round_trip():
     result = allan_deviation([y], FS, taus="dense")
     again = AllanDeviation.from_json(result.to_json(), FS)
     assert again.to_json() == result.to_json()
+
+
+def test_numba_is_loaded_at_the_first_allan_deviation_not_with_the_window():
+    """numba's import and compiler cost about 50 MB and 0.7 s: the window (which loads the noise
+    tab) and the other commands do not pay them until an Allan deviation is asked for."""
+    code = (
+        "import sys\n"
+        "import gyrosoft.ui.main_window, gyrosoft.cli, gyrosoft.studies.noise\n"
+        "print('numba' in sys.modules)\n"
+        "import numpy as np\n"
+        "from gyrosoft.analysis.noise.allan import allan_deviation\n"
+        "allan_deviation([np.random.default_rng(1).standard_normal(5000)], 100.0)\n"
+        "print('numba' in sys.modules)\n"
+    )
+    env = {**os.environ, "QT_QPA_PLATFORM": "offscreen"}
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["False", "True"]

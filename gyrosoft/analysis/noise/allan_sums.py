@@ -16,15 +16,15 @@ compiled loops (numba) that make one pass per τ over data held in the cache:
   M above 8·M, over blocks of columns of X laid out with M columns as above.
 
 The loops reorder the additions of the sum (vector lanes, per-piece partial sums), nothing else.
-The machine code is cached on disk (see :func:`_compiled`): the first call on a machine compiles
-it (about 5 s; docs/benchmarks.md), later processes load it (0.3 s for numba to start).
+The machine code is cached on disk (see :func:`_compile_kernels`): the first call on a machine
+compiles it (about 5 s; docs/benchmarks.md), later processes load it (0.3 s for numba to start).
 """
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable, Sequence
 
-import numba
 import numpy as np
 
 CHUNK = 1 << 16  # positions per in-cache piece
@@ -34,21 +34,46 @@ FINE_TOP = COARSE_M.bit_length() - 2  # octave levels up to M/2 run along the re
 CENTRE_SAMPLES = 4096  # the data are centred on the mean of about this many, evenly spaced
 FAST = {"reassoc", "contract"}  # vectorised sums of squares (their order of additions only)
 
+_KERNELS: list[tuple[str, bool]] = []  # the loops below, in order (callees before callers)
+_compile_lock = threading.Lock()
+_compiled_yet = False
+
 
 def _compiled(fastmath: bool = False) -> Callable[[Callable], Callable]:
-    """numba.njit, releasing the GIL, its machine code cached on disk where numba finds a
+    """Mark a loop for numba: :func:`_compile_kernels` compiles it at the first Allan deviation."""
+
+    def mark(fn: Callable) -> Callable:
+        _KERNELS.append((fn.__name__, fastmath))
+        return fn
+
+    return mark
+
+
+def _compile_kernels() -> None:
+    """Replace the marked loops by numba's compiled ones, once per process, at the first use.
+
+    numba is imported here and not with the module: its import and compiler cost about 50 MB and
+    0.7 s, which a window that is only recording (it loads the noise tab) should not pay. Each
+    loop is numba.njit, releasing the GIL, its machine code cached on disk where numba finds a
     writable place: beside this file, else the user's cache folder (~/.cache/numba, or under
-    %LOCALAPPDATA% on Windows). Where neither is writable numba refuses to cache (it raises
-    when the function is decorated); the loops are then compiled in each process instead."""
+    %LOCALAPPDATA% on Windows). Where neither is writable numba refuses to cache (it raises when
+    the function is decorated); the loops are then compiled in each process instead. The loops
+    call each other through this module's globals, which numba reads when it compiles a caller.
+    """
+    global _compiled_yet
+    with _compile_lock:
+        if _compiled_yet:
+            return
+        import numba  # late on purpose: see above
 
-    def wrap(fn: Callable) -> Callable:
-        options = {"nogil": True, "fastmath": FAST if fastmath else False}
-        try:
-            return numba.njit(cache=True, **options)(fn)
-        except RuntimeError:  # "cannot cache function …: no locator available for file …"
-            return numba.njit(**options)(fn)
-
-    return wrap
+        space = globals()
+        for name, fastmath in _KERNELS:
+            options = {"nogil": True, "fastmath": FAST if fastmath else False}
+            try:
+                space[name] = numba.njit(cache=True, **options)(space[name])
+            except RuntimeError:  # "cannot cache function …: no locator available for file …"
+                space[name] = numba.njit(**options)(space[name])
+        _compiled_yet = True
 
 
 @_compiled(fastmath=True)
@@ -203,6 +228,7 @@ def allan_sums(runs: Sequence[np.ndarray], ms: np.ndarray, octave: bool) -> tupl
     the mean of all, which would cost a tenth of the time in reading the record once more. The
     large scratch arrays come from numpy, whose big allocations ask the system for huge pages (a
     fresh 80 MB array from numba's allocator costs 25–30 ms in page faults)."""
+    _compile_kernels()
     sums = np.zeros(ms.size)
     counts = np.zeros(ms.size, dtype=np.int64)
     for run in runs:
