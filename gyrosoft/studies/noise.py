@@ -27,14 +27,11 @@ from gyrosoft.analysis.noise.shaping import ShapingFilter, shaping_filter, simul
 from gyrosoft.analysis.noise.spectrum import Spectrum, default_segment, periodogram, welch
 from gyrosoft.analysis.noise.stats import Statistics, Units, mean_of, statistics
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
+from gyrosoft.studies.progress import Cancelled
 from gyrosoft.studies.segments import channel_segments
 
 FORMAT = "gyrosoft-noise-result"
 VERSION = 1
-
-
-class Cancelled(Exception):
-    """The user pressed Cancel; nothing was produced."""
 
 
 @dataclass(frozen=True)
