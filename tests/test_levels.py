@@ -29,6 +29,15 @@ def blocks(rng, total, channels, gaps=()):
     return codes, present, out
 
 
+def assert_stats_of(got, want):
+    """*got* are the statistics of the samples *want* (rows of float64 codes)."""
+    assert got.n == want.shape[0]
+    np.testing.assert_allclose(got.mean, want.mean(0), rtol=1e-12)
+    np.testing.assert_allclose(got.std, want.std(0, ddof=1), rtol=1e-9)
+    np.testing.assert_array_equal(got.min, want.min(0))
+    np.testing.assert_array_equal(got.max, want.max(0))
+
+
 @pytest.mark.parametrize("channels", [1, 4])
 def test_levels_equal_a_direct_envelope_at_every_level(channels):
     rng = np.random.default_rng(5)
@@ -65,11 +74,7 @@ def test_gaps_split_the_runs_and_stats_leave_them_out():
         if want.size == 0:
             assert got is None
             continue
-        assert got.n == want.shape[0]
-        np.testing.assert_allclose(got.mean, want.mean(0), rtol=1e-12)
-        np.testing.assert_allclose(got.std, want.std(0, ddof=1), rtol=1e-9)
-        np.testing.assert_array_equal(got.min, want.min(0))
-        np.testing.assert_array_equal(got.max, want.max(0))
+        assert_stats_of(got, want)
 
 
 def test_stats_of_a_constant_offset_signal_lose_no_precision():
@@ -135,11 +140,7 @@ def test_levels_coarsen_instead_of_growing_and_stay_exact():
     for i0, i1 in ((0, 400_000), (12_345, 387_654), (120_000, 131_000), (100, 900)):
         got = levels.stats(i0, i1, raw)
         want = raw(i0, i1).astype(np.float64)
-        assert got.n == want.shape[0]
-        np.testing.assert_allclose(got.mean, want.mean(0), rtol=1e-12)
-        np.testing.assert_allclose(got.std, want.std(0, ddof=1), rtol=1e-9)
-        np.testing.assert_array_equal(got.min, want.min(0))
-        np.testing.assert_array_equal(got.max, want.max(0))
+        assert_stats_of(got, want)
 
 
 def test_statistics_read_while_the_levels_coarsen_are_still_exact():
