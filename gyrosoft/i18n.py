@@ -33,7 +33,37 @@ class Message:
 
     @property
     def english(self) -> str:
-        return self.text.format(**self.params)
+        if not self.params:  # a sentence without fields is taken as it is, braces and all
+            return self.text
+        params = {k: v.english if isinstance(v, Message) else v for k, v in self.params.items()}
+        return self.text.format(**params)
 
     def __str__(self) -> str:
         return self.english
+
+    def to_json(self) -> dict[str, Any]:
+        """What a stored result keeps: the marked text and its parameters (to translate it
+        later), and the English sentence for readers of the JSON."""
+        params = {k: v.english if isinstance(v, Message) else v for k, v in self.params.items()}
+        return {"context": self.context, "text": self.text, "params": params, "message": self.english}
+
+    @classmethod
+    def from_json(cls, data: Mapping[str, Any], context: str) -> Message:
+        """The inverse of :meth:`to_json`; *context* is the one of results stored before the
+        JSON named it."""
+        return cls(data.get("context", context), data["text"], dict(data.get("params", {})))
+
+
+class MessageError(Exception):
+    """An error whose sentence is a :class:`Message`: ``str()`` is the English the CLI prints,
+    :attr:`message` what the window translates (``gyrosoft.ui.jobs.plain_message`` does).
+
+    Raise it with a Message, or with text marked in the subclass's :attr:`CONTEXT` and its
+    fields: ``DeviceError(QT_TRANSLATE_NOOP("Device", "Cannot open {port}"), port=name)``
+    (tests/test_messages.py checks that every such text is marked, in the right context)."""
+
+    CONTEXT = "Gyrosoft"
+
+    def __init__(self, text: str | Message, /, **params: Any) -> None:
+        self.message = text if isinstance(text, Message) else Message(self.CONTEXT, text, params)
+        super().__init__(self.message.english)

@@ -18,7 +18,7 @@ from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 from typing import Any
 
-from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message, MessageError
 
 CONTEXT = "Settings"
 
@@ -42,6 +42,15 @@ RANGE_PRESETS: tuple[tuple[float, float], ...] = (
     (0.0, 5.0),
     (0.0, 3.3),
 )
+
+
+class SettingValueError(MessageError, ValueError):
+    """A stored or typed-in value that is not a number at all, naming the field."""
+
+    CONTEXT = "Settings"
+
+
+NOT_A_NUMBER = QT_TRANSLATE_NOOP("Settings", "{field}: expected a number, got {raw!r}")
 
 
 @dataclass(frozen=True)
@@ -208,11 +217,11 @@ class AcquisitionSettings:
                 continue
             raw = data[f.name]
             if isinstance(raw, bool):
-                raise ValueError(f"{f.name}: expected a number, got {raw!r}")
+                raise SettingValueError(NOT_A_NUMBER, field=f.name, raw=raw)
             try:
                 values[f.name] = _as_int(raw) if f.type in ("int", int) else float(raw)
             except (TypeError, ValueError):
-                raise ValueError(f"{f.name}: expected a number, got {raw!r}") from None
+                raise SettingValueError(NOT_A_NUMBER, field=f.name, raw=raw) from None
         return replace(cls(), **values)
 
 
@@ -312,7 +321,7 @@ class SettingsFile:
                 QT_TRANSLATE_NOOP(
                     "Settings", "Stored acquisition settings are unusable ({reason}); using defaults."
                 ),
-                {"reason": str(exc)},
+                {"reason": getattr(exc, "message", str(exc))},
             )
         errors = settings.validate()
         if errors:

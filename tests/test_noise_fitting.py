@@ -124,7 +124,7 @@ def test_a_model_with_too_few_points_says_so():
     x = synthesize("white", 64, seed=1)
     spectrum = welch([x], FS, segment=8)
     fit = fitting.fit_psd(spectrum, "exp_cosine_sine")
-    assert not fit.ok and "too few spectral bins" in fit.problem.message
+    assert not fit.ok and "too few spectral bins" in fit.problem.english
     assert fitting.choose([fit]) is None
 
 

@@ -73,7 +73,7 @@ def test_a_general_second_order_model_needs_a_zero():
 
 def test_an_invalid_correlation_function_has_no_filter():
     f = shaping_filter("exp_cosine_sine", {"sigma": 1.0, "mu": MU, "f0": F0, "b": 1.0, "c": 2 * MU / W0})
-    assert not f.valid and f.order is None and "not a valid correlation function" in f.problem.message
+    assert not f.valid and f.order is None and "not a valid correlation function" in f.problem.english
     with pytest.raises(ValueError):
         simulate(f, 10, FS, np.random.default_rng(1))
     assert not shaping_filter("exponential", {"sigma": 1.0, "mu": -1.0}).valid

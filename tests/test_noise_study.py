@@ -108,7 +108,7 @@ def test_the_notes_say_how_much_data_each_part_used():
         [(0, 1 + 1e-3 * rng.standard_normal((3000, 1))), (3100, 1 + 1e-3 * rng.standard_normal((50, 1)))]
     )
     result = run(rec, 0, params=NoiseParams(welch_segment=256, periodogram_max_samples=1000))
-    messages = [n.message for n in result.notes]
+    messages = [n.english for n in result.notes]
     assert any("Welch's estimate used 3000 of 3050 samples" in m for m in messages)
     assert any("periodogram is left out" in m for m in messages)
     assert result.periodogram is None

@@ -13,11 +13,14 @@ from typing import Any, Protocol, runtime_checkable
 import numpy as np
 
 from gyrosoft.acquisition.adc import Conversion
+from gyrosoft.i18n import Message, MessageError
 from gyrosoft.settings import AcquisitionSettings
 
 
-class DeviceError(Exception):
+class DeviceError(MessageError):
     """A device problem the user must see (port gone, device refused the settings…)."""
+
+    CONTEXT = "Device"
 
 
 class EndOfStream(Exception):
@@ -91,9 +94,11 @@ class Device(Protocol):
 
 @runtime_checkable
 class SupportsLink(Protocol):
-    """A device with a link to watch: its counters (the protocol's) and what it is doing."""
+    """A device with a link to watch: its counters (the protocol's) and what it is doing (in
+    English, and as a message the window translates)."""
 
     note: str
+    note_message: Message | None
 
     def link_counters(self) -> dict[str, int]: ...
 

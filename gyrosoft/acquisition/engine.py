@@ -15,6 +15,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from datetime import datetime, timezone
+from typing import Any
 
 from gyrosoft.acquisition.device import (
     Block,
@@ -35,12 +36,13 @@ from gyrosoft.acquisition.recording import (
     RecordingWriteError,
 )
 from gyrosoft.acquisition.ring import RingBuffer
-from gyrosoft.i18n import QT_TRANSLATE_NOOP
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 from gyrosoft.settings import AcquisitionSettings
 
 log = logging.getLogger(__name__)
 
-# Why a run ended, in the words recordings keep; the window shows them translated.
+# Why a run ended, in the words recordings keep (English); the window shows them translated: the
+# state callback and Status.reason carry them as Messages.
 STOPPED_BY_USER = QT_TRANSLATE_NOOP("Engine", "stopped by the user")
 LENGTH_REACHED = QT_TRANSLATE_NOOP("Engine", "recording length reached")
 END_OF_DATA = QT_TRANSLATE_NOOP("Engine", "end of the device's data")
@@ -48,13 +50,26 @@ MEMORY_FULL = QT_TRANSLATE_NOOP(
     "Engine", "the recording filled the memory set aside for it: export it, then start again"
 )
 
-WRITE_FAILED = QT_TRANSLATE_NOOP("Engine", "write error: {0}")
+WRITE_FAILED = QT_TRANSLATE_NOOP("Engine", "write error: {reason}")
+DEVICE_FAILED = QT_TRANSLATE_NOOP("Engine", "device error: {reason}")
+INTERNAL_ERROR = QT_TRANSLATE_NOOP("Engine", "internal error: {reason}")
+INTERNAL_ERROR_SAID = QT_TRANSLATE_NOOP("Engine", "Internal error in acquisition: {reason}")
+NOT_FINISHED = QT_TRANSLATE_NOOP("Engine", "Could not finish writing the recording: {reason}")
 NOT_BACK = QT_TRANSLATE_NOOP(
-    "Engine", "device error: {0}: not back by the end of the recording length ({1:g} s)"
+    "Engine", "device error: {note}: not back by the end of the recording length ({s:g} s)"
 )
 SILENT_TO_THE_END = QT_TRANSLATE_NOOP(
-    "Engine", "device error: the device sent nothing in the last {0:g} s of the recording length"
+    "Engine", "device error: the device sent nothing in the last {s:g} s of the recording length"
 )
+NO_MESSAGE = Message("Engine", "")
+# A link's note, "reconnecting…", once the wait is over (see _out_of_time).
+QT_TRANSLATE_NOOP("Device", "Connection to {port} lost; reconnecting")
+
+
+def said(text: str, /, **params: Any) -> Message:
+    """A stop reason of the engine (*text* one of the marked sentences above)."""
+    return Message("Engine", text, params)
+
 
 READ_TIMEOUT_S = 0.1
 # A recording of a set length ends on the clock this long after that length at the latest, even if
@@ -83,12 +98,15 @@ class Status:
     samples_recorded: int
     samples_lost: int
     elapsed_s: float
-    message: str = ""
+    message: str = ""  # why the run ended, in English (the CLI's words)
     link: dict[str, int] = field(default_factory=dict)  # the device link's counters, if it has a link
     note: str = ""  # what the link is doing now ("reconnecting…"), if anything
+    reason: Message = NO_MESSAGE  # message, translatable
+    note_message: Message | None = None  # note, translatable
 
 
-StateCallback = Callable[[State, str], None]
+#: (state, why): the reason a run ended (or failed), for the window to translate.
+StateCallback = Callable[[State, Message], None]
 
 
 class Engine:
@@ -113,7 +131,7 @@ class Engine:
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
         self._state = State.IDLE
-        self._message = ""
+        self._message = NO_MESSAGE
         self._recorded = 0
         self._lost = 0
         self._next = 0  # recording index expected next
@@ -181,19 +199,22 @@ class Engine:
             samples_recorded=self._recorded,
             samples_lost=self._lost,
             elapsed_s=(end - self._t_start) if self._t_start else 0.0,
-            message=self._message,
+            message=self._message.english,
             link=self.device.link_counters() if isinstance(self.device, SupportsLink) else {},
             note=self.device.note if isinstance(self.device, SupportsLink) else "",
+            reason=self._message,
+            note_message=self.device.note_message if isinstance(self.device, SupportsLink) else None,
         )
 
     # --- the worker ------------------------------------------------------------------------
-    def _set_state(self, state: State, message: str = "") -> None:
+    def _set_state(self, state: State, message: Message = NO_MESSAGE) -> None:
         self._state, self._message = state, message
         if self._on_state is not None:
             self._on_state(state, message)
 
     def _run(self) -> None:
-        reason = STOPPED_BY_USER
+        reason = said(STOPPED_BY_USER)
+        failed = False
         started = False
         try:
             self.info = self.device.open()
@@ -213,33 +234,34 @@ class Engine:
                 try:
                     block = self.device.read_block(READ_TIMEOUT_S)
                 except EndOfStream:
-                    reason = END_OF_DATA
+                    reason = said(END_OF_DATA)
                     break
                 if block is not None:
                     try:
                         self._take(block, target)
                     except RecordingFull:
-                        reason = MEMORY_FULL
+                        reason = said(MEMORY_FULL)
                         break
                 if target is not None and self._next >= target:
-                    reason = LENGTH_REACHED
+                    reason = said(LENGTH_REACHED)
                     break
                 if deadline is not None and time.monotonic() > deadline:
-                    reason = self._out_of_time(target)
+                    failed, reason = True, self._out_of_time(target)
                     break
             else:
-                reason = self._stop_reason
+                reason = said(self._stop_reason)
             self._set_state(State.STOPPING)
             self.device.stop()
         except DeviceError as exc:
-            reason = f"device error: {exc}"
-            self._message = str(exc)
+            failed, reason = True, said(DEVICE_FAILED, reason=exc.message)
+            self._message = exc.message
         except RecordingWriteError as exc:
-            reason = self._message = WRITE_FAILED.format(exc)
+            failed, reason = True, said(WRITE_FAILED, reason=exc.message)
+            self._message = reason
         except Exception as exc:  # a bug must not leave the run hanging: report and end
             log.exception("acquisition failed")
-            reason = f"internal error: {exc!r}"
-            self._message = f"Internal error in acquisition: {exc!r}"
+            failed, reason = True, said(INTERNAL_ERROR, reason=repr(exc))
+            self._message = said(INTERNAL_ERROR_SAID, reason=repr(exc))
         finally:
             self._t_end = time.monotonic()
             try:
@@ -250,18 +272,18 @@ class Engine:
                 try:
                     self.recording.update_counters(self._counters())
                     self.recording.finish(
-                        RecordingEnd(datetime.now(timezone.utc), reason, self._t_end - self._t_start)
+                        RecordingEnd(datetime.now(timezone.utc), reason.english, self._t_end - self._t_start)
                     )
                 except RecordingWriteError as exc:
-                    if not reason.startswith("write error"):  # the first failure is the one to tell
-                        reason = self._message = WRITE_FAILED.format(exc)
+                    if reason.text != WRITE_FAILED:  # the first failure is the one to tell
+                        reason = self._message = said(WRITE_FAILED, reason=exc.message)
+                    failed = True
                 except Exception as exc:  # the run must still end, and say why
                     log.exception("finishing the recording failed")
-                    reason = f"internal error: {exc}"
-                    self._message = f"Could not finish writing the recording: {exc}"
-            failed = reason.startswith(("device error", "internal error", "write error"))
+                    failed, reason = True, said(INTERNAL_ERROR, reason=str(exc))
+                    self._message = said(NOT_FINISHED, reason=str(exc))
             if failed:
-                self._set_state(State.FAILED, self._message or reason)
+                self._set_state(State.FAILED, self._message if self._message.text else reason)
             else:
                 self._set_state(State.FINISHED, reason)
 
@@ -312,13 +334,16 @@ class Engine:
         self._next = index + codes.shape[0]
         self._t_last_block = now
 
-    def _out_of_time(self, target: int) -> str:
+    def _out_of_time(self, target: int) -> Message:
         """The recording length has passed on the clock without its samples: the rest is lost."""
         assert self.stream is not None
         self._record_gap(Gap(self._next, target - self._next, estimated=True), target)
         if isinstance(self.device, SupportsLink) and self.device.note:
-            return NOT_BACK.format(self.device.note.rstrip("…. "), self.settings.length_s)
-        return SILENT_TO_THE_END.format(time.monotonic() - self._t_last_block)
+            note: Message | str = self.device.note.rstrip("…. ")
+            if self.device.note_message is not None:  # its words without the "…" of the wait
+                note = replace(self.device.note_message, text=self.device.note_message.text.rstrip("…. "))
+            return said(NOT_BACK, note=note, s=self.settings.length_s)
+        return said(SILENT_TO_THE_END, s=time.monotonic() - self._t_last_block)
 
     def _counters(self) -> dict[str, int]:
         """The run's counters; the link's own count of lost samples (sequence gaps only) is kept

@@ -19,6 +19,7 @@ import numpy as np
 
 from gyrosoft.acquisition.adc import Conversion
 from gyrosoft.acquisition.device import DeviceInfo, Event, StreamFormat
+from gyrosoft.i18n import MessageError
 from gyrosoft.settings import AcquisitionSettings
 
 
@@ -234,10 +235,12 @@ class RecordingFull(Exception):
     """The recording has filled the memory set aside for it; what it holds is intact."""
 
 
-class RecordingWriteError(Exception):
+class RecordingWriteError(MessageError):
     """The recording could not be stored (a disk full, a medium gone): the run must stop at once.
 
     What was stored before it is intact; the message names the file and the reason."""
+
+    CONTEXT = "Recording"
 
 
 class MemoryRecording(GrowingRecording):

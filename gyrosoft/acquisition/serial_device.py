@@ -24,6 +24,7 @@ from gyrosoft.acquisition.adc import Conversion
 from gyrosoft.acquisition.ascii_lines import AsciiLineParser
 from gyrosoft.acquisition.device import Block, DeviceError, DeviceInfo, StreamFormat
 from gyrosoft.acquisition.protocol import FrameParser, LinkCounters, SequenceTracker
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 from gyrosoft.settings import AcquisitionSettings
 
 IDN_TIMEOUT_S = 0.5  # the contract: no answer within 0.5 s means a listen-only source
@@ -104,6 +105,7 @@ class SerialDevice:
         self._clock = clock
         self.counters = LinkCounters()
         self.note = ""  # what the link is doing, for the status bar ("reconnecting…")
+        self.note_message: Message | None = None  # the same, translatable
         self._port: serial.SerialBase | None = None
         self._commands = False
         self._identification: dict[str, str] = {}
@@ -171,7 +173,9 @@ class SerialDevice:
         try:
             yield
         except (serial.SerialException, OSError) as exc:
-            raise DeviceError(f"{self.name}: {exc}") from exc
+            raise DeviceError(
+                QT_TRANSLATE_NOOP("Device", "{port}: {reason}"), port=self.name, reason=exc
+            ) from exc
 
     def read_block(self, timeout_s: float) -> Block | None:
         if self._queue:
@@ -199,13 +203,27 @@ class SerialDevice:
         if not self._queue and now - self._last_data > self._silence_s():
             if self._bytes_since_valid:
                 raise DeviceError(
-                    f"{self.name}: bytes arrive but no valid frame in {self._silence_s():g} s "
-                    f"({self._bytes_since_valid:,} bytes): wrong baud rate or format? "
-                    f"(baud {self.options.baud}, {self.options.format} format)"
+                    QT_TRANSLATE_NOOP(
+                        "Device",
+                        "{port}: bytes arrive but no valid frame in {s:g} s ({n:,} bytes): wrong baud "
+                        "rate or format? (baud {baud}, {format} format)",
+                    ),
+                    port=self.name,
+                    s=self._silence_s(),
+                    n=self._bytes_since_valid,
+                    baud=self.options.baud,
+                    format=self.options.format,
                 )
             raise DeviceError(
-                f"No data from {self.name} for {self._silence_s():g} s: is the device connected and "
-                f"sending? (baud {self.options.baud}, {self.options.format} format)"
+                QT_TRANSLATE_NOOP(
+                    "Device",
+                    "No data from {port} for {s:g} s: is the device connected and sending? "
+                    "(baud {baud}, {format} format)",
+                ),
+                port=self.name,
+                s=self._silence_s(),
+                baud=self.options.baud,
+                format=self.options.format,
             )
         return self._queue.popleft() if self._queue else None
 
@@ -240,7 +258,9 @@ class SerialDevice:
                 port.rts = o.rts
             port.open()
         except (serial.SerialException, OSError, ValueError) as exc:
-            raise DeviceError(f"Cannot open {o.url}: {exc}") from exc
+            raise DeviceError(
+                QT_TRANSLATE_NOOP("Device", "Cannot open {port}: {reason}"), port=o.url, reason=exc
+            ) from exc
         return port
 
     def _identify(self) -> None:
@@ -266,8 +286,13 @@ class SerialDevice:
         period_us = self._settings.sample_period_s * 1e6
         if abs(period_us - round(period_us)) > 1e-6:
             raise DeviceError(
-                f"{self.name} takes the sample period in whole microseconds; Step/Points gives "
-                f"{period_us:.4f} µs. Choose Step and Points whose ratio is a whole number of µs."
+                QT_TRANSLATE_NOOP(
+                    "Device",
+                    "{port} takes the sample period in whole microseconds; Step/Points gives {us:.4f} µs. "
+                    "Choose Step and Points whose ratio is a whole number of µs.",
+                ),
+                port=self.name,
+                us=period_us,
             )
         self._command(f"CONF {round(period_us)} {self._settings.channels} {self.options.oversample}")
 
@@ -280,18 +305,49 @@ class SerialDevice:
             if self._waited_bytes:
                 # Alive but deaf: a board whose sampling leaves no time for its command input.
                 raise DeviceError(
-                    f"{self.name} kept sending ({self._waited_bytes:,} bytes) but did not answer {name} "
-                    f"within {ANSWER_TIMEOUT_S:g} s: the board is too busy streaming to read commands; "
-                    "choose a longer sample period or less oversampling"
+                    QT_TRANSLATE_NOOP(
+                        "Device",
+                        "{port} kept sending ({n:,} bytes) but did not answer {command} within {s:g} s: "
+                        "the board is too busy streaming to read commands; choose a longer sample "
+                        "period or less oversampling",
+                    ),
+                    port=self.name,
+                    n=self._waited_bytes,
+                    command=name,
+                    s=ANSWER_TIMEOUT_S,
                 )
             raise DeviceError(
-                f"{self.name} did not answer {name} within {ANSWER_TIMEOUT_S:g} s and sent nothing: "
-                "is the board connected, running its firmware, and is this its port?"
+                QT_TRANSLATE_NOOP(
+                    "Device",
+                    "{port} did not answer {command} within {s:g} s and sent nothing: is the board "
+                    "connected, running its firmware, and is this its port?",
+                ),
+                port=self.name,
+                command=name,
+                s=ANSWER_TIMEOUT_S,
             )
         if answer.startswith("ERR"):
-            raise DeviceError(f"{self.name} refused {command!r}: {answer[3:].strip() or 'no reason given'}")
+            why = answer[3:].strip()
+            if not why:
+                raise DeviceError(
+                    QT_TRANSLATE_NOOP("Device", "{port} refused {command!r}: no reason given"),
+                    port=self.name,
+                    command=command,
+                )
+            # The board's own words follow, untranslated: they are the firmware's.
+            raise DeviceError(
+                QT_TRANSLATE_NOOP("Device", "{port} refused {command!r}: {reason}"),
+                port=self.name,
+                command=command,
+                reason=why,
+            )
         if not answer.startswith("OK"):
-            raise DeviceError(f"{self.name} answered {command.split()[0]} with {answer!r}, not OK or ERR")
+            raise DeviceError(
+                QT_TRANSLATE_NOOP("Device", "{port} answered {command} with {answer!r}, not OK or ERR"),
+                port=self.name,
+                command=command.split()[0],
+                answer=answer,
+            )
         return answer
 
     def _read_answer(self, timeout_s: float, discard: bool = False) -> str | None:
@@ -365,8 +421,16 @@ class SerialDevice:
             channels = frame.codes.shape[1]
             if channels != self._format.channels or frame.bits != self.options.bits:
                 raise DeviceError(
-                    f"{self.name} sends {channels} channels of {frame.bits}-bit codes; the settings say "
-                    f"{self._format.channels} channels of {self.options.bits} bits"
+                    QT_TRANSLATE_NOOP(
+                        "Device",
+                        "{port} sends {channels} channels of {bits}-bit codes; the settings say "
+                        "{set_channels} channels of {set_bits} bits",
+                    ),
+                    port=self.name,
+                    channels=channels,
+                    bits=frame.bits,
+                    set_channels=self._format.channels,
+                    set_bits=self.options.bits,
                 )
             first, new_segment = self._tracker.place(frame)
             self._emit(first, frame.codes, new_segment)
@@ -412,8 +476,17 @@ class SerialDevice:
     def _lost(self, exc: Exception) -> None:
         self.close()
         if not self.options.reconnect:
-            raise DeviceError(f"Lost the connection to {self.name}: {exc}") from exc
-        self.note = f"Connection to {self.name} lost; reconnecting…"
+            raise DeviceError(
+                QT_TRANSLATE_NOOP("Device", "Lost the connection to {port}: {reason}"),
+                port=self.name,
+                reason=exc,
+            ) from exc
+        self.note_message = Message(
+            "Device",
+            QT_TRANSLATE_NOOP("Device", "Connection to {port} lost; reconnecting…"),
+            {"port": self.name},
+        )
+        self.note = self.note_message.english
         self._next_reconnect = self._clock()
 
     def _try_reconnect(self, timeout_s: float) -> None:
@@ -427,7 +500,9 @@ class SerialDevice:
             self._port = self._open()
             self._identify()
             if was_commands and not self._commands:
-                raise DeviceError("the board did not answer yet")  # still booting: try again
+                raise DeviceError(
+                    QT_TRANSLATE_NOOP("Device", "the board did not answer yet")
+                )  # still booting: try again
             if self._commands:
                 self._send_conf()
                 self._command("START")
@@ -437,4 +512,4 @@ class SerialDevice:
             return
         self._reset_stream()
         self._restarted = True  # the first block after this begins a new segment
-        self.note = ""
+        self.note, self.note_message = "", None

@@ -18,6 +18,7 @@ from gyrosoft.acquisition.device import Block, DeviceError, DeviceInfo, Event, S
 from gyrosoft.acquisition.pacing import Pacer
 from gyrosoft.acquisition.sim_model import BenchModel, SimParams
 from gyrosoft.bench import specific_force
+from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.settings import AcquisitionSettings
 
 FAST_BLOCK_SAMPLES = 8192
@@ -36,7 +37,9 @@ class SimulatorDevice:
         self._clock, self._sleep = clock, sleep  # replaceable, to test pacing without waiting
         problems = self.params.validate()
         if problems:
-            raise DeviceError("Simulator: " + "; ".join(problems))
+            raise DeviceError(
+                QT_TRANSLATE_NOOP("Device", "Simulator: {problems}"), problems="; ".join(problems)
+            )
         # The seed actually used is recorded with every run, so that any run can be redone.
         self.entropy = self.params.seed if self.params.seed is not None else secrets.randbits(31)
         self._lock = threading.Lock()
@@ -95,7 +98,7 @@ class SimulatorDevice:
 
     def start(self) -> None:
         if self._format is None:
-            raise DeviceError("Simulator: configure() must come before start()")
+            raise DeviceError(QT_TRANSLATE_NOOP("Device", "Simulator: configure() must come before start()"))
         self._model = BenchModel(
             self.params, self._format.channels, self._format.sample_rate_hz, self.entropy
         )
@@ -107,7 +110,7 @@ class SimulatorDevice:
 
     def read_block(self, timeout_s: float) -> Block | None:
         if self._model is None or self._format is None:
-            raise DeviceError("Simulator: read_block() before start()")
+            raise DeviceError(QT_TRANSLATE_NOOP("Device", "Simulator: read_block() before start()"))
         if self._pacer is None:
             n = FAST_BLOCK_SAMPLES
         else:

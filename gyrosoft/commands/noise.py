@@ -220,11 +220,11 @@ def noise_summary(path: Path, r: NoiseResult) -> str:
                 + (f" {UNITS[s]}" if UNITS[s] != "1" else "")
                 for s in SYMBOLS[f.model]
             )
-            aic = f"AIC {f.aic:.1f}" if f.ok else f"not fitted: {f.problem.message if f.problem else ''}"
+            aic = f"AIC {f.aic:.1f}" if f.ok else f"not fitted: {f.problem.english if f.problem else ''}"
             lines.append(f"  {f.model:18s} {aic:>12s}   {values}{mark}")
     if r.shaping is not None:
         lines.append(f"shaping filter ({r.shaping.model}): {r.shaping.equation}")
-    lines += [f"note: {p.message}" for p in r.notes]
+    lines += [f"note: {p.english}" for p in r.notes]
     return "\n".join(lines)
 
 
@@ -252,5 +252,5 @@ def allan_summary(path: Path, r: NoiseResult) -> str:
             bound = " (an upper bound: the curve still falls at the longest τ)" if term.upper_bound else ""
             where = f" at τ = {term.read_at_tau_s:.4g} s{bound}"
         lines.append(f"{term.name}: {_g(term.value)} {term.unit}{where}{_converted(term, a.units)}")
-    lines += [f"note: {p.message}" for p in r.notes]
+    lines += [f"note: {p.english}" for p in r.notes]
     return "\n".join(lines)

@@ -17,14 +17,17 @@ import numpy as np
 from gyrosoft.acquisition.adc import Conversion
 from gyrosoft.acquisition.recording import RecordingView, Snapshot
 from gyrosoft.channels import ChannelSpec
+from gyrosoft.i18n import MessageError
 from gyrosoft.storage.metadata import metadata_rows
 
 Progress = Callable[[int, int], None]  # (rows done, rows in all)
 CHUNK_ROWS = 65536
 
 
-class ExportError(Exception):
+class ExportError(MessageError):
     """An export that cannot be done; the message says why and names the file."""
+
+    CONTEXT = "Export"
 
 
 class ExportCancelled(Exception):

@@ -12,10 +12,11 @@ from collections.abc import Callable
 from pathlib import Path
 
 from gyrosoft.acquisition.recording import RecordingView
+from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.storage.chunks import ChunkReader, ExportCancelled, ExportError, ExportOptions, Progress
 from gyrosoft.storage.csv_export import write_csv
 from gyrosoft.storage.mat_export import write_mat
-from gyrosoft.storage.output_check import OutputError, check_output, reason
+from gyrosoft.storage.output_check import CANNOT_WRITE, OutputError, check_output, reason
 from gyrosoft.storage.text_export import write_text
 from gyrosoft.storage.xlsx_export import write_xlsx
 
@@ -47,22 +48,31 @@ def export_recording(
     writer = writers().get(path.suffix.lower())
     if writer is None:
         raise ExportError(
-            f"{path.name}: unknown export format {path.suffix or '(no extension)'!r}; "
-            f"use one of {', '.join(sorted(writers()))}"
+            QT_TRANSLATE_NOOP("Export", "{file}: unknown export format {suffix!r}; use one of {known}"),
+            file=path.name,
+            suffix=path.suffix or "(no extension)",
+            known=", ".join(sorted(writers())),
         )
     if rec.info is None or rec.n_samples == 0:
-        raise ExportError(f"{path.name}: the recording holds no samples yet")
+        raise ExportError(
+            QT_TRANSLATE_NOOP("Export", "{file}: the recording holds no samples yet"), file=path.name
+        )
     try:
         check_output(path)
     except OutputError as exc:
-        raise ExportError(str(exc)) from None
+        raise ExportError(exc.message) from None
     if options.legacy_layout and path.suffix.lower() != ".xlsx":
-        raise ExportError(f"{path.name}: the old program's layout is offered for .xlsx only")
+        raise ExportError(
+            QT_TRANSLATE_NOOP("Export", "{file}: the old program's layout is offered for .xlsx only"),
+            file=path.name,
+        )
     reader = ChunkReader(rec, progress, cancel, rows=rows)
     if reader.total == 0:
-        raise ExportError(f"{path.name}: the span chosen holds no samples")
+        raise ExportError(
+            QT_TRANSLATE_NOOP("Export", "{file}: the span chosen holds no samples"), file=path.name
+        )
     try:
         writer(reader, path, options)
     except OSError as exc:
-        raise ExportError(f"{path}: cannot be written: {reason(exc)}") from None
+        raise ExportError(CANNOT_WRITE, file=path, reason=reason(exc)) from None
     return path

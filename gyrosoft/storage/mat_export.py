@@ -27,6 +27,7 @@ import numpy as np
 
 from gyrosoft.acquisition.adc import Conversion
 from gyrosoft.acquisition.recording import default_memory_budget
+from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.chunks import ChunkReader, ExportError, ExportOptions
 from gyrosoft.storage.metadata import as_text
@@ -49,15 +50,28 @@ def write_mat(reader: ChunkReader, path: Path, options: ExportOptions) -> None:
     has_codes = isinstance(rec.conversion, Conversion)
     if 8 * n * channels >= MAT5_MAX_VARIABLE_BYTES:
         raise ExportError(
-            f"{path.name}: {n:,} samples × {channels} channels are too many for a MATLAB format 5 file "
-            f"(4 GiB a variable); export a time span, or use .csv"
+            QT_TRANSLATE_NOOP(
+                "Export",
+                "{file}: {n:,} samples × {channels} channels are too many for a MATLAB format 5 file "
+                "(4 GiB a variable); export a time span, or use .csv",
+            ),
+            file=path.name,
+            n=n,
+            channels=channels,
         )
     need, budget = memory_needed(n, channels, has_codes), default_memory_budget()
     if need > budget:
         raise ExportError(
-            f"{path.name}: a .mat export of {n:,} samples needs about {need / 2**30:.1f} GiB of memory, "
-            f"more than the {budget / 2**30:.1f} GiB allowed (half of this machine's); export a time "
-            "span, or use .csv, which streams"
+            QT_TRANSLATE_NOOP(
+                "Export",
+                "{file}: a .mat export of {n:,} samples needs about {need:.1f} GiB of memory, more than "
+                "the {budget:.1f} GiB allowed (half of this machine's); export a time span, or use "
+                ".csv, which streams",
+            ),
+            file=path.name,
+            n=n,
+            need=need / 2**30,
+            budget=budget / 2**30,
         )
     time_s = np.empty((n, 1), dtype=np.float64)
     volts = np.empty((n, channels), dtype=np.float64)

@@ -13,27 +13,35 @@ import os
 import secrets
 from pathlib import Path
 
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message, MessageError
+
 DEFAULT_NAME_MAX = 255  # bytes (POSIX file systems) or UTF-16 units (NTFS): the common limit
+CANNOT_WRITE = QT_TRANSLATE_NOOP("Export", "{file}: cannot be written: {reason}")
 
 
-class OutputError(Exception):
+class OutputError(MessageError):
     """The file cannot be written there; the message names the file and the reason."""
 
+    CONTEXT = "Export"
 
-def reason(exc: OSError) -> str:
-    """The user's words for why a file could not be written."""
+
+def reason(exc: OSError) -> Message:
+    """The user's words for why a file could not be written (the system's own, untranslated,
+    for a cause not listed here)."""
     words = {
-        errno.ENOSPC: "the disk is full",
-        errno.EFBIG: "the disk is full (or the file grew past the largest the system allows)",
-        errno.EROFS: "the folder is on a read-only medium",
-        errno.EACCES: "no permission to write in that folder",
-        errno.EPERM: "no permission to write in that folder",
-        errno.ENAMETOOLONG: "the file name is too long",
-        errno.EISDIR: "that is a folder, not a file",
-        errno.ENOENT: "the folder does not exist",
-        errno.EDQUOT: "the disk quota is used up",
+        errno.ENOSPC: QT_TRANSLATE_NOOP("Export", "the disk is full"),
+        errno.EFBIG: QT_TRANSLATE_NOOP(
+            "Export", "the disk is full (or the file grew past the largest the system allows)"
+        ),
+        errno.EROFS: QT_TRANSLATE_NOOP("Export", "the folder is on a read-only medium"),
+        errno.EACCES: QT_TRANSLATE_NOOP("Export", "no permission to write in that folder"),
+        errno.EPERM: QT_TRANSLATE_NOOP("Export", "no permission to write in that folder"),
+        errno.ENAMETOOLONG: QT_TRANSLATE_NOOP("Export", "the file name is too long"),
+        errno.EISDIR: QT_TRANSLATE_NOOP("Export", "that is a folder, not a file"),
+        errno.ENOENT: QT_TRANSLATE_NOOP("Export", "the folder does not exist"),
+        errno.EDQUOT: QT_TRANSLATE_NOOP("Export", "the disk quota is used up"),
     }
-    return words.get(exc.errno or 0, exc.strerror or str(exc))
+    return Message("Export", words.get(exc.errno or 0, exc.strerror or str(exc)))
 
 
 def name_max(folder: Path) -> int:
@@ -52,21 +60,30 @@ def check_output(path: Path) -> None:
     try:
         folder_there = folder.is_dir()
     except OSError as exc:  # a folder name too long, or a file in the way
-        raise OutputError(f"{path}: cannot be written: {reason(exc)}") from None
+        raise OutputError(CANNOT_WRITE, file=path, reason=reason(exc)) from None
     if not folder_there:
-        raise OutputError(f"{path}: the folder {folder} does not exist")
+        raise OutputError(
+            QT_TRANSLATE_NOOP("Export", "{file}: the folder {folder} does not exist"),
+            file=path,
+            folder=folder,
+        )
     limit = name_max(folder)
     size = len(path.name.encode("utf-8")) if os.name == "posix" else len(path.name)
     if size > limit:
         raise OutputError(
-            f"{path.name[:40]}…: the file name is too long ({size} characters; at most {limit})"
+            QT_TRANSLATE_NOOP(
+                "Export", "{file}…: the file name is too long ({size} characters; at most {limit})"
+            ),
+            file=path.name[:40],
+            size=size,
+            limit=limit,
         )
     if path.is_dir():
-        raise OutputError(f"{path}: that is a folder, not a file")
+        raise OutputError(QT_TRANSLATE_NOOP("Export", "{file}: that is a folder, not a file"), file=path)
     probe = folder / f".gyrosoft-write-check.{secrets.token_hex(4)}"
     try:
         fd = os.open(probe, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
     except OSError as exc:
-        raise OutputError(f"{path}: cannot be written: {reason(exc)}") from None
+        raise OutputError(CANNOT_WRITE, file=path, reason=reason(exc)) from None
     os.close(fd)
     os.unlink(probe)

@@ -25,6 +25,7 @@ from typing import Any, TypeVar
 import numpy as np
 
 from gyrosoft.acquisition.adc import Conversion, VoltsAsRecorded
+from gyrosoft.i18n import MessageError
 from gyrosoft.settings import MAX_CHANNELS
 from gyrosoft.storage.metadata import VOLTS_RULE
 
@@ -43,8 +44,10 @@ XML_PROLOGUE_BYTES = 64 << 10  # where a DOCTYPE (and so an entity definition) w
 _DTD_MARKERS = tuple(m.encode(enc) for m in ("<!DOCTYPE", "<!ENTITY") for enc in ("ascii", "utf-16-le"))
 
 
-class FileFormatError(ValueError):
+class FileFormatError(MessageError, ValueError):
     """A file that cannot be read as a recording; the message names the file and the place."""
+
+    CONTEXT = "Import"
 
 
 @dataclass(frozen=True)

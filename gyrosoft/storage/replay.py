@@ -14,6 +14,7 @@ import numpy as np
 
 from gyrosoft.acquisition.device import Block, DeviceError, DeviceInfo, EndOfStream, StreamFormat
 from gyrosoft.acquisition.pacing import Pacer
+from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.settings import AcquisitionSettings
 from gyrosoft.storage.reading import FileFormatError, LoadedRecording, read_recording
 
@@ -35,7 +36,11 @@ class ReplayDevice:
         try:
             self._file = read_recording(self.path)
         except (FileFormatError, OSError) as exc:
-            raise DeviceError(f"Cannot replay {self.path}: {exc}") from exc
+            raise DeviceError(
+                QT_TRANSLATE_NOOP("Device", "Cannot replay {file}: {reason}"),
+                file=self.path,
+                reason=getattr(exc, "message", exc),
+            ) from exc
         meta = self._file.metadata
         return DeviceInfo(
             kind="replay",

@@ -35,7 +35,7 @@ from gyrosoft.acquisition.recording import (
     snapshot_of,
 )
 from gyrosoft.analysis.envelope import Run, bin_size_for, coarsen_envelope, minmax_envelope
-from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, MessageError
 from gyrosoft.settings import AcquisitionSettings
 from gyrosoft.storage.filelock import FileLock
 from gyrosoft.storage.output_check import OutputError, check_output, reason
@@ -61,13 +61,11 @@ RECOVERED_REASON = "recovered after the program ended unexpectedly"
 INTERRUPTED_REASON = "the program recording it ended unexpectedly (not yet marked recovered)"
 
 
-class SessionError(Exception):
+class SessionError(MessageError):
     """A session file that cannot be used: :attr:`message` names the file and the reason,
     translatably (the window translates it; ``str()`` is the English the CLI prints)."""
 
-    def __init__(self, text: str, /, **params: Any) -> None:
-        self.message = Message("Session", text, params)
-        super().__init__(self.message.english)
+    CONTEXT = "Session"
 
 
 @dataclass(frozen=True)

@@ -27,6 +27,8 @@ from pathlib import Path
 
 import numpy as np
 
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
+
 FORMAT = "Gyrosoft session"
 SCHEMA_VERSION = 2
 CHUNK_ROWS = 65536
@@ -210,14 +212,16 @@ def is_busy(exc: sqlite3.Error) -> bool:
     return "locked" in text or "busy" in text
 
 
-def write_failure(exc: sqlite3.Error) -> str:
+def write_failure(exc: sqlite3.Error) -> Message:
     """The user's words for why SQLite could not write: "the disk is full" above all."""
     code = getattr(exc, "sqlite_errorcode", 0) & 0xFF
     text = str(exc)
     if code == sqlite3.SQLITE_FULL or "full" in text:
-        return f"the disk is full ({text})"
+        return Message("Session", QT_TRANSLATE_NOOP("Session", "the disk is full ({text})"), {"text": text})
     if code == sqlite3.SQLITE_READONLY or "readonly" in text:
-        return f"the file can no longer be written ({text})"
+        words = QT_TRANSLATE_NOOP("Session", "the file can no longer be written ({text})")
+        return Message("Session", words, {"text": text})
     if code == sqlite3.SQLITE_IOERR or "I/O" in text:
-        return f"the disk could not be written: full or failing ({text})"
-    return text
+        words = QT_TRANSLATE_NOOP("Session", "the disk could not be written: full or failing ({text})")
+        return Message("Session", words, {"text": text})
+    return Message("Session", text)

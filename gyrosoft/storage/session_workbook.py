@@ -20,6 +20,7 @@ from openpyxl import Workbook
 
 from gyrosoft.acquisition.recording import RecordingView, head_angles
 from gyrosoft.analysis.levels import CodeStats, StatsAccumulator
+from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.chunks import ChunkReader, ExportCancelled, ExportError, ExportOptions
 from gyrosoft.storage.metadata import as_text
@@ -61,9 +62,15 @@ def write_session_workbook(
     """Write *recordings* to one workbook at *path*; returns the summary's rows."""
     path = Path(path)
     if not recordings:
-        raise ExportError(f"{path.name}: the session holds no recordings")
+        raise ExportError(
+            QT_TRANSLATE_NOOP("Export", "{file}: the session holds no recordings"), file=path.name
+        )
     if not path.parent.is_dir():
-        raise ExportError(f"{path}: the folder {path.parent} does not exist")
+        raise ExportError(
+            QT_TRANSLATE_NOOP("Export", "{file}: the folder {folder} does not exist"),
+            file=path,
+            folder=path.parent,
+        )
     total = sum(r.n_samples for r in recordings)
     done = 0
     wb = Workbook(write_only=True)
@@ -91,7 +98,10 @@ def write_session_workbook(
                 number_like = isinstance(value, (int, float)) and not isinstance(value, bool)
                 meta_rows.append([title, key, value if number_like else as_text(value)])
         if not rows:
-            raise ExportError(f"{path.name}: no recording of the session holds samples")
+            raise ExportError(
+                QT_TRANSLATE_NOOP("Export", "{file}: no recording of the session holds samples"),
+                file=path.name,
+            )
         _summary(summary_sheet, rows, options)
         meta = wb.create_sheet("Metadata")
         meta.append(["sheet", "key", "value"])
@@ -107,7 +117,9 @@ def write_session_workbook(
         with atomic_output(path) as tmp:
             wb.save(tmp)
     except OSError as exc:
-        raise ExportError(f"{path}: {exc.strerror or exc}") from exc
+        raise ExportError(
+            QT_TRANSLATE_NOOP("Export", "{file}: {reason}"), file=path, reason=exc.strerror or exc
+        ) from exc
     return rows
 
 

@@ -32,6 +32,7 @@ from gyrosoft.acquisition.recording import (
     RecordingWriteError,
 )
 from gyrosoft.analysis.envelope import minmax_envelope
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 from gyrosoft.storage.filelock import FileLock
 from gyrosoft.storage.session_schema import (
     CHUNK_ROWS,
@@ -98,7 +99,7 @@ class SessionWriter(GrowingRecording):
         self._pending_events: list[Event] = []
         self._last_commit = 0.0
         self._committed_rows = 0  # rows per channel in the file as of the last commit
-        self._failure: str | None = None  # why a commit failed (not busy): nothing more is written
+        self._failure: Message | None = None  # why a commit failed (not busy): nothing more is written
         self._readers = threading.local()
 
     # --- RecordingSink (the worker thread) ---------------------------------------------------
@@ -112,7 +113,9 @@ class SessionWriter(GrowingRecording):
                 self._con.close()
                 self._con = None
             raise SessionWriteError(
-                f"{self.path.name}: cannot start a recording: {write_failure(exc)}"
+                QT_TRANSLATE_NOOP("Recording", "{file}: cannot start a recording: {reason}"),
+                file=self.path.name,
+                reason=write_failure(exc),
             ) from None
         self._last_commit = time.monotonic()
 
@@ -147,7 +150,9 @@ class SessionWriter(GrowingRecording):
             lock = FileLock(lock_path(self.path, self.recording_id))
             if not lock.acquire():
                 raise SessionWriteError(
-                    f"{self.path.name}: recording {self.recording_id} is locked by another program"
+                    QT_TRANSLATE_NOOP("Recording", "{file}: recording {id} is locked by another program"),
+                    file=self.path.name,
+                    id=self.recording_id,
                 )
             self._file_lock = lock
             con.execute("COMMIT")
@@ -216,8 +221,14 @@ class SessionWriter(GrowingRecording):
                     if attempt == FINAL_COMMIT_TRIES - 1:
                         unsaved = self._rows - self._committed_rows
                         raise SessionWriteError(
-                            f"{self.path.name}: up to {unsaved:,} samples could not be written ({exc}); "
-                            "the rest is in the file"
+                            QT_TRANSLATE_NOOP(
+                                "Recording",
+                                "{file}: up to {n:,} samples could not be written ({reason}); "
+                                "the rest is in the file",
+                            ),
+                            file=self.path.name,
+                            n=unsaved,
+                            reason=str(exc),
                         ) from None
         finally:
             if self._con is not None:
@@ -244,8 +255,15 @@ class SessionWriter(GrowingRecording):
         assert self.info is not None
         kept = self._committed_rows
         return SessionWriteError(
-            f"{self.path.name}: {self._failure}; the recording stopped: the {kept:,} samples per channel "
-            f"({kept / self.info.stream.sample_rate_hz:.1f} s) committed before are kept in the file"
+            QT_TRANSLATE_NOOP(
+                "Recording",
+                "{file}: {reason}; the recording stopped: the {n:,} samples per channel ({s:.1f} s) "
+                "committed before are kept in the file",
+            ),
+            file=self.path.name,
+            reason=self._failure,
+            n=kept,
+            s=kept / self.info.stream.sample_rate_hz,
         )
 
     def _mark_ended(self, end: RecordingEnd) -> None:

@@ -22,11 +22,11 @@ from gyrosoft.analysis.noise import fitting
 from gyrosoft.analysis.noise.allan import DEFAULT_CONFIDENCE, AllanDeviation, allan_deviation
 from gyrosoft.analysis.noise.correlation import Autocorrelation, autocorrelation
 from gyrosoft.analysis.noise.models import MODEL_NAMES
-from gyrosoft.analysis.noise.problems import NoiseError, Problem
+from gyrosoft.analysis.noise.problems import NoiseError, problem_from_json
 from gyrosoft.analysis.noise.shaping import ShapingFilter, shaping_filter, simulate
 from gyrosoft.analysis.noise.spectrum import Spectrum, default_segment, periodogram, welch
 from gyrosoft.analysis.noise.stats import Statistics, Units, mean_of, statistics
-from gyrosoft.i18n import QT_TRANSLATE_NOOP
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 from gyrosoft.studies.segments import channel_segments
 
 FORMAT = "gyrosoft-noise-result"
@@ -122,7 +122,7 @@ class NoiseResult:
     fits: fitting.ModelComparison | None = None
     shaping: ShapingFilter | None = None
     allan: AllanDeviation | None = None
-    notes: tuple[Problem, ...] = field(default_factory=tuple)
+    notes: tuple[Message, ...] = field(default_factory=tuple)
 
     @property
     def best(self) -> str | None:
@@ -164,7 +164,7 @@ class NoiseResult:
             fits=fitting.ModelComparison.from_json(data) if spectra and data.get("models") else None,
             shaping=ShapingFilter.from_json(data["shaping_filter"]) if data.get("shaping_filter") else None,
             allan=AllanDeviation.from_json(data, fs) if "tau_s" in data else None,
-            notes=tuple(Problem.from_json(n) for n in data.get("notes", [])),
+            notes=tuple(problem_from_json(n) for n in data.get("notes", [])),
         )
 
 
@@ -239,7 +239,7 @@ def run(
     )
     stats = statistics(runs, params.histogram_bins, params.units, recording.conversion.lsb_volts)
     steps.finish("stats")
-    notes: list[Problem] = []
+    notes: list[Message] = []
     result = NoiseResult(params, data, stats)
     if params.spectra:
         part = spectra(runs, fs, params, progress=steps.within("spectra"), cancel=cancel)
@@ -267,7 +267,8 @@ def run(
         )
         if result.allan.n_samples_used < read.n_rows:
             notes.append(
-                Problem(
+                Message(
+                    "Noise",
                     QT_TRANSLATE_NOOP(
                         "Noise", "the Allan deviation used {used} of {total} samples (runs too short for 2τ0)"
                     ),
@@ -292,7 +293,7 @@ class Spectra:
     periodogram: Spectrum | None
     fits: fitting.ModelComparison
     shaping: ShapingFilter | None
-    notes: tuple[Problem, ...]
+    notes: tuple[Message, ...]
 
 
 def spectra(
@@ -307,7 +308,7 @@ def spectra(
     data allow) unless ``params`` says; the ACF fits use lags up to the frame's length."""
     steps = _Steps({"acf": 1.0, "welch": 1.0, "periodogram": 0.5, "fits": 3.0}, progress, cancel)
     p = params
-    notes: list[Problem] = []
+    notes: list[Message] = []
     mean = mean_of(runs)
     longest = max(r.size for r in runs)
     if longest < 4:
@@ -323,7 +324,8 @@ def spectra(
     total = sum(r.size for r in runs)
     if spec.n_samples_used < total:
         notes.append(
-            Problem(
+            Message(
+                "Noise",
                 QT_TRANSLATE_NOOP(
                     "Noise",
                     "Welch's estimate used {used} of {total} samples (stretches shorter than a frame)",
@@ -337,7 +339,8 @@ def spectra(
         pgram = periodogram(runs, fs, mean=mean)
     else:
         notes.append(
-            Problem(
+            Message(
+                "Noise",
                 QT_TRANSLATE_NOOP(
                     "Noise", "the periodogram is left out: {n} samples are more than {limit} (Welch's stands)"
                 ),

@@ -14,13 +14,15 @@ from PySide6.QtCore import QObject, Signal
 from gyrosoft.acquisition.device import Device, SupportsHead
 from gyrosoft.acquisition.engine import Engine, State
 from gyrosoft.acquisition.recording import RecordingSink
+from gyrosoft.i18n import Message
 from gyrosoft.settings import AcquisitionSettings
 
 
 class Acquisition(QObject):
-    #: (state, message) on the GUI thread: RUNNING once data flows, FINISHED or FAILED at the end.
-    state_changed = Signal(object, str)
-    _from_worker = Signal(object, str)
+    #: (state, why: a Message) on the GUI thread: RUNNING once data flows, FINISHED or FAILED at
+    #: the end.
+    state_changed = Signal(object, object)
+    _from_worker = Signal(object, object)
 
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
@@ -74,6 +76,6 @@ class Acquisition(QObject):
             self.engine.stop(timeout_s=1.0)
         self._from_worker.disconnect(self._relay)
 
-    def _relay(self, state: State, message: str) -> None:
+    def _relay(self, state: State, message: Message) -> None:
         if self.engine is not None:
             self.state_changed.emit(state, message)

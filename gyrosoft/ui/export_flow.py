@@ -208,7 +208,7 @@ def export_work(
         except ExportCancelled:
             raise JobCancelled() from None
         except ExportError as exc:
-            raise JobError(str(exc)) from None
+            raise JobError(exc.message) from None
         return str(request.path)
 
     return work

@@ -27,7 +27,7 @@ from typing import Any
 from PySide6.QtCore import QObject, Qt, Signal
 from PySide6.QtWidgets import QProgressDialog, QWidget
 
-from gyrosoft.i18n import Message
+from gyrosoft.i18n import Message, MessageError
 from gyrosoft.ui.language import translated
 
 Progress = Callable[[float], None]
@@ -39,8 +39,9 @@ class JobCancelled(Exception):
     """Raised by a job's work when it saw the cancel request; nothing it made is kept."""
 
 
-class JobError(Exception):
-    """A failure the work expected (a bad file, no space): its message is shown as it is."""
+class JobError(MessageError):
+    """A failure the work expected (a bad file, no space): its message is shown, translated
+    when it is a :class:`~gyrosoft.i18n.Message` of the code outside ui/."""
 
 
 def plain_message(exc: BaseException) -> str:

@@ -116,5 +116,8 @@ def fill(template: str, *args: Any, **kwargs: Any) -> str:
 def translated(message: Message) -> str:
     """A message of the non-Qt code in the interface's language (a parameter that is itself a
     message is translated first)."""
+    text = QCoreApplication.translate(message.context, message.text)
+    if not message.params:  # as Message.english: a sentence without fields is taken as it is
+        return text
     params = {k: translated(v) if isinstance(v, Message) else v for k, v in message.params.items()}
-    return fill(QCoreApplication.translate(message.context, message.text), **params)
+    return fill(text, **params)

@@ -13,7 +13,7 @@ from datetime import datetime
 from pathlib import Path
 
 import pyqtgraph.exporters as pg_exporters
-from PySide6.QtCore import QByteArray, QCoreApplication, Qt, QTimer, QUrl
+from PySide6.QtCore import QByteArray, Qt, QTimer, QUrl
 from PySide6.QtGui import QAction, QActionGroup, QCloseEvent, QDesktopServices, QGuiApplication, QKeySequence
 from PySide6.QtWidgets import (
     QDialog,
@@ -26,7 +26,7 @@ from PySide6.QtWidgets import (
 
 from gyrosoft import __version__
 from gyrosoft.acquisition.device import SupportsHead
-from gyrosoft.acquisition.engine import MEMORY_FULL, State, Status
+from gyrosoft.acquisition.engine import MEMORY_FULL, WRITE_FAILED, State, Status
 from gyrosoft.acquisition.recording import HEAD_EVENT, RecordingView, head_angles, position_name
 from gyrosoft.channels import ChannelSpec, channels_from_dict, device_kind
 from gyrosoft.devices import DeviceSpecError, open_device
@@ -516,7 +516,7 @@ class MainWindow(QMainWindow):
         self.head_panel.set_angles(h_deg, delta_deg)
         self.start()
 
-    def _on_engine_state(self, state: State, message: str) -> None:
+    def _on_engine_state(self, state: State, message: Message) -> None:
         engine = self.engine
         if engine is None:
             return
@@ -541,11 +541,11 @@ class MainWindow(QMainWindow):
             if rid is not None and self.sessions.session is not None:
                 self.browser.refresh(select=rid)
                 self.show_recording(rid)
-            shown = QCoreApplication.translate("Engine", message)  # the engine's reasons are marked
-            if state is State.FAILED or message == MEMORY_FULL:
+            shown = translated(message)  # the engine's reasons are marked
+            if state is State.FAILED or message.text == MEMORY_FULL:
                 self._next_after_stop = False
                 self.statusBar().showMessage(fill(self.tr("Stopped: {0}"), shown))
-                self._warn(self.tr("Acquisition stopped"), self._failure_text(shown))
+                self._warn(self.tr("Acquisition stopped"), self._failure_text(message, shown))
             else:
                 self.statusBar().showMessage(fill(self.tr("Stopped: {0}"), shown), 10000)
             if self._next_after_stop:
@@ -553,11 +553,11 @@ class MainWindow(QMainWindow):
                 QTimer.singleShot(0, self.next_position)
         self._update_actions()
 
-    def _failure_text(self, message: str) -> str:
-        if message.startswith(self.tr("write error")):  # it says itself what the file kept
-            return message
+    def _failure_text(self, message: Message, shown: str) -> str:
+        if message.text == WRITE_FAILED:  # it says itself what the file kept
+            return shown
         n = self.recording.n_samples if self.recording is not None else 0
-        return fill(self.tr("{0}\n\nThe {1} samples recorded before this are kept."), message, f"{n:,}")
+        return fill(self.tr("{0}\n\nThe {1} samples recorded before this are kept."), shown, f"{n:,}")
 
     def tick(self) -> None:
         """One display update: plot, table, readout and status bar, from what has arrived."""

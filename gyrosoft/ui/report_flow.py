@@ -37,7 +37,7 @@ def report_work(session_path: Path, out: Path, channel: int = 0) -> Work:
         try:
             session = Session.open(session_path, read_only=True)
         except SessionError as exc:
-            raise JobError(str(exc)) from None
+            raise JobError(exc.message) from None
         try:
             report = build_report(report_data(session, channel, progress, cancelled), translate)
         except Cancelled:

@@ -19,6 +19,7 @@ from PySide6.QtGui import QPixmap
 
 import gyrosoft.resources
 from gyrosoft.acquisition.engine import State
+from gyrosoft.i18n import Message
 from gyrosoft.storage.export import ExportOptions
 from gyrosoft.storage.output_check import OutputError, check_output
 from gyrosoft.ui.export_flow import ExportRequest
@@ -92,11 +93,11 @@ class SmokeRun(QObject):
             self._poll.stop()
             self.window.stop()
 
-    def _on_state(self, state: State, message: str) -> None:
+    def _on_state(self, state: State, message: Message) -> None:
         if self.exit_code is not None:
             return
         if state is State.FAILED:
-            self._finish(1, f"the recording failed: {message}")
+            self._finish(1, f"the recording failed: {message.english}")
         elif state is State.FINISHED:
             self._poll.stop()
             QTimer.singleShot(0, self._export)  # after the window has shown the finished recording

@@ -10,7 +10,7 @@ from PySide6.QtCore import QObject
 from PySide6.QtWidgets import QLabel, QStatusBar
 
 from gyrosoft.acquisition.engine import Status
-from gyrosoft.ui.language import fill, localized
+from gyrosoft.ui.language import fill, localized, translated
 from gyrosoft.ui.settings_dialog import format_rate
 
 ALERT_STYLE = "color: #b00020; font-weight: bold;"
@@ -50,7 +50,7 @@ class StatusFields(QObject):
             labels["clipped"].setText("")
         link = st.link
         if st.note:
-            labels["link"].setText(st.note)
+            labels["link"].setText(translated(st.note_message) if st.note_message else st.note)
             labels["link"].setStyleSheet(ALERT_STYLE)
         elif link:
             troubles = link["crc_failures"] + link["bytes_discarded"] + link["lines_skipped"]

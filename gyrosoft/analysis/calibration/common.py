@@ -16,19 +16,17 @@ from typing import Any
 import numpy as np
 
 from gyrosoft.bench import KYIV_HEIGHT_M, KYIV_LATITUDE_DEG, normal_gravity
-from gyrosoft.i18n import Message
+from gyrosoft.i18n import Message, MessageError
 
 CONTEXT = "Calibration"
 LAB_GRAVITY_MPS2 = normal_gravity(KYIV_LATITUDE_DEG, KYIV_HEIGHT_M)
 ANGLE_DECIMALS = 6  # angles equal to 10⁻⁶° are the same position (the head sets them to 10″)
 
 
-class CalibrationError(Exception):
+class CalibrationError(MessageError):
     """Input that cannot give a result; :attr:`message` says why, translatably."""
 
-    def __init__(self, message: Message) -> None:
-        super().__init__(message.english)
-        self.message = message
+    CONTEXT = CONTEXT
 
 
 def note(text: str, /, **params: Any) -> Message:

@@ -37,9 +37,9 @@ from scipy.optimize import least_squares
 from gyrosoft.analysis.noise import models
 from gyrosoft.analysis.noise.correlation import Autocorrelation
 from gyrosoft.analysis.noise.jsonable import num, num_dict, unnum, unnum_dict
-from gyrosoft.analysis.noise.problems import Problem
+from gyrosoft.analysis.noise.problems import problem_from_json
 from gyrosoft.analysis.noise.spectrum import Spectrum, window_values
-from gyrosoft.i18n import QT_TRANSLATE_NOOP
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 
 MAX_ACF_POINTS = 1024
 MAX_BARTLETT_LAGS = 1 << 20
@@ -63,7 +63,7 @@ class Fit:
     n_points: int
     n_params: int
     fixed: tuple[str, ...] = ()
-    problem: Problem | None = None
+    problem: Message | None = None
 
     @property
     def ok(self) -> bool:
@@ -100,7 +100,7 @@ class Fit:
             int(data["points"]),
             int(data["n_params"]),
             tuple(data.get("fixed", ())),
-            Problem.from_json(data["problem"]) if data.get("problem") else None,
+            problem_from_json(data["problem"]) if data.get("problem") else None,
         )
 
 
@@ -398,7 +398,7 @@ def _failed(name: str, target: str, n_points: int, text: str, **params: Any) -> 
         n_points,
         0,
         (),
-        Problem(text, params),
+        Message("Noise", text, params),
     )
 
 

@@ -1,37 +1,29 @@
-"""Why an analysis could not give a result, as a message with parameters.
+"""Why a noise analysis could not give a result (or what it left out), as messages.
 
-The window translates ``text`` (marked with QT_TRANSLATE_NOOP under :data:`CONTEXT`) and then
-fills in ``params``; the CLI prints :attr:`Problem.message` as it is.
+A problem is a :class:`gyrosoft.i18n.Message` of the context ``Noise``: the window translates
+it, the CLI prints its English, results store its :meth:`~gyrosoft.i18n.Message.to_json`.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import Any
+
+from gyrosoft.i18n import Message, MessageError
 
 CONTEXT = "Noise"
 
 
-@dataclass(frozen=True)
-class Problem:
-    text: str
-    params: dict[str, Any] = field(default_factory=dict)
-
-    @property
-    def message(self) -> str:
-        return self.text.format(**self.params)
-
-    def to_json(self) -> dict[str, Any]:
-        return {"text": self.text, "params": self.params, "message": self.message}
-
-    @classmethod
-    def from_json(cls, data: dict[str, Any]) -> Problem:
-        return cls(data["text"], dict(data.get("params", {})))
+def problem(text: str, /, **params: Any) -> Message:
+    """A message of the noise context (*text* already marked with QT_TRANSLATE_NOOP)."""
+    return Message(CONTEXT, text, params)
 
 
-class NoiseError(ValueError):
+def problem_from_json(data: dict[str, Any]) -> Message:
+    """A stored problem (results stored before the JSON named a context are of ``Noise``)."""
+    return Message.from_json(data, CONTEXT)
+
+
+class NoiseError(MessageError, ValueError):
     """Input that cannot give the result asked for (too short, constant, not finite …)."""
 
-    def __init__(self, text: str, **params: Any) -> None:
-        self.problem = Problem(text, params)
-        super().__init__(self.problem.message)
+    CONTEXT = CONTEXT

@@ -33,8 +33,8 @@ from scipy.signal import lfilter
 
 from gyrosoft.analysis.noise import models
 from gyrosoft.analysis.noise.jsonable import num, num_dict, unnum, unnum_dict
-from gyrosoft.analysis.noise.problems import Problem
-from gyrosoft.i18n import QT_TRANSLATE_NOOP
+from gyrosoft.analysis.noise.problems import problem_from_json
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 
 
 @dataclass(frozen=True)
@@ -47,7 +47,7 @@ class ShapingFilter:
     numerator: tuple[float, ...]  # H(s) = numerator/denominator, highest power of s first
     denominator: tuple[float, ...]
     equation: str
-    problem: Problem | None = None
+    problem: Message | None = None
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -73,7 +73,7 @@ class ShapingFilter:
             tuple(unnum(v) for v in data["numerator"]),
             tuple(unnum(v) for v in data["denominator"]),
             data["equation"],
-            Problem.from_json(data["problem"]) if data.get("problem") else None,
+            problem_from_json(data["problem"]) if data.get("problem") else None,
         )
 
     @property
@@ -92,8 +92,8 @@ def _floor_text(floor_a: float) -> str:
 
 
 def _invalid(model: str, p: dict[str, float], floor_a: float, text: str, **params: Any) -> ShapingFilter:
-    problem = Problem(text, params)
-    return ShapingFilter(model, p, floor_a, None, False, (), (), problem.message, problem)
+    problem = Message("Noise", text, params)
+    return ShapingFilter(model, p, floor_a, None, False, (), (), problem.english, problem)
 
 
 def shaping_filter(model: str, params: Mapping[str, float], floor_a: float = 0.0) -> ShapingFilter:

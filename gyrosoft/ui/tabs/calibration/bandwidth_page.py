@@ -34,7 +34,7 @@ from gyrosoft.storage.session import Session
 from gyrosoft.studies.bandwidth import BandwidthRun, inputs_from_csv, inputs_from_session, run_bandwidth
 from gyrosoft.studies.store import BANDWIDTH, restore_bandwidth, save_bandwidth
 from gyrosoft.ui.acquisition import Acquisition
-from gyrosoft.ui.jobs import JobRunner
+from gyrosoft.ui.jobs import JobRunner, plain_message
 from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.calibration import tables
 from gyrosoft.ui.tabs.calibration.host import Host
@@ -252,7 +252,7 @@ class BandwidthPage(QWidget):
         try:
             self.frequencies = self.parse_frequencies()
         except ValueError as exc:
-            self.tell(str(exc))
+            self.tell(plain_message(exc))
             return
         if self.workspace.session is None:
             return

@@ -25,6 +25,7 @@ from PySide6.QtWidgets import (
 from gyrosoft.analysis.calibration.common import CalibrationError
 from gyrosoft.analysis.calibration.plans import factory_plan, full_turn_plan, least_squares_plan, static_plan
 from gyrosoft.studies.plan_text import Plan, parse_plan, read_plan_csv
+from gyrosoft.ui.jobs import plain_message
 from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.calibration.tables import Pages
 from gyrosoft.ui.tabs.calibration.texts import translated
@@ -186,7 +187,7 @@ class PlanBox(QWidget):
         except CalibrationError as exc:
             self.summary.setText(translated(exc.message))
         except ValueError as exc:
-            self.summary.setText(str(exc))
+            self.summary.setText(plain_message(exc))
         else:
             self.summary.setText(fill(self.tr("{0} positions"), len(plan)))
         self.changed.emit()

@@ -49,7 +49,7 @@ from gyrosoft.studies.positions_csv import read_positions_csv
 from gyrosoft.studies.still_spans import head_spans, still_spans
 from gyrosoft.studies.store import StoredCalibration, save_calibration, stored_calibrations
 from gyrosoft.ui.acquisition import Acquisition
-from gyrosoft.ui.jobs import JobRunner
+from gyrosoft.ui.jobs import JobRunner, plain_message
 from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.calibration import tables
 from gyrosoft.ui.tabs.calibration.host import Host
@@ -340,7 +340,7 @@ class PositionsPage(QWidget):
             self.tell(translated(exc.message))
             return
         except ValueError as exc:
-            self.tell(str(exc))
+            self.tell(plain_message(exc))
             return
         if self.workspace.session is None:
             return
@@ -696,7 +696,7 @@ class PositionsPage(QWidget):
         try:
             self.host.apply_channels(tuple(specs))
         except ValueError as exc:
-            self.tell(str(exc))
+            self.tell(plain_message(exc))
             return
         self.tell(
             fill(

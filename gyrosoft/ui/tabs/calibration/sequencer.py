@@ -11,10 +11,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import replace
 
-from PySide6.QtCore import QCoreApplication, QObject, QTimer, Signal
+from PySide6.QtCore import QObject, QTimer, Signal
 
 from gyrosoft.acquisition.engine import LENGTH_REACHED, State
+from gyrosoft.i18n import Message
 from gyrosoft.ui.acquisition import Acquisition
+from gyrosoft.ui.language import translated
 from gyrosoft.ui.tabs.calibration.host import Host
 from gyrosoft.ui.workspace import Workspace
 
@@ -128,17 +130,17 @@ class Sequencer(QObject):
         self._after_start(step)
         self.recording.emit(step)
 
-    def _on_state(self, state: State, message: str) -> None:
+    def _on_state(self, state: State, message: Message) -> None:
         if self.phase != RECORDING or state not in (State.FINISHED, State.FAILED):
             return
         step, rid = self.current, getattr(self._writer, "recording_id", None)
-        if state is State.FINISHED and message == LENGTH_REACHED and rid is not None:
+        if state is State.FINISHED and message.text == LENGTH_REACHED and rid is not None:
             self.phase, self.current = MOVING, None  # between steps: nothing to confirm or redo
             self.recorded.emit(step, rid)
             QTimer.singleShot(0, self._continue)
             return
         self.queue.insert(0, step)
-        self._end(False, QCoreApplication.translate("Engine", message))
+        self._end(False, translated(message))
 
     def _end(self, completed: bool, reason: str) -> None:
         self._timer.stop()

@@ -7,6 +7,7 @@ from __future__ import annotations
 from PySide6.QtWidgets import QFrame, QScrollArea, QTabWidget, QVBoxLayout, QWidget
 
 from gyrosoft.acquisition.engine import State
+from gyrosoft.i18n import Message
 from gyrosoft.ui.acquisition import Acquisition
 from gyrosoft.ui.jobs import JobRunner
 from gyrosoft.ui.tabs.calibration.bandwidth_page import BandwidthPage
@@ -50,7 +51,7 @@ class CalibrationTab(QWidget):
         self.positions.recordings_changed()
         self.bandwidth.recordings_changed()
 
-    def _on_state(self, state: State, message: str) -> None:
+    def _on_state(self, state: State, message: Message) -> None:
         if state in (State.FINISHED, State.FAILED):
             self._on_recordings()  # a new recording of the session
 

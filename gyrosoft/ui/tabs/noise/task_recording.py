@@ -15,10 +15,11 @@ from PySide6.QtCore import QCoreApplication, QObject, Signal
 
 from gyrosoft.acquisition.engine import State
 from gyrosoft.acquisition.recording import RecordingView
+from gyrosoft.i18n import Message
 from gyrosoft.settings import CONTEXT as SETTINGS_CONTEXT
 from gyrosoft.settings import AcquisitionSettings
 from gyrosoft.ui.acquisition import Acquisition
-from gyrosoft.ui.language import fill
+from gyrosoft.ui.language import fill, translated
 from gyrosoft.ui.tabs.noise.form import TaskPlan
 
 STEP_MS = 500.0  # the step a task recording aims at: as the old Gyrosoft's default
@@ -87,13 +88,13 @@ class TaskRecorder(QObject):
         if saved is not None:
             self.window.apply_settings(saved)
 
-    def _on_state(self, state: State, message: str) -> None:
+    def _on_state(self, state: State, message: Message) -> None:
         if not self.active or state not in (State.FINISHED, State.FAILED):
             return
         self._restore()
         rec = self.window.recording
         if state is State.FAILED:
-            self.failed.emit(QCoreApplication.translate("Engine", message))
+            self.failed.emit(translated(message))
         elif rec is None or rec.n_samples == 0:
             self.failed.emit(self.tr("The task's recording holds no samples."))
         else:

@@ -9,11 +9,9 @@ from __future__ import annotations
 
 import math
 
-from PySide6.QtCore import QCoreApplication
-
-from gyrosoft.analysis.noise.problems import CONTEXT, NoiseError, Problem
+from gyrosoft.i18n import Message
 from gyrosoft.ui.jobs import plain_message
-from gyrosoft.ui.language import fill, localized
+from gyrosoft.ui.language import localized, translated
 
 DASH = "—"
 
@@ -40,12 +38,10 @@ def count(n: int) -> str:
     return fmt(int(n))
 
 
-def problem_text(problem: Problem) -> str:
-    return fill(QCoreApplication.translate(CONTEXT, problem.text), **problem.params)
+def problem_text(problem: Message) -> str:
+    return translated(problem)
 
 
 def error_text(exc: BaseException) -> str:
     """The sentence the job runner shows: a noise problem translated, anything else plain."""
-    if isinstance(exc, NoiseError):
-        return problem_text(exc.problem)
     return plain_message(exc)
