@@ -43,10 +43,13 @@ from typing import Any
 import numpy as np
 
 from gyrosoft.acquisition.adc import Conversion, VoltsAsRecorded
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 from gyrosoft.settings import MAX_CHANNELS
 from gyrosoft.storage.metadata import FORMAT_NAME, VOLTS_RULE
 from gyrosoft.storage.reading import (
     GRID_TOLERANCE,
+    NO_SUCH_FILE,
+    TOO_MANY_CHANNELS,
     FileFormatError,
     LoadedVolts,
     read_export,
@@ -108,25 +111,34 @@ def import_table(path: Path | str, sample_rate_hz: float | None = None) -> Impor
     try:
         size = path.stat().st_size
         if not path.is_file():
-            raise FileFormatError(f"{path}: not a file")
+            raise FileFormatError(QT_TRANSLATE_NOOP("Import", "{file}: not a file"), file=path)
         with open(path, "rb") as fh:
             magic = fh.read(8)
     except FileNotFoundError:
-        raise FileFormatError(f"{path}: no such file") from None
+        raise FileFormatError(NO_SUCH_FILE, file=path) from None
     except OSError as exc:
-        raise FileFormatError(f"{path}: cannot be read ({exc.strerror or exc})") from None
+        raise FileFormatError(
+            QT_TRANSLATE_NOOP("Import", "{file}: cannot be read ({reason})"),
+            file=path,
+            reason=exc.strerror or exc,
+        ) from None
     if size == 0:
-        raise FileFormatError(f"{path.name}: empty file")
+        raise FileFormatError(QT_TRANSLATE_NOOP("Import", "{file}: empty file"), file=path.name)
     if size > MAX_IMPORT_BYTES:
         raise FileFormatError(
-            f"{path.name}: refused: {size:,} bytes is more than the {MAX_IMPORT_BYTES:,} bytes "
-            f"({MAX_IMPORT_BYTES >> 20} MiB) a file to import may have"
+            QT_TRANSLATE_NOOP(
+                "Import",
+                "{file}: refused: {size:,} bytes is more than the {limit:,} bytes ({mib} MiB) a file to "
+                "import may have",
+            ),
+            file=path.name,
+            size=size,
+            limit=MAX_IMPORT_BYTES,
+            mib=MAX_IMPORT_BYTES >> 20,
         )
     table = _import(path, magic, sample_rate_hz)
     if table.channels > MAX_CHANNELS:
-        raise FileFormatError(
-            f"{path.name}: {table.channels} channels; Gyrosoft handles at most {MAX_CHANNELS}"
-        )
+        raise FileFormatError(TOO_MANY_CHANNELS, file=path.name, channels=table.channels, most=MAX_CHANNELS)
     return table
 
 
@@ -141,10 +153,19 @@ def _import(path: Path, magic: bytes, sample_rate_hz: float | None) -> ImportedT
         kind = WORKBOOK_SUFFIXES.get(path.suffix.lower())
         if kind is None:
             raise
-        what = "not a zip archive, as an xlsx is" if kind == "xlsx" else "not an Excel 97-2003 (BIFF) file"
-        reason = str(exc).removeprefix(f"{path.name}: ")
+        if kind == "xlsx":
+            what = QT_TRANSLATE_NOOP("Import", "not a zip archive, as an xlsx is")
+        else:
+            what = QT_TRANSLATE_NOOP("Import", "not an Excel 97-2003 (BIFF) file")
+        reason = str(exc).removeprefix(f"{path.name}: ")  # the text table's reason, in English
         raise FileFormatError(
-            f"{path.name}: not a readable {kind} workbook: {what}; nor a text table ({reason})"
+            QT_TRANSLATE_NOOP(
+                "Import", "{file}: not a readable {kind} workbook: {what}; nor a text table ({reason})"
+            ),
+            file=path.name,
+            kind=kind,
+            what=Message("Import", what),
+            reason=reason,
         ) from None
 
 
@@ -160,22 +181,37 @@ def _read_bytes(path: Path) -> bytes:
         if len(data) > size:  # it grew since it was measured: the rest, up to the limit
             data += fh.read(MAX_IMPORT_BYTES + 1 - len(data))
     if len(data) > MAX_IMPORT_BYTES:  # it grew since it was measured
-        raise FileFormatError(f"{path.name}: refused: more than {MAX_IMPORT_BYTES:,} bytes")
+        raise FileFormatError(
+            QT_TRANSLATE_NOOP("Import", "{file}: refused: more than {limit:,} bytes"),
+            file=path.name,
+            limit=MAX_IMPORT_BYTES,
+        )
     return data
 
 
 def _need_rate(name: str, rate: float | None) -> float:
     if rate is None:
         raise SampleRateRequired(
-            f"{name}: an old Gyrosoft table holds no sample rate: it must be given "
-            "(samples/s per channel, e.g. --sample-rate HZ)"
+            QT_TRANSLATE_NOOP(
+                "Import",
+                "{file}: an old Gyrosoft table holds no sample rate: it must be given "
+                "(samples/s per channel, e.g. --sample-rate HZ)",
+            ),
+            file=name,
         )
     return rate
 
 
 def _check_given_rate(name: str, given: float | None, own: float) -> None:
     if given is not None and not math.isclose(given, own, rel_tol=1e-9):
-        raise FileFormatError(f"{name}: the file's own sample rate is {own:g} Hz, not the {given:g} Hz given")
+        raise FileFormatError(
+            QT_TRANSLATE_NOOP(
+                "Import", "{file}: the file's own sample rate is {own:g} Hz, not the {given:g} Hz given"
+            ),
+            file=name,
+            own=own,
+            given=given,
+        )
 
 
 def _import_gyrosoft(path: Path, rate: float | None, kind: str) -> ImportedTable:

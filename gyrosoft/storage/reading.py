@@ -25,7 +25,7 @@ from typing import Any, TypeVar
 import numpy as np
 
 from gyrosoft.acquisition.adc import Conversion, VoltsAsRecorded
-from gyrosoft.i18n import MessageError
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, MessageError
 from gyrosoft.settings import MAX_CHANNELS
 from gyrosoft.storage.metadata import VOLTS_RULE
 
@@ -48,6 +48,12 @@ class FileFormatError(MessageError, ValueError):
     """A file that cannot be read as a recording; the message names the file and the place."""
 
     CONTEXT = "Import"
+
+
+NO_SUCH_FILE = QT_TRANSLATE_NOOP("Import", "{file}: no such file")
+TOO_MANY_CHANNELS = QT_TRANSLATE_NOOP(
+    "Import", "{file}: {channels} channels; Gyrosoft handles at most {most}"
+)
 
 
 @dataclass(frozen=True)
@@ -84,8 +90,12 @@ def read_recording(path: Path | str) -> LoadedRecording:
     loaded = read_export(path)
     if isinstance(loaded, LoadedVolts):
         raise FileFormatError(
-            f"{path.name}: holds volts as recorded (an imported table), not ADC codes: "
-            "it cannot be read back as a device's codes"
+            QT_TRANSLATE_NOOP(
+                "Import",
+                "{file}: holds volts as recorded (an imported table), not ADC codes: "
+                "it cannot be read back as a device's codes",
+            ),
+            file=path.name,
         )
     return loaded
 
@@ -98,7 +108,7 @@ def read_export(path: Path | str, kind: str | None = None) -> LoadedRecording | 
     """
     path = Path(path)
     if not path.is_file():
-        raise FileFormatError(f"{path}: no such file")
+        raise FileFormatError(NO_SUCH_FILE, file=path)
     suffix = path.suffix.lower()
     if kind is None:
         kind = {".txt": "text", ".tsv": "text", ".csv": "text", ".xlsx": "xlsx"}.get(suffix)
@@ -107,7 +117,10 @@ def read_export(path: Path | str, kind: str | None = None) -> LoadedRecording | 
     elif kind == "xlsx":
         metadata, header, rows, first_line = _read_xlsx(path)
     else:
-        raise FileFormatError(f"{path.name}: not a Gyrosoft recording (.txt, .tsv, .csv or .xlsx)")
+        raise FileFormatError(
+            QT_TRANSLATE_NOOP("Import", "{file}: not a Gyrosoft recording (.txt, .tsv, .csv or .xlsx)"),
+            file=path.name,
+        )
     header, rows = _volt_columns(metadata, header, rows)
     if "adc_bits" not in metadata and metadata.get("conversion") == VOLTS_RULE:
         return _to_volts(path, metadata, header, rows, first_line)
@@ -141,7 +154,9 @@ def _read_text(path: Path) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
                 if sep:
                     metadata[key] = _value(value)
             else:
-                raise FileFormatError(f"{path.name}: no column header after the metadata")
+                raise FileFormatError(
+                    QT_TRANSLATE_NOOP("Import", "{file}: no column header after the metadata"), file=path.name
+                )
             try:
                 with warnings.catch_warnings():
                     warnings.simplefilter("ignore", UserWarning)  # "no data": reported below
@@ -151,7 +166,9 @@ def _read_text(path: Path) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
             except ValueError as exc:
                 raise FileFormatError(f"{path.name}: {_loadtxt_place(exc, number)}") from None
     except UnicodeDecodeError:
-        raise FileFormatError(f"{path.name}: not a text file in UTF-8") from None
+        raise FileFormatError(
+            QT_TRANSLATE_NOOP("Import", "{file}: not a text file in UTF-8"), file=path.name
+        ) from None
     return metadata, header, rows, number + 1
 
 
@@ -296,7 +313,10 @@ def _read_xlsx(path: Path) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
 
 def _xlsx_rows(path: Path, wb: Any) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
     if "Metadata" not in wb.sheetnames or "Data" not in wb.sheetnames:
-        raise FileFormatError(f"{path.name}: no Data and Metadata sheets: not a Gyrosoft export")
+        raise FileFormatError(
+            QT_TRANSLATE_NOOP("Import", "{file}: no Data and Metadata sheets: not a Gyrosoft export"),
+            file=path.name,
+        )
     metadata = xlsx_metadata(wb) | _listed_sheets(wb)
     more = (f"Data {i}" for i in range(2, len(wb.sheetnames) + 1))
     names = ["Data", *(name for name in more if name in wb.sheetnames)]
@@ -363,7 +383,11 @@ def _to_codes(
         rate = float(metadata["sample_rate_hz"])
     except KeyError as exc:
         missing = exc.args[0]
-        raise FileFormatError(f"{path.name}: the metadata lacks {missing!r}: not a Gyrosoft export") from None
+        raise FileFormatError(
+            QT_TRANSLATE_NOOP("Import", "{file}: the metadata lacks {key!r}: not a Gyrosoft export"),
+            file=path.name,
+            key=missing,
+        ) from None
     except (TypeError, ValueError) as exc:
         raise FileFormatError(f"{path.name}: unusable conversion in the metadata ({exc})") from None
     _check_rows(path, rate, header, rows, first_line)
@@ -389,19 +413,32 @@ def _to_codes(
 def _check_rows(path: Path, rate: float, header: list[str], rows: np.ndarray, first_line: int) -> None:
     if not (math.isfinite(rate) and MIN_RATE_HZ <= rate <= MAX_RATE_HZ):
         raise FileFormatError(
-            f"{path.name}: sample_rate_hz must be from {MIN_RATE_HZ:g} to {MAX_RATE_HZ:g} (got {rate!r})"
+            QT_TRANSLATE_NOOP(
+                "Import", "{file}: sample_rate_hz must be from {low:g} to {high:g} (got {rate!r})"
+            ),
+            file=path.name,
+            low=MIN_RATE_HZ,
+            high=MAX_RATE_HZ,
+            rate=rate,
         )
     if rows.shape[0] == 0:
-        raise FileFormatError(f"{path.name}: no samples")
+        raise FileFormatError(QT_TRANSLATE_NOOP("Import", "{file}: no samples"), file=path.name)
     if rows.shape[1] < 2 or rows.shape[1] != len(header):
-        raise FileFormatError(f"{path.name}: expected a time column and one column per channel")
+        raise FileFormatError(
+            QT_TRANSLATE_NOOP("Import", "{file}: expected a time column and one column per channel"),
+            file=path.name,
+        )
     if rows.shape[1] - 1 > MAX_CHANNELS:
         raise FileFormatError(
-            f"{path.name}: {rows.shape[1] - 1} channels; Gyrosoft handles at most {MAX_CHANNELS}"
+            TOO_MANY_CHANNELS, file=path.name, channels=rows.shape[1] - 1, most=MAX_CHANNELS
         )
     if not np.all(np.isfinite(rows)):
         bad = int(np.flatnonzero(~np.all(np.isfinite(rows), axis=1))[0])
-        raise FileFormatError(f"{path.name}: row {first_line + bad}: a value that is not a number")
+        raise FileFormatError(
+            QT_TRANSLATE_NOOP("Import", "{file}: row {row}: a value that is not a number"),
+            file=path.name,
+            row=first_line + bad,
+        )
 
 
 def _to_volts(
@@ -411,7 +448,9 @@ def _to_volts(
         rate = float(metadata["sample_rate_hz"])
     except KeyError:
         raise FileFormatError(
-            f"{path.name}: the metadata lacks 'sample_rate_hz': not a Gyrosoft export"
+            QT_TRANSLATE_NOOP("Import", "{file}: the metadata lacks {key!r}: not a Gyrosoft export"),
+            file=path.name,
+            key="sample_rate_hz",
         ) from None
     except (TypeError, ValueError) as exc:
         raise FileFormatError(f"{path.name}: unusable sample_rate_hz in the metadata ({exc})") from None

@@ -998,6 +998,85 @@
     </message>
 </context>
 <context>
+    <name>Device</name>
+    <message>
+        <source>Connection to {port} lost; reconnecting</source>
+        <translation>Соединение с {port} потеряно; переподключение</translation>
+    </message>
+    <message>
+        <source>{port}: {reason}</source>
+        <translation>{port}: {reason}</translation>
+    </message>
+    <message>
+        <source>{port}: bytes arrive but no valid frame in {s:g} s ({n:,} bytes): wrong baud rate or format? (baud {baud}, {format} format)</source>
+        <translation>{port}: байты приходят, но ни одного правильного кадра за {s:g} с ({n:,} байтов): неверная скорость или формат? (скорость {baud} бод, формат {format})</translation>
+    </message>
+    <message>
+        <source>No data from {port} for {s:g} s: is the device connected and sending? (baud {baud}, {format} format)</source>
+        <translation>Нет данных от {port} в течение {s:g} с: подключено ли устройство и передаёт ли оно данные? (скорость {baud} бод, формат {format})</translation>
+    </message>
+    <message>
+        <source>Cannot open {port}: {reason}</source>
+        <translation>Не удаётся открыть {port}: {reason}</translation>
+    </message>
+    <message>
+        <source>{port} takes the sample period in whole microseconds; Step/Points gives {us:.4f} µs. Choose Step and Points whose ratio is a whole number of µs.</source>
+        <translation>{port} принимает период дискретизации в целых микросекундах; Шаг/Точки даёт {us:.4f} мкс. Выберите Шаг и Точки, отношение которых — целое число мкс.</translation>
+    </message>
+    <message>
+        <source>{port} kept sending ({n:,} bytes) but did not answer {command} within {s:g} s: the board is too busy streaming to read commands; choose a longer sample period or less oversampling</source>
+        <translation>{port} продолжал передавать ({n:,} байтов), но не ответил на {command} за {s:g} с: плата слишком занята передачей, чтобы читать команды; выберите больший период дискретизации или меньшую передискретизацию</translation>
+    </message>
+    <message>
+        <source>{port} did not answer {command} within {s:g} s and sent nothing: is the board connected, running its firmware, and is this its port?</source>
+        <translation>{port} не ответил на {command} за {s:g} с и ничего не передал: подключена ли плата, работает ли её прошивка и её ли это порт?</translation>
+    </message>
+    <message>
+        <source>{port} refused {command!r}: no reason given</source>
+        <translation>{port} отклонил {command!r}: причина не указана</translation>
+    </message>
+    <message>
+        <source>{port} refused {command!r}: {reason}</source>
+        <translation>{port} отклонил {command!r}: {reason}</translation>
+    </message>
+    <message>
+        <source>{port} answered {command} with {answer!r}, not OK or ERR</source>
+        <translation>{port} ответил на {command} строкой {answer!r}, а не OK или ERR</translation>
+    </message>
+    <message>
+        <source>{port} sends {channels} channels of {bits}-bit codes; the settings say {set_channels} channels of {set_bits} bits</source>
+        <translation>{port} передаёт {channels} каналов {bits}-битных кодов; в настройках {set_channels} каналов по {set_bits} бит</translation>
+    </message>
+    <message>
+        <source>Lost the connection to {port}: {reason}</source>
+        <translation>Потеряно соединение с {port}: {reason}</translation>
+    </message>
+    <message>
+        <source>Connection to {port} lost; reconnecting…</source>
+        <translation>Соединение с {port} потеряно; переподключение…</translation>
+    </message>
+    <message>
+        <source>the board did not answer yet</source>
+        <translation>плата ещё не ответила</translation>
+    </message>
+    <message>
+        <source>Simulator: {problems}</source>
+        <translation>Симулятор: {problems}</translation>
+    </message>
+    <message>
+        <source>Simulator: configure() must come before start()</source>
+        <translation>Симулятор: configure() должен предшествовать start()</translation>
+    </message>
+    <message>
+        <source>Simulator: read_block() before start()</source>
+        <translation>Симулятор: read_block() до start()</translation>
+    </message>
+    <message>
+        <source>Cannot replay {file}: {reason}</source>
+        <translation>Не удаётся воспроизвести {file}: {reason}</translation>
+    </message>
+</context>
+<context>
     <name>DevicePanel</name>
     <message>
         <source>Simulator of the bench</source>
@@ -1160,16 +1239,119 @@
         <translation>запись заполнила выделенную для неё память: экспортируйте её, затем начните снова</translation>
     </message>
     <message>
-        <source>write error: {0}</source>
-        <translation>ошибка записи: {0}</translation>
+        <source>write error: {reason}</source>
+        <translation>ошибка записи: {reason}</translation>
     </message>
     <message>
-        <source>device error: {0}: not back by the end of the recording length ({1:g} s)</source>
-        <translation>ошибка устройства: {0}: не восстановилось до конца длительности записи ({1:g} с)</translation>
+        <source>device error: {reason}</source>
+        <translation>ошибка устройства: {reason}</translation>
     </message>
     <message>
-        <source>device error: the device sent nothing in the last {0:g} s of the recording length</source>
-        <translation>ошибка устройства: устройство ничего не присылало в последние {0:g} с длительности записи</translation>
+        <source>internal error: {reason}</source>
+        <translation>внутренняя ошибка: {reason}</translation>
+    </message>
+    <message>
+        <source>Internal error in acquisition: {reason}</source>
+        <translation>Внутренняя ошибка сбора данных: {reason}</translation>
+    </message>
+    <message>
+        <source>Could not finish writing the recording: {reason}</source>
+        <translation>Не удалось завершить запись: {reason}</translation>
+    </message>
+    <message>
+        <source>device error: {note}: not back by the end of the recording length ({s:g} s)</source>
+        <translation>ошибка устройства: {note}: не восстановилось до конца длительности записи ({s:g} с)</translation>
+    </message>
+    <message>
+        <source>device error: the device sent nothing in the last {s:g} s of the recording length</source>
+        <translation>ошибка устройства: устройство ничего не передавало в последние {s:g} с длительности записи</translation>
+    </message>
+</context>
+<context>
+    <name>Export</name>
+    <message>
+        <source>{file}: unknown export format {suffix!r}; use one of {known}</source>
+        <translation>{file}: неизвестный формат экспорта {suffix!r}; используйте один из {known}</translation>
+    </message>
+    <message>
+        <source>{file}: the recording holds no samples yet</source>
+        <translation>{file}: запись ещё не содержит отсчётов</translation>
+    </message>
+    <message>
+        <source>{file}: the old program&apos;s layout is offered for .xlsx only</source>
+        <translation>{file}: компоновка старой программы доступна только для .xlsx</translation>
+    </message>
+    <message>
+        <source>{file}: the span chosen holds no samples</source>
+        <translation>{file}: выбранный промежуток не содержит отсчётов</translation>
+    </message>
+    <message>
+        <source>{file}: {n:,} samples × {channels} channels are too many for a MATLAB format 5 file (4 GiB a variable); export a time span, or use .csv</source>
+        <translation>{file}: {n:,} отсчётов × {channels} каналов — слишком много для файла MATLAB формата 5 (4 ГиБ на переменную); экспортируйте промежуток времени или используйте .csv</translation>
+    </message>
+    <message>
+        <source>{file}: a .mat export of {n:,} samples needs about {need:.1f} GiB of memory, more than the {budget:.1f} GiB allowed (half of this machine&apos;s); export a time span, or use .csv, which streams</source>
+        <translation>{file}: экспорт .mat из {n:,} отсчётов требует около {need:.1f} ГиБ памяти, больше разрешённых {budget:.1f} ГиБ (половины памяти этого компьютера); экспортируйте промежуток времени или используйте .csv, который пишется потоком</translation>
+    </message>
+    <message>
+        <source>{file}: cannot be written: {reason}</source>
+        <translation>{file}: не удаётся записать: {reason}</translation>
+    </message>
+    <message>
+        <source>the disk is full</source>
+        <translation>диск заполнен</translation>
+    </message>
+    <message>
+        <source>the disk is full (or the file grew past the largest the system allows)</source>
+        <translation>диск заполнен (или файл превысил наибольший размер, допустимый системой)</translation>
+    </message>
+    <message>
+        <source>the folder is on a read-only medium</source>
+        <translation>папка на носителе только для чтения</translation>
+    </message>
+    <message>
+        <source>no permission to write in that folder</source>
+        <translation>нет разрешения на запись в эту папку</translation>
+    </message>
+    <message>
+        <source>the file name is too long</source>
+        <translation>имя файла слишком длинное</translation>
+    </message>
+    <message>
+        <source>that is a folder, not a file</source>
+        <translation>это папка, а не файл</translation>
+    </message>
+    <message>
+        <source>the folder does not exist</source>
+        <translation>папка не существует</translation>
+    </message>
+    <message>
+        <source>the disk quota is used up</source>
+        <translation>дисковая квота исчерпана</translation>
+    </message>
+    <message>
+        <source>{file}: the folder {folder} does not exist</source>
+        <translation>{file}: папка {folder} не существует</translation>
+    </message>
+    <message>
+        <source>{file}…: the file name is too long ({size} characters; at most {limit})</source>
+        <translation>{file}…: имя файла слишком длинное ({size} символов; не более {limit})</translation>
+    </message>
+    <message>
+        <source>{file}: that is a folder, not a file</source>
+        <translation>{file}: это папка, а не файл</translation>
+    </message>
+    <message>
+        <source>{file}: the session holds no recordings</source>
+        <translation>{file}: сеанс не содержит записей</translation>
+    </message>
+    <message>
+        <source>{file}: no recording of the session holds samples</source>
+        <translation>{file}: ни одна запись сеанса не содержит отсчётов</translation>
+    </message>
+    <message>
+        <source>{file}: {reason}</source>
+        <translation>{file}: {reason}</translation>
     </message>
 </context>
 <context>
@@ -1289,6 +1471,97 @@
     <message>
         <source>Turn the dividing head by hand, then enter the angles it was set to: they are recorded with the data (nothing is moved).</source>
         <translation>Поверните делительную головку вручную, затем введите углы, на которые она установлена: они записываются вместе с данными (ничто не перемещается).</translation>
+    </message>
+</context>
+<context>
+    <name>Import</name>
+    <message>
+        <source>{file}: not a file</source>
+        <translation>{file}: не файл</translation>
+    </message>
+    <message>
+        <source>{file}: cannot be read ({reason})</source>
+        <translation>{file}: не удаётся прочитать ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: empty file</source>
+        <translation>{file}: пустой файл</translation>
+    </message>
+    <message>
+        <source>{file}: refused: {size:,} bytes is more than the {limit:,} bytes ({mib} MiB) a file to import may have</source>
+        <translation>{file}: отклонено: {size:,} байтов — больше {limit:,} байтов ({mib} МиБ), допустимых для импортируемого файла</translation>
+    </message>
+    <message>
+        <source>not a zip archive, as an xlsx is</source>
+        <translation>не zip-архив, которым является xlsx</translation>
+    </message>
+    <message>
+        <source>not an Excel 97-2003 (BIFF) file</source>
+        <translation>не файл Excel 97-2003 (BIFF)</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable {kind} workbook: {what}; nor a text table ({reason})</source>
+        <translation>{file}: не читаемая книга {kind}: {what}; и не текстовая таблица ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: refused: more than {limit:,} bytes</source>
+        <translation>{file}: отклонено: более {limit:,} байтов</translation>
+    </message>
+    <message>
+        <source>{file}: an old Gyrosoft table holds no sample rate: it must be given (samples/s per channel, e.g. --sample-rate HZ)</source>
+        <translation>{file}: таблица старого Gyrosoft не содержит частоты дискретизации: её нужно указать (отсчётов/с на канал, напр. --sample-rate HZ)</translation>
+    </message>
+    <message>
+        <source>{file}: the file&apos;s own sample rate is {own:g} Hz, not the {given:g} Hz given</source>
+        <translation>{file}: собственная частота дискретизации файла — {own:g} Гц, а не указанные {given:g} Гц</translation>
+    </message>
+    <message>
+        <source>{file}: no such file</source>
+        <translation>{file}: такого файла нет</translation>
+    </message>
+    <message>
+        <source>{file}: {channels} channels; Gyrosoft handles at most {most}</source>
+        <translation>{file}: {channels} каналов; Gyrosoft обрабатывает не более {most}</translation>
+    </message>
+    <message>
+        <source>{file}: holds volts as recorded (an imported table), not ADC codes: it cannot be read back as a device&apos;s codes</source>
+        <translation>{file}: содержит вольты, как они записаны (импортированная таблица), а не коды АЦП: его нельзя прочитать как коды устройства</translation>
+    </message>
+    <message>
+        <source>{file}: not a Gyrosoft recording (.txt, .tsv, .csv or .xlsx)</source>
+        <translation>{file}: не запись Gyrosoft (.txt, .tsv, .csv или .xlsx)</translation>
+    </message>
+    <message>
+        <source>{file}: no column header after the metadata</source>
+        <translation>{file}: после метаданных нет заголовка столбцов</translation>
+    </message>
+    <message>
+        <source>{file}: not a text file in UTF-8</source>
+        <translation>{file}: не текстовый файл в UTF-8</translation>
+    </message>
+    <message>
+        <source>{file}: no Data and Metadata sheets: not a Gyrosoft export</source>
+        <translation>{file}: нет листов Data и Metadata: не экспорт Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{file}: the metadata lacks {key!r}: not a Gyrosoft export</source>
+        <translation>{file}: в метаданных нет {key!r}: не экспорт Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{file}: sample_rate_hz must be from {low:g} to {high:g} (got {rate!r})</source>
+        <translation>{file}: sample_rate_hz должна быть от {low:g} до {high:g} (получено {rate!r})</translation>
+    </message>
+    <message>
+        <source>{file}: no samples</source>
+        <translation>{file}: нет отсчётов</translation>
+    </message>
+    <message>
+        <source>{file}: expected a time column and one column per channel</source>
+        <translation>{file}: ожидался столбец времени и по столбцу на канал</translation>
+    </message>
+    <message>
+        <source>{file}: row {row}: a value that is not a number</source>
+        <translation>{file}: строка {row}: значение, не являющееся числом</translation>
     </message>
 </context>
 <context>
@@ -1507,10 +1780,6 @@
     <message>
         <source>Acquisition stopped</source>
         <translation>Сбор данных остановлен</translation>
-    </message>
-    <message>
-        <source>write error</source>
-        <translation>ошибка записи</translation>
     </message>
     <message>
         <source>{0}
@@ -2579,6 +2848,25 @@ h = {0:g}°,  δ = {1:g}°</translation>
     </message>
 </context>
 <context>
+    <name>Recording</name>
+    <message>
+        <source>{file}: cannot start a recording: {reason}</source>
+        <translation>{file}: не удаётся начать запись: {reason}</translation>
+    </message>
+    <message>
+        <source>{file}: recording {id} is locked by another program</source>
+        <translation>{file}: запись {id} заблокирована другой программой</translation>
+    </message>
+    <message>
+        <source>{file}: up to {n:,} samples could not be written ({reason}); the rest is in the file</source>
+        <translation>{file}: до {n:,} отсчётов не удалось записать ({reason}); остальное есть в файле</translation>
+    </message>
+    <message>
+        <source>{file}: {reason}; the recording stopped: the {n:,} samples per channel ({s:.1f} s) committed before are kept in the file</source>
+        <translation>{file}: {reason}; запись остановлена: {n:,} отсчётов на канал ({s:.1f} с), сохранённых ранее, остаются в файле</translation>
+    </message>
+</context>
+<context>
     <name>RecordingBrowser</name>
     <message>
         <source>Name</source>
@@ -3495,6 +3783,19 @@ h = {0:g}°,  δ = {1:g}°</translation>
         <source>{file}: the result could not be stored ({reason})</source>
         <translation>{file}: результат не удалось сохранить ({reason})</translation>
     </message>
+    <message>
+        <source>the disk is full ({text})</source>
+        <extracomment>From version N to N + 1: the statements to run.</extracomment>
+        <translation>диск заполнен ({text})</translation>
+    </message>
+    <message>
+        <source>the file can no longer be written ({text})</source>
+        <translation>в файл больше нельзя записывать ({text})</translation>
+    </message>
+    <message>
+        <source>the disk could not be written: full or failing ({text})</source>
+        <translation>не удалось записать на диск: он заполнен или неисправен ({text})</translation>
+    </message>
 </context>
 <context>
     <name>SessionManager</name>
@@ -3556,8 +3857,12 @@ Samples per second per channel:</source>
 <context>
     <name>Settings</name>
     <message>
-        <source>Step must be from 1 to {max:g} ms (got {value}).</source>
+        <source>{field}: expected a number, got {raw!r}</source>
         <extracomment>ADC input ranges offered in the settings dialog (volts at the ADC input, before the gain).</extracomment>
+        <translation>{field}: ожидалось число, получено {raw!r}</translation>
+    </message>
+    <message>
+        <source>Step must be from 1 to {max:g} ms (got {value}).</source>
         <translation>Шаг должен быть от 1 до {max:g} мс (получено {value}).</translation>
     </message>
     <message>

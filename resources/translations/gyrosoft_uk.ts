@@ -998,6 +998,85 @@
     </message>
 </context>
 <context>
+    <name>Device</name>
+    <message>
+        <source>Connection to {port} lost; reconnecting</source>
+        <translation>З&apos;єднання з {port} втрачено; перепідключення</translation>
+    </message>
+    <message>
+        <source>{port}: {reason}</source>
+        <translation>{port}: {reason}</translation>
+    </message>
+    <message>
+        <source>{port}: bytes arrive but no valid frame in {s:g} s ({n:,} bytes): wrong baud rate or format? (baud {baud}, {format} format)</source>
+        <translation>{port}: байти надходять, але жодного правильного кадру за {s:g} с ({n:,} байтів): хибна швидкість чи формат? (швидкість {baud} бод, формат {format})</translation>
+    </message>
+    <message>
+        <source>No data from {port} for {s:g} s: is the device connected and sending? (baud {baud}, {format} format)</source>
+        <translation>Немає даних від {port} протягом {s:g} с: чи під&apos;єднано пристрій і чи він надсилає дані? (швидкість {baud} бод, формат {format})</translation>
+    </message>
+    <message>
+        <source>Cannot open {port}: {reason}</source>
+        <translation>Не вдається відкрити {port}: {reason}</translation>
+    </message>
+    <message>
+        <source>{port} takes the sample period in whole microseconds; Step/Points gives {us:.4f} µs. Choose Step and Points whose ratio is a whole number of µs.</source>
+        <translation>{port} приймає період дискретизації в цілих мікросекундах; Крок/Точки дає {us:.4f} мкс. Виберіть Крок і Точки, відношення яких — ціле число мкс.</translation>
+    </message>
+    <message>
+        <source>{port} kept sending ({n:,} bytes) but did not answer {command} within {s:g} s: the board is too busy streaming to read commands; choose a longer sample period or less oversampling</source>
+        <translation>{port} надсилав дані ({n:,} байтів), але не відповів на {command} за {s:g} с: плата надто зайнята передаванням, щоб читати команди; виберіть довший період дискретизації або менше передискретизації</translation>
+    </message>
+    <message>
+        <source>{port} did not answer {command} within {s:g} s and sent nothing: is the board connected, running its firmware, and is this its port?</source>
+        <translation>{port} не відповів на {command} за {s:g} с і нічого не надіслав: чи під&apos;єднано плату, чи працює її прошивка і чи це її порт?</translation>
+    </message>
+    <message>
+        <source>{port} refused {command!r}: no reason given</source>
+        <translation>{port} відхилив {command!r}: причину не вказано</translation>
+    </message>
+    <message>
+        <source>{port} refused {command!r}: {reason}</source>
+        <translation>{port} відхилив {command!r}: {reason}</translation>
+    </message>
+    <message>
+        <source>{port} answered {command} with {answer!r}, not OK or ERR</source>
+        <translation>{port} відповів на {command} рядком {answer!r}, а не OK чи ERR</translation>
+    </message>
+    <message>
+        <source>{port} sends {channels} channels of {bits}-bit codes; the settings say {set_channels} channels of {set_bits} bits</source>
+        <translation>{port} надсилає {channels} каналів {bits}-бітових кодів; у налаштуваннях {set_channels} каналів по {set_bits} біт</translation>
+    </message>
+    <message>
+        <source>Lost the connection to {port}: {reason}</source>
+        <translation>Втрачено з&apos;єднання з {port}: {reason}</translation>
+    </message>
+    <message>
+        <source>Connection to {port} lost; reconnecting…</source>
+        <translation>З&apos;єднання з {port} втрачено; перепідключення…</translation>
+    </message>
+    <message>
+        <source>the board did not answer yet</source>
+        <translation>плата ще не відповіла</translation>
+    </message>
+    <message>
+        <source>Simulator: {problems}</source>
+        <translation>Симулятор: {problems}</translation>
+    </message>
+    <message>
+        <source>Simulator: configure() must come before start()</source>
+        <translation>Симулятор: configure() має передувати start()</translation>
+    </message>
+    <message>
+        <source>Simulator: read_block() before start()</source>
+        <translation>Симулятор: read_block() до start()</translation>
+    </message>
+    <message>
+        <source>Cannot replay {file}: {reason}</source>
+        <translation>Не вдається відтворити {file}: {reason}</translation>
+    </message>
+</context>
+<context>
     <name>DevicePanel</name>
     <message>
         <source>Simulator of the bench</source>
@@ -1160,16 +1239,119 @@
         <translation>запис заповнив виділену для нього пам&apos;ять: експортуйте його, потім почніть знову</translation>
     </message>
     <message>
-        <source>write error: {0}</source>
-        <translation>помилка запису: {0}</translation>
+        <source>write error: {reason}</source>
+        <translation>помилка запису: {reason}</translation>
     </message>
     <message>
-        <source>device error: {0}: not back by the end of the recording length ({1:g} s)</source>
-        <translation>помилка пристрою: {0}: не відновився до кінця тривалості запису ({1:g} с)</translation>
+        <source>device error: {reason}</source>
+        <translation>помилка пристрою: {reason}</translation>
     </message>
     <message>
-        <source>device error: the device sent nothing in the last {0:g} s of the recording length</source>
-        <translation>помилка пристрою: пристрій нічого не надсилав в останні {0:g} с тривалості запису</translation>
+        <source>internal error: {reason}</source>
+        <translation>внутрішня помилка: {reason}</translation>
+    </message>
+    <message>
+        <source>Internal error in acquisition: {reason}</source>
+        <translation>Внутрішня помилка збору даних: {reason}</translation>
+    </message>
+    <message>
+        <source>Could not finish writing the recording: {reason}</source>
+        <translation>Не вдалося завершити запис: {reason}</translation>
+    </message>
+    <message>
+        <source>device error: {note}: not back by the end of the recording length ({s:g} s)</source>
+        <translation>помилка пристрою: {note}: не відновився до кінця тривалості запису ({s:g} с)</translation>
+    </message>
+    <message>
+        <source>device error: the device sent nothing in the last {s:g} s of the recording length</source>
+        <translation>помилка пристрою: пристрій нічого не надсилав в останні {s:g} с тривалості запису</translation>
+    </message>
+</context>
+<context>
+    <name>Export</name>
+    <message>
+        <source>{file}: unknown export format {suffix!r}; use one of {known}</source>
+        <translation>{file}: невідомий формат експорту {suffix!r}; використайте один із {known}</translation>
+    </message>
+    <message>
+        <source>{file}: the recording holds no samples yet</source>
+        <translation>{file}: запис ще не містить відліків</translation>
+    </message>
+    <message>
+        <source>{file}: the old program&apos;s layout is offered for .xlsx only</source>
+        <translation>{file}: компонування старої програми доступне лише для .xlsx</translation>
+    </message>
+    <message>
+        <source>{file}: the span chosen holds no samples</source>
+        <translation>{file}: вибраний проміжок не містить відліків</translation>
+    </message>
+    <message>
+        <source>{file}: {n:,} samples × {channels} channels are too many for a MATLAB format 5 file (4 GiB a variable); export a time span, or use .csv</source>
+        <translation>{file}: {n:,} відліків × {channels} каналів — забагато для файлу MATLAB формату 5 (4 ГіБ на змінну); експортуйте проміжок часу або використайте .csv</translation>
+    </message>
+    <message>
+        <source>{file}: a .mat export of {n:,} samples needs about {need:.1f} GiB of memory, more than the {budget:.1f} GiB allowed (half of this machine&apos;s); export a time span, or use .csv, which streams</source>
+        <translation>{file}: експорт .mat з {n:,} відліків потребує близько {need:.1f} ГіБ пам&apos;яті, більше за дозволені {budget:.1f} ГіБ (половину пам&apos;яті цього комп&apos;ютера); експортуйте проміжок часу або використайте .csv, який пишеться потоком</translation>
+    </message>
+    <message>
+        <source>{file}: cannot be written: {reason}</source>
+        <translation>{file}: не вдається записати: {reason}</translation>
+    </message>
+    <message>
+        <source>the disk is full</source>
+        <translation>диск заповнено</translation>
+    </message>
+    <message>
+        <source>the disk is full (or the file grew past the largest the system allows)</source>
+        <translation>диск заповнено (або файл перевищив найбільший розмір, який дозволяє система)</translation>
+    </message>
+    <message>
+        <source>the folder is on a read-only medium</source>
+        <translation>тека на носії лише для читання</translation>
+    </message>
+    <message>
+        <source>no permission to write in that folder</source>
+        <translation>немає дозволу на запис у цю теку</translation>
+    </message>
+    <message>
+        <source>the file name is too long</source>
+        <translation>ім&apos;я файлу задовге</translation>
+    </message>
+    <message>
+        <source>that is a folder, not a file</source>
+        <translation>це тека, а не файл</translation>
+    </message>
+    <message>
+        <source>the folder does not exist</source>
+        <translation>теки не існує</translation>
+    </message>
+    <message>
+        <source>the disk quota is used up</source>
+        <translation>дискову квоту вичерпано</translation>
+    </message>
+    <message>
+        <source>{file}: the folder {folder} does not exist</source>
+        <translation>{file}: теки {folder} не існує</translation>
+    </message>
+    <message>
+        <source>{file}…: the file name is too long ({size} characters; at most {limit})</source>
+        <translation>{file}…: ім&apos;я файлу задовге ({size} символів; щонайбільше {limit})</translation>
+    </message>
+    <message>
+        <source>{file}: that is a folder, not a file</source>
+        <translation>{file}: це тека, а не файл</translation>
+    </message>
+    <message>
+        <source>{file}: the session holds no recordings</source>
+        <translation>{file}: сеанс не містить записів</translation>
+    </message>
+    <message>
+        <source>{file}: no recording of the session holds samples</source>
+        <translation>{file}: жоден запис сеансу не містить відліків</translation>
+    </message>
+    <message>
+        <source>{file}: {reason}</source>
+        <translation>{file}: {reason}</translation>
     </message>
 </context>
 <context>
@@ -1289,6 +1471,97 @@
     <message>
         <source>Turn the dividing head by hand, then enter the angles it was set to: they are recorded with the data (nothing is moved).</source>
         <translation>Поверніть ділильну головку вручну, потім введіть кути, на які її встановлено: вони записуються разом із даними (нічого не рухається).</translation>
+    </message>
+</context>
+<context>
+    <name>Import</name>
+    <message>
+        <source>{file}: not a file</source>
+        <translation>{file}: не файл</translation>
+    </message>
+    <message>
+        <source>{file}: cannot be read ({reason})</source>
+        <translation>{file}: не вдається прочитати ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: empty file</source>
+        <translation>{file}: порожній файл</translation>
+    </message>
+    <message>
+        <source>{file}: refused: {size:,} bytes is more than the {limit:,} bytes ({mib} MiB) a file to import may have</source>
+        <translation>{file}: відхилено: {size:,} байтів — більше за {limit:,} байтів ({mib} МіБ), дозволених для імпортованого файлу</translation>
+    </message>
+    <message>
+        <source>not a zip archive, as an xlsx is</source>
+        <translation>не zip-архів, яким є xlsx</translation>
+    </message>
+    <message>
+        <source>not an Excel 97-2003 (BIFF) file</source>
+        <translation>не файл Excel 97-2003 (BIFF)</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable {kind} workbook: {what}; nor a text table ({reason})</source>
+        <translation>{file}: не читана книга {kind}: {what}; і не текстова таблиця ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: refused: more than {limit:,} bytes</source>
+        <translation>{file}: відхилено: понад {limit:,} байтів</translation>
+    </message>
+    <message>
+        <source>{file}: an old Gyrosoft table holds no sample rate: it must be given (samples/s per channel, e.g. --sample-rate HZ)</source>
+        <translation>{file}: таблиця старого Gyrosoft не містить частоти дискретизації: її треба вказати (відліків/с на канал, напр. --sample-rate HZ)</translation>
+    </message>
+    <message>
+        <source>{file}: the file&apos;s own sample rate is {own:g} Hz, not the {given:g} Hz given</source>
+        <translation>{file}: власна частота дискретизації файлу — {own:g} Гц, а не вказані {given:g} Гц</translation>
+    </message>
+    <message>
+        <source>{file}: no such file</source>
+        <translation>{file}: такого файлу немає</translation>
+    </message>
+    <message>
+        <source>{file}: {channels} channels; Gyrosoft handles at most {most}</source>
+        <translation>{file}: {channels} каналів; Gyrosoft обробляє щонайбільше {most}</translation>
+    </message>
+    <message>
+        <source>{file}: holds volts as recorded (an imported table), not ADC codes: it cannot be read back as a device&apos;s codes</source>
+        <translation>{file}: містить вольти, як їх записано (імпортована таблиця), а не коди АЦП: його не можна прочитати як коди пристрою</translation>
+    </message>
+    <message>
+        <source>{file}: not a Gyrosoft recording (.txt, .tsv, .csv or .xlsx)</source>
+        <translation>{file}: не запис Gyrosoft (.txt, .tsv, .csv або .xlsx)</translation>
+    </message>
+    <message>
+        <source>{file}: no column header after the metadata</source>
+        <translation>{file}: після метаданих немає заголовка стовпців</translation>
+    </message>
+    <message>
+        <source>{file}: not a text file in UTF-8</source>
+        <translation>{file}: не текстовий файл у UTF-8</translation>
+    </message>
+    <message>
+        <source>{file}: no Data and Metadata sheets: not a Gyrosoft export</source>
+        <translation>{file}: немає аркушів Data і Metadata: не експорт Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{file}: the metadata lacks {key!r}: not a Gyrosoft export</source>
+        <translation>{file}: у метаданих немає {key!r}: не експорт Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{file}: sample_rate_hz must be from {low:g} to {high:g} (got {rate!r})</source>
+        <translation>{file}: sample_rate_hz має бути від {low:g} до {high:g} (отримано {rate!r})</translation>
+    </message>
+    <message>
+        <source>{file}: no samples</source>
+        <translation>{file}: немає відліків</translation>
+    </message>
+    <message>
+        <source>{file}: expected a time column and one column per channel</source>
+        <translation>{file}: очікувався стовпець часу й по стовпцю на канал</translation>
+    </message>
+    <message>
+        <source>{file}: row {row}: a value that is not a number</source>
+        <translation>{file}: рядок {row}: значення, яке не є числом</translation>
     </message>
 </context>
 <context>
@@ -1507,10 +1780,6 @@
     <message>
         <source>Acquisition stopped</source>
         <translation>Збирання даних зупинено</translation>
-    </message>
-    <message>
-        <source>write error</source>
-        <translation>помилка запису</translation>
     </message>
     <message>
         <source>{0}
@@ -2579,6 +2848,25 @@ h = {0:g}°,  δ = {1:g}°</translation>
     </message>
 </context>
 <context>
+    <name>Recording</name>
+    <message>
+        <source>{file}: cannot start a recording: {reason}</source>
+        <translation>{file}: не вдається почати запис: {reason}</translation>
+    </message>
+    <message>
+        <source>{file}: recording {id} is locked by another program</source>
+        <translation>{file}: запис {id} заблоковано іншою програмою</translation>
+    </message>
+    <message>
+        <source>{file}: up to {n:,} samples could not be written ({reason}); the rest is in the file</source>
+        <translation>{file}: до {n:,} відліків не вдалося записати ({reason}); решта є у файлі</translation>
+    </message>
+    <message>
+        <source>{file}: {reason}; the recording stopped: the {n:,} samples per channel ({s:.1f} s) committed before are kept in the file</source>
+        <translation>{file}: {reason}; запис зупинено: {n:,} відліків на канал ({s:.1f} с), збережених раніше, залишаються у файлі</translation>
+    </message>
+</context>
+<context>
     <name>RecordingBrowser</name>
     <message>
         <source>Name</source>
@@ -3495,6 +3783,19 @@ h = {0:g}°,  δ = {1:g}°</translation>
         <source>{file}: the result could not be stored ({reason})</source>
         <translation>{file}: результат не вдалося зберегти ({reason})</translation>
     </message>
+    <message>
+        <source>the disk is full ({text})</source>
+        <extracomment>From version N to N + 1: the statements to run.</extracomment>
+        <translation>диск заповнено ({text})</translation>
+    </message>
+    <message>
+        <source>the file can no longer be written ({text})</source>
+        <translation>у файл більше не можна записувати ({text})</translation>
+    </message>
+    <message>
+        <source>the disk could not be written: full or failing ({text})</source>
+        <translation>не вдалося записати на диск: він заповнений або несправний ({text})</translation>
+    </message>
 </context>
 <context>
     <name>SessionManager</name>
@@ -3556,8 +3857,12 @@ Samples per second per channel:</source>
 <context>
     <name>Settings</name>
     <message>
-        <source>Step must be from 1 to {max:g} ms (got {value}).</source>
+        <source>{field}: expected a number, got {raw!r}</source>
         <extracomment>ADC input ranges offered in the settings dialog (volts at the ADC input, before the gain).</extracomment>
+        <translation>{field}: очікувалося число, отримано {raw!r}</translation>
+    </message>
+    <message>
+        <source>Step must be from 1 to {max:g} ms (got {value}).</source>
         <translation>Крок має бути від 1 до {max:g} мс (отримано {value}).</translation>
     </message>
     <message>
