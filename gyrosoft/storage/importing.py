@@ -48,6 +48,7 @@ from gyrosoft.settings import MAX_CHANNELS
 from gyrosoft.storage.metadata import FORMAT_NAME, VOLTS_RULE
 from gyrosoft.storage.reading import (
     GRID_TOLERANCE,
+    METADATA_LACKS,
     NO_SUCH_FILE,
     TOO_MANY_CHANNELS,
     FileFormatError,
@@ -230,21 +231,31 @@ def _import_gyrosoft(path: Path, rate: float | None, kind: str) -> ImportedTable
     )
 
 
+NOT_A_NUMBER = QT_TRANSLATE_NOOP("Import", "{value!r} is not a number")
+SHEET_EMPTY = QT_TRANSLATE_NOOP("Import", "{file}: sheet {sheet} is empty")
+NOT_AN_XLS = QT_TRANSLATE_NOOP("Import", "{file}: not a readable xls workbook ({kind}: {reason})")
+
+
 class _Places:
     """How to name a place in the file: ``line 3, column 2`` or ``sheet Data, cell B3``."""
 
     def __init__(self, sheet: str | None = None) -> None:
         self.sheet = sheet
 
-    def row(self, r: int) -> str:
-        return f"line {r}" if self.sheet is None else f"sheet {self.sheet}, row {r}"
-
-    def cell(self, r: int, c: int) -> str:
+    def row(self, r: int) -> Message:
         if self.sheet is None:
-            return f"line {r}, column {c + 1}"
+            return Message("Import", QT_TRANSLATE_NOOP("Import", "line {line}"), {"line": r})
+        words = QT_TRANSLATE_NOOP("Import", "sheet {sheet}, row {row}")
+        return Message("Import", words, {"sheet": self.sheet, "row": r})
+
+    def cell(self, r: int, c: int) -> Message:
+        if self.sheet is None:
+            words = QT_TRANSLATE_NOOP("Import", "line {line}, column {column}")
+            return Message("Import", words, {"line": r, "column": c + 1})
         from openpyxl.utils import get_column_letter
 
-        return f"sheet {self.sheet}, cell {get_column_letter(c + 1)}{r}"
+        words = QT_TRANSLATE_NOOP("Import", "sheet {sheet}, cell {cell}")
+        return Message("Import", words, {"sheet": self.sheet, "cell": f"{get_column_letter(c + 1)}{r}"})
 
 
 class _Cells:
@@ -253,35 +264,51 @@ class _Cells:
     def __init__(self, name: str, places: _Places) -> None:
         self.name, self.places = name, places
         self.decimal: str | None = None
-        self._decimal_at = ""
+        self._decimal_at: Message | None = None
 
-    def error(self, r: int, c: int, text: str) -> FileFormatError:
-        return FileFormatError(f"{self.name}: {self.places.cell(r, c)}: {text}")
+    def error(self, r: int, c: int, text: str, /, **params: Any) -> FileFormatError:
+        """The error at a cell: *text* marked in the ``Import`` context, with its fields."""
+        return FileFormatError(
+            QT_TRANSLATE_NOOP("Import", "{file}: {place}: {problem}"),
+            file=self.name,
+            place=self.places.cell(r, c),
+            problem=Message("Import", text, params),
+        )
 
     def number(self, value: Any, r: int, c: int) -> float:
         if isinstance(value, (int, float)) and not isinstance(value, bool):
             v = float(value)
             if not math.isfinite(v):
-                raise self.error(r, c, f"{value!r} is not a finite number")
+                raise self.error(
+                    r, c, QT_TRANSLATE_NOOP("Import", "{value!r} is not a finite number"), value=value
+                )
             return v
         if value is None or (isinstance(value, str) and not value.strip()):
-            raise self.error(r, c, "an empty cell where a number belongs")
+            raise self.error(r, c, QT_TRANSLATE_NOOP("Import", "an empty cell where a number belongs"))
         if not isinstance(value, str):
-            raise self.error(r, c, f"{value!r} is not a number")
+            raise self.error(r, c, NOT_A_NUMBER, value=value)
         s = value.strip()
         if _NUMBER.fullmatch(s) is None:
-            raise self.error(r, c, f"{s!r} is not a number")
+            raise self.error(r, c, NOT_A_NUMBER, value=s)
         mark = "," if "," in s else "." if "." in s else None
         if mark is not None:
             if self.decimal is None:
                 self.decimal, self._decimal_at = mark, self.places.cell(r, c)
             elif mark != self.decimal:
                 raise self.error(
-                    r, c, f"{s!r} has {mark!r} as its decimal mark, {self._decimal_at} has {self.decimal!r}"
+                    r,
+                    c,
+                    QT_TRANSLATE_NOOP(
+                        "Import", "{value!r} has {mark!r} as its decimal mark, {first} has {had!r}"
+                    ),
+                    value=s,
+                    mark=mark,
+                    first=self._decimal_at,
+                    had=self.decimal,
                 )
         v = float(s.replace(",", "."))
         if not math.isfinite(v):
-            raise self.error(r, c, f"{s!r} is too large a number")
+            raise self.error(r, c, QT_TRANSLATE_NOOP("Import", "{value!r} is too large a number"), value=s)
         return v
 
 
@@ -333,54 +360,105 @@ def _parse_old(name: str, rows: Iterable[tuple[int, Sequence[Any]]], places: _Pl
         label = _label(row[0])
         if _is_title(label):
             if current is not None and not current.channels:
-                raise cells.error(r, 0, "a new table begins before any 'Канал' row of the one above")
+                raise cells.error(
+                    r,
+                    0,
+                    QT_TRANSLATE_NOOP("Import", "a new table begins before any 'Канал' row of the one above"),
+                )
             seen_title, current = True, None
             continue
         if label is None or label == "":
             if not seen_title:
-                raise cells.error(r, 0, f"expected the title {OLD_TITLE!r} first")
+                raise cells.error(
+                    r, 0, QT_TRANSLATE_NOOP("Import", "expected the title {title!r} first"), title=OLD_TITLE
+                )
             if current is not None and not current.channels:
-                raise cells.error(r, 0, "a second row of sample indices, with no 'Канал' row after the first")
+                raise cells.error(
+                    r,
+                    0,
+                    QT_TRANSLATE_NOOP(
+                        "Import", "a second row of sample indices, with no 'Канал' row after the first"
+                    ),
+                )
             current = _Block(r, _indices(cells, row, r))
             blocks.append(current)
             continue
         if isinstance(label, str) and OLD_CHANNEL.fullmatch(label):
             if current is None:
-                raise cells.error(r, 0, f"{label!r} before any row of sample indices")
+                raise cells.error(
+                    r,
+                    0,
+                    QT_TRANSLATE_NOOP("Import", "{label!r} before any row of sample indices"),
+                    label=label,
+                )
             if label in current.channels:
-                raise cells.error(r, 0, f"{label!r} a second time in the table of {places.row(current.row)}")
+                raise cells.error(
+                    r,
+                    0,
+                    QT_TRANSLATE_NOOP("Import", "{label!r} a second time in the table of {place}"),
+                    label=label,
+                    place=places.row(current.row),
+                )
             n, values = len(current.index), row[1:]
             if len(values) < n:
                 raise cells.error(
                     r,
                     len(values) + 1,
-                    f"{label} has {len(values)} values, fewer than the {n} sample indices of "
-                    f"{places.row(current.row)}",
+                    QT_TRANSLATE_NOOP(
+                        "Import", "{label} has {k} values, fewer than the {n} sample indices of {place}"
+                    ),
+                    label=label,
+                    k=len(values),
+                    n=n,
+                    place=places.row(current.row),
                 )
             if len(values) > n:
                 raise cells.error(
                     r,
                     n + 1,
-                    f"{label} has {len(values)} values, more than the {n} sample indices of "
-                    f"{places.row(current.row)}",
+                    QT_TRANSLATE_NOOP(
+                        "Import", "{label} has {k} values, more than the {n} sample indices of {place}"
+                    ),
+                    label=label,
+                    k=len(values),
+                    n=n,
+                    place=places.row(current.row),
                 )
             current.channels[label] = array.array(
                 "d", (cells.number(v, r, c) for c, v in enumerate(values, 1))
             )
             continue
-        raise cells.error(r, 0, f"{label!r}: expected 'Канал N', a row of sample indices or {OLD_TITLE!r}")
+        raise cells.error(
+            r,
+            0,
+            QT_TRANSLATE_NOOP(
+                "Import", "{label!r}: expected 'Канал N', a row of sample indices or {title!r}"
+            ),
+            label=label,
+            title=OLD_TITLE,
+        )
     if not blocks:
-        raise FileFormatError(f"{name}: an old Gyrosoft table with no row of sample indices")
+        raise FileFormatError(
+            QT_TRANSLATE_NOOP("Import", "{file}: an old Gyrosoft table with no row of sample indices"),
+            file=name,
+        )
     if not blocks[-1].channels:
         raise FileFormatError(
-            f"{name}: {places.row(blocks[-1].row)}: sample indices with no 'Канал' row after them"
+            QT_TRANSLATE_NOOP("Import", "{file}: {place}: sample indices with no 'Канал' row after them"),
+            file=name,
+            place=places.row(blocks[-1].row),
         )
     labels = list(blocks[0].channels)
     for block in blocks[1:]:
         if list(block.channels) != labels:
             raise FileFormatError(
-                f"{name}: {places.row(block.row)}: this table has the channels {list(block.channels)}, "
-                f"the first one {labels}"
+                QT_TRANSLATE_NOOP(
+                    "Import", "{file}: {place}: this table has the channels {these}, the first one {first}"
+                ),
+                file=name,
+                place=places.row(block.row),
+                these=list(block.channels),
+                first=labels,
             )
     index = np.concatenate([np.frombuffer(b.index, dtype=np.int64) for b in blocks])
     back = np.flatnonzero(np.diff(index) <= 0)
@@ -393,8 +471,13 @@ def _parse_old(name: str, rows: Iterable[tuple[int, Sequence[Any]]], places: _Pl
         raise cells.error(
             block.row,
             k + 1,
-            f"sample index {block.index[k]} after {index[int(back[0])]}: the indices must increase "
-            "(tables in order, none repeated)",
+            QT_TRANSLATE_NOOP(
+                "Import",
+                "sample index {index} after {before}: the indices must increase "
+                "(tables in order, none repeated)",
+            ),
+            index=block.index[k],
+            before=index[int(back[0])],
         )
     values = np.empty((index.size, len(labels)), dtype=np.float64)
     for ch, label in enumerate(labels):
@@ -407,10 +490,12 @@ def _indices(cells: _Cells, row: list[Any], r: int) -> array.array:
     for c, value in enumerate(row[1:], 1):
         v = cells.number(value, r, c)
         if v != math.floor(v) or abs(v) > 2**53:
-            raise cells.error(r, c, f"{value!r} is not a whole sample index")
+            raise cells.error(
+                r, c, QT_TRANSLATE_NOOP("Import", "{value!r} is not a whole sample index"), value=value
+            )
         out.append(int(v))
     if not out:
-        raise cells.error(r, 1, "a row of sample indices with none in it")
+        raise cells.error(r, 1, QT_TRANSLATE_NOOP("Import", "a row of sample indices with none in it"))
     return out
 
 
@@ -441,11 +526,18 @@ def _text_bytes(name: str, data: bytes) -> tuple[bytes, str, str]:
         try:
             return data.decode("utf-16").encode("utf-8"), "utf-8", "utf-16"
         except UnicodeDecodeError as exc:
-            raise _NotATextTable(f"{name}: not valid UTF-16 text (byte {exc.start})") from None
+            raise _NotATextTable(
+                QT_TRANSLATE_NOOP("Import", "{file}: not valid UTF-16 text (byte {byte})"),
+                file=name,
+                byte=exc.start,
+            ) from None
     else:
         label = "utf-8"
     if b"\x00" in data:
-        raise _NotATextTable(f"{name}: not a text table: a binary file (it holds NUL bytes)")
+        raise _NotATextTable(
+            QT_TRANSLATE_NOOP("Import", "{file}: not a text table: a binary file (it holds NUL bytes)"),
+            file=name,
+        )
     if data.isascii():
         return data, "utf-8", label
     try:
@@ -456,7 +548,11 @@ def _text_bytes(name: str, data: bytes) -> tuple[bytes, str, str]:
             data.decode("cp1251")
         except UnicodeDecodeError:
             raise _NotATextTable(
-                f"{name}: line {line}: neither UTF-8 nor cp1251 (Russian Windows) text"
+                QT_TRANSLATE_NOOP(
+                    "Import", "{file}: line {line}: neither UTF-8 nor cp1251 (Russian Windows) text"
+                ),
+                file=name,
+                line=line,
             ) from None
         return data, "cp1251", "cp1251"
     return data, "utf-8", label
@@ -490,7 +586,9 @@ def _import_text(path: Path, rate: float | None) -> ImportedTable:
     if any(_GYROSOFT_LINE.fullmatch(c) for c in comments):
         return _import_gyrosoft(path, rate, "text")
     if first is None:
-        raise _NotATextTable(f"{name}: no table in it (only blank or comment lines)")
+        raise _NotATextTable(
+            QT_TRANSLATE_NOOP("Import", "{file}: no table in it (only blank or comment lines)"), file=name
+        )
     if _is_title(re.split(r"[\t;,]", first[3].strip(), maxsplit=1)[0]):
         return _import_old_text(path, data.decode(codec), label, first[0], _need_rate(name, rate))
     return _import_generic(path, data, codec, label, first, len(comments), rate)
@@ -502,7 +600,11 @@ def _import_old_text(path: Path, text: str, encoding: str, title_line: int, rate
     sep = next((s for line in lines[:8] for s in ("\t", ";") if s in line), None)
     if sep is None:
         raise FileFormatError(
-            f"{name}: line {title_line}: an old Gyrosoft table, but not tab- or ;-separated"
+            QT_TRANSLATE_NOOP(
+                "Import", "{file}: line {line}: an old Gyrosoft table, but not tab- or ;-separated"
+            ),
+            file=name,
+            line=title_line,
         )
     rows = ((title_line + i, line.split(sep)) for i, line in enumerate(lines))
     table = _parse_old(name, rows, _Places())
@@ -536,7 +638,7 @@ def _import_generic(
         ((n, raw.decode(codec)) for n, _, _, raw in _lines(data, after, lineno + 1) if raw.strip()), None
     )
     header: list[str] | None = None
-    mismatch = ""
+    mismatch: Message | None = None
     for sep in ("\t", ";", ","):
         head = _split(line, sep)
         if len(head) < 2:
@@ -546,27 +648,40 @@ def _import_generic(
                 break
             continue
         if following is None:
-            raise FileFormatError(f"{name}: no rows of data after the header (line {lineno})")
+            raise FileFormatError(
+                QT_TRANSLATE_NOOP("Import", "{file}: no rows of data after the header (line {line})"),
+                file=name,
+                line=lineno,
+            )
         cells = following[1].split(sep)
         if len(cells) >= 2 and _numeric(cells):
             if len(cells) == len(head):
                 header = head
                 break
-            mismatch = (
-                mismatch
-                or f"line {following[0]}: {len(cells)} cells, the header (line {lineno}) has {len(head)}"
+            words = QT_TRANSLATE_NOOP("Import", "line {line}: {n} cells, the header (line {header}) has {k}")
+            mismatch = mismatch or Message(
+                "Import", words, {"line": following[0], "n": len(cells), "header": lineno, "k": len(head)}
             )
     else:
         if mismatch:
-            raise FileFormatError(f"{name}: {mismatch}")
+            raise FileFormatError(QT_TRANSLATE_NOOP("Import", "{file}: {place}"), file=name, place=mismatch)
         raise _NotATextTable(
-            f"{name}: line {lineno}: not a table Gyrosoft knows: expected the old Gyrosoft layout "
-            f"({OLD_TITLE!r} first), a Gyrosoft export, or a header row, then rows of a time in seconds "
-            "and one value per channel, separated by commas, semicolons or tabs"
+            QT_TRANSLATE_NOOP(
+                "Import",
+                "{file}: line {line}: not a table Gyrosoft knows: expected the old Gyrosoft layout "
+                "({title!r} first), a Gyrosoft export, or a header row, then rows of a time in seconds "
+                "and one value per channel, separated by commas, semicolons or tabs",
+            ),
+            file=name,
+            line=lineno,
+            title=OLD_TITLE,
         )
     columns = len(_split(line, sep))
     data_start, data_line = (after, lineno + 1) if header is not None else (start, lineno)
-    where = f"the header (line {lineno})" if header is not None else f"line {lineno}"
+    if header is not None:
+        where = Message("Import", QT_TRANSLATE_NOOP("Import", "the header (line {line})"), {"line": lineno})
+    else:
+        where = Message("Import", QT_TRANSLATE_NOOP("Import", "line {line}"), {"line": lineno})
     table = _GenericText(name, data, codec, sep, data_start, data_line, columns, where)
     rows = table.parse()
     times, values = rows[:, 0], np.ascontiguousarray(rows[:, 1:])
@@ -592,7 +707,15 @@ class _GenericText:
     """The rows of numbers of a text table, parsed by numpy; on a fault, the place is found."""
 
     def __init__(
-        self, name: str, data: bytes, codec: str, sep: str, start: int, line: int, columns: int, header: str
+        self,
+        name: str,
+        data: bytes,
+        codec: str,
+        sep: str,
+        start: int,
+        line: int,
+        columns: int,
+        header: Message,
     ) -> None:
         self.name, self.data, self.codec, self.sep = name, data, codec, sep
         self.start, self.line, self.columns, self.header = start, line, columns, header
@@ -603,13 +726,21 @@ class _GenericText:
         allowed = re.escape(("0123456789eE+-.,\t \r\n" if sep != "," else "0123456789eE+-.\t \r\n") + sep)
         bad = re.compile(b"[^" + allowed.encode() + b"]").search(data, start)
         if bad is not None:
-            raise self._fault_at(bad.start(), "is not a number")
+            raise self._fault_at(bad.start(), QT_TRANSLATE_NOOP("Import", "{cell!r} is not a number"))
         if sep != ",":
             comma, dot = data.find(b",", start), data.find(b".", start)
             if comma >= 0 and dot >= 0:
                 mark, other = (",", ".") if comma < dot else (".", ",")
                 at = self._place(min(comma, dot))
-                raise self._fault_at(max(comma, dot), f"has {other!r} as its decimal mark, {at} has {mark!r}")
+                raise self._fault_at(
+                    max(comma, dot),
+                    QT_TRANSLATE_NOOP(
+                        "Import", "{cell!r} has {other!r} as its decimal mark, {at} has {mark!r}"
+                    ),
+                    other=other,
+                    at=at,
+                    mark=mark,
+                )
             if comma >= 0:
                 self.decimal = ","
                 data = data.replace(b",", b".")
@@ -624,34 +755,54 @@ class _GenericText:
                     fh, delimiter=sep, comments=None, ndmin=2, dtype=np.float64, encoding="latin-1"
                 )
         except ValueError as exc:
-            raise self._diagnose() or FileFormatError(f"{self.name}: {exc}") from None
+            raise self._diagnose() or FileFormatError(
+                QT_TRANSLATE_NOOP("Import", "{file}: {reason}"), file=self.name, reason=exc
+            ) from None
         if rows.shape[0] == 0:
-            raise FileFormatError(f"{self.name}: no rows of data after {self.header}")
+            raise FileFormatError(
+                QT_TRANSLATE_NOOP("Import", "{file}: no rows of data after {place}"),
+                file=self.name,
+                place=self.header,
+            )
         if rows.shape[1] != self.columns:
             raise self._diagnose() or FileFormatError(
-                f"{self.name}: {rows.shape[1]} columns, {self.header} has {self.columns}"
+                QT_TRANSLATE_NOOP("Import", "{file}: {n} columns, {place} has {k}"),
+                file=self.name,
+                n=rows.shape[1],
+                place=self.header,
+                k=self.columns,
             )
         if rows.shape[1] < 2:
-            raise FileFormatError(f"{self.name}: a time column and at least one channel are needed")
+            raise FileFormatError(
+                QT_TRANSLATE_NOOP("Import", "{file}: a time column and at least one channel are needed"),
+                file=self.name,
+            )
         finite = np.isfinite(rows).all(axis=1)
         if not finite.all():
             k = int(np.flatnonzero(~finite)[0])
-            raise FileFormatError(f"{self.name}: line {self.line_of_row(k)}: a number too large for a float")
+            raise FileFormatError(
+                QT_TRANSLATE_NOOP("Import", "{file}: line {line}: a number too large for a float"),
+                file=self.name,
+                line=self.line_of_row(k),
+            )
         return rows
 
-    def _place(self, pos: int) -> str:
+    def _place(self, pos: int) -> Message:
         line = self.line + self.data.count(b"\n", self.start, pos)
         begin = self.data.rfind(b"\n", 0, pos) + 1
         column = self.data.count(self.sep.encode(), begin, pos)
-        return f"line {line}, column {column + 1}"
+        return _Places().cell(line, column)
 
-    def _fault_at(self, pos: int, what: str) -> FileFormatError:
+    def _fault_at(self, pos: int, what: str, /, **params: Any) -> FileFormatError:
+        """The error at the cell holding byte *pos*: *what* (marked) says of ``{cell}`` what is wrong."""
         begin = self.data.rfind(b"\n", 0, pos) + 1
         end = self.data.find(b"\n", pos)
         text = self.data[begin : len(self.data) if end < 0 else end].decode(self.codec, "replace")
         column = self.data.count(self.sep.encode(), begin, pos)
         cell = text.rstrip("\r").split(self.sep)[column].strip()
-        return FileFormatError(f"{self.name}: {self._place(pos)}: {cell!r} {what}")
+        problem = Message("Import", what, {"cell": cell, **params})
+        words = QT_TRANSLATE_NOOP("Import", "{file}: {place}: {problem}")
+        return FileFormatError(words, file=self.name, place=self._place(pos), problem=problem)
 
     def _diagnose(self) -> FileFormatError | None:
         for lineno, _, _, raw in _lines(self.data, self.start, self.line):
@@ -660,15 +811,25 @@ class _GenericText:
             cells = raw.decode(self.codec, "replace").split(self.sep)
             if len(cells) != self.columns:
                 return FileFormatError(
-                    f"{self.name}: line {lineno}: {len(cells)} cells, {self.header} has {self.columns}"
+                    QT_TRANSLATE_NOOP("Import", "{file}: line {line}: {n} cells, {place} has {k}"),
+                    file=self.name,
+                    line=lineno,
+                    n=len(cells),
+                    place=self.header,
+                    k=self.columns,
                 )
             for c, cell in enumerate(cells, 1):
+                place = _Places().cell(lineno, c - 1)
                 if not cell.strip():
-                    return FileFormatError(f"{self.name}: line {lineno}, column {c}: an empty cell")
-                if _NUMBER.fullmatch(cell.strip()) is None:
                     return FileFormatError(
-                        f"{self.name}: line {lineno}, column {c}: {cell.strip()!r} is not a number"
+                        QT_TRANSLATE_NOOP("Import", "{file}: {place}: an empty cell"),
+                        file=self.name,
+                        place=place,
                     )
+                if _NUMBER.fullmatch(cell.strip()) is None:
+                    problem = Message("Import", NOT_A_NUMBER, {"value": cell.strip()})
+                    words = QT_TRANSLATE_NOOP("Import", "{file}: {place}: {problem}")
+                    return FileFormatError(words, file=self.name, place=place, problem=problem)
         return None
 
     def line_of_row(self, k: int) -> int:
@@ -722,15 +883,25 @@ def _clock(name: str, times: np.ndarray, given: float | None, line_of) -> tuple[
         if steps_back.size:
             k = int(steps_back[0]) + 1
             raise FileFormatError(
-                f"{name}: line {line_of(k)}: the time {float(times[k])!r} s does not come after "
-                f"{float(times[k - 1])!r} s"
+                QT_TRANSLATE_NOOP(
+                    "Import", "{file}: line {line}: the time {t!r} s does not come after {before!r} s"
+                ),
+                file=name,
+                line=line_of(k),
+                t=float(times[k]),
+                before=float(times[k - 1]),
             )
     resolution = _written_resolution(times) + 4 * np.finfo(np.float64).eps * float(np.abs(times).max())
     rel = times - t0
     if given is not None:
         rate = given
     elif times.size == 1:
-        raise SampleRateRequired(f"{name}: one row: its sample rate cannot be told from its time; give it")
+        raise SampleRateRequired(
+            QT_TRANSLATE_NOOP(
+                "Import", "{file}: one row: its sample rate cannot be told from its time; give it"
+            ),
+            file=name,
+        )
     else:
         period, span = _period(rel, resolution)
         rate = 1.0 / period
@@ -750,9 +921,17 @@ def _clock(name: str, times: np.ndarray, given: float | None, line_of) -> tuple[
     if off.any():
         k = int(np.flatnonzero(off)[0])
         raise FileFormatError(
-            f"{name}: line {line_of(k)}: the time {float(times[k])!r} s is not on the {rate:g} Hz sample "
-            f"clock of the other rows (times must be uniform to {TIME_TOLERANCE:g} of a period; "
-            "missing rows may only skip whole periods)"
+            QT_TRANSLATE_NOOP(
+                "Import",
+                "{file}: line {line}: the time {t!r} s is not on the {rate:g} Hz sample clock of the other "
+                "rows (times must be uniform to {tolerance:g} of a period; missing rows may only skip whole "
+                "periods)",
+            ),
+            file=name,
+            line=line_of(k),
+            t=float(times[k]),
+            rate=rate,
+            tolerance=TIME_TOLERANCE,
         )
     first = t0 * rate
     if abs(first - round(first)) * period <= allowed and round(first) >= 0:
@@ -777,7 +956,12 @@ def _sheet_rows(path: Path, sheet: Any) -> Iterator[tuple[int, Sequence[Any]]]:
             return
         except Exception as exc:
             error = xlsx_failure(path, exc)
-            raise FileFormatError(f"{error} (sheet {sheet.title}, row {r + 1})") from None
+            raise FileFormatError(
+                QT_TRANSLATE_NOOP("Import", "{error} (sheet {sheet}, row {row})"),
+                error=error.message,
+                sheet=sheet.title,
+                row=r + 1,
+            ) from None
         r += 1
         yield r, row
 
@@ -807,10 +991,17 @@ def _xlsx_table(path: Path, wb: Any, rate: float | None) -> ImportedTable:
     if "Data" in sheets and "Metadata" in sheets:
         return _import_gyrosoft(path, rate, "xlsx")
     if first is None:
-        raise FileFormatError(f"{name}: sheet {sheet.title} is empty")
+        raise FileFormatError(SHEET_EMPTY, file=name, sheet=sheet.title)
     raise FileFormatError(
-        f"{name}: {_Places(sheet.title).cell(first[0], 0)}: {first[1][0]!r}: neither the old Gyrosoft layout "
-        f"({OLD_TITLE!r} in the first row) nor a Gyrosoft export (sheets Data and Metadata)"
+        QT_TRANSLATE_NOOP(
+            "Import",
+            "{file}: {place}: {value!r}: neither the old Gyrosoft layout ({title!r} in the first row) nor a "
+            "Gyrosoft export (sheets Data and Metadata)",
+        ),
+        file=name,
+        place=_Places(sheet.title).cell(first[0], 0),
+        value=first[1][0],
+        title=OLD_TITLE,
     )
 
 
@@ -833,9 +1024,13 @@ def _gyrosoft_old_layout(
                 float(meta["gain"]),
             )
     except KeyError as exc:
-        raise FileFormatError(f"{name}: the metadata lacks {exc.args[0]!r}: not a Gyrosoft export") from None
+        raise FileFormatError(METADATA_LACKS, file=name, key=exc.args[0]) from None
     except (TypeError, ValueError) as exc:
-        raise FileFormatError(f"{name}: unusable rate or conversion in the metadata ({exc})") from None
+        raise FileFormatError(
+            QT_TRANSLATE_NOOP("Import", "{file}: unusable rate or conversion in the metadata ({reason})"),
+            file=name,
+            reason=exc,
+        ) from None
     _check_given_rate(name, rate, own)
     values: np.ndarray = table.values
     if isinstance(conv, Conversion):
@@ -845,8 +1040,14 @@ def _gyrosoft_old_layout(
         if off.any():
             k, ch = (int(i[0]) for i in np.nonzero(off))
             raise FileFormatError(
-                f"{name}: {table.labels[ch]}, sample {table.index[k]}: not a value of the ADC the metadata "
-                "describes (edited by hand?)"
+                QT_TRANSLATE_NOOP(
+                    "Import",
+                    "{file}: {label}, sample {index}: not a value of the ADC the metadata describes "
+                    "(edited by hand?)",
+                ),
+                file=name,
+                label=table.labels[ch],
+                index=table.index[k],
             )
         values = codes.astype(np.uint16)
     return ImportedTable(
@@ -862,26 +1063,32 @@ def _import_xls(path: Path, rate: float | None) -> ImportedTable:
     try:
         book = xlrd.open_workbook(file_contents=data, logfile=io.StringIO(), on_demand=True)
     except Exception as exc:  # xlrd raises many kinds for a damaged file
-        raise FileFormatError(f"{name}: not a readable xls workbook ({type(exc).__name__}: {exc})") from None
+        raise FileFormatError(NOT_AN_XLS, file=name, kind=type(exc).__name__, reason=exc) from None
     try:
         if book.nsheets == 0:
-            raise FileFormatError(f"{name}: a workbook without sheets")
+            raise FileFormatError(QT_TRANSLATE_NOOP("Import", "{file}: a workbook without sheets"), file=name)
         sheet = book.sheet_by_index(0)
         rows = ((r + 1, [_xls_value(xlrd, cell) for cell in sheet.row(r)]) for r in range(sheet.nrows))
         first = _first_filled(rows)
         if first is None:
-            raise FileFormatError(f"{name}: sheet {sheet.name} is empty")
+            raise FileFormatError(SHEET_EMPTY, file=name, sheet=sheet.name)
         if not _is_title(first[1][0]):
             raise FileFormatError(
-                f"{name}: {_Places(sheet.name).cell(first[0], 0)}: {first[1][0]!r}: not the old Gyrosoft "
-                f"layout ({OLD_TITLE!r} in the first row)"
+                QT_TRANSLATE_NOOP(
+                    "Import",
+                    "{file}: {place}: {value!r}: not the old Gyrosoft layout ({title!r} in the first row)",
+                ),
+                file=name,
+                place=_Places(sheet.name).cell(first[0], 0),
+                value=first[1][0],
+                title=OLD_TITLE,
             )
         rate = _need_rate(name, rate)
         table = _parse_old(name, itertools.chain([first], rows), _Places(sheet.name))
     except FileFormatError:
         raise
     except Exception as exc:
-        raise FileFormatError(f"{name}: not a readable xls workbook ({type(exc).__name__}: {exc})") from None
+        raise FileFormatError(NOT_AN_XLS, file=name, kind=type(exc).__name__, reason=exc) from None
     finally:
         book.release_resources()
     return _old_result(path, "old-gyrosoft-xls", rate, table, sheet=sheet.name)

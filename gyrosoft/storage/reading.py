@@ -25,7 +25,7 @@ from typing import Any, TypeVar
 import numpy as np
 
 from gyrosoft.acquisition.adc import Conversion, VoltsAsRecorded
-from gyrosoft.i18n import QT_TRANSLATE_NOOP, MessageError
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message, MessageError
 from gyrosoft.settings import MAX_CHANNELS
 from gyrosoft.storage.metadata import VOLTS_RULE
 
@@ -51,6 +51,7 @@ class FileFormatError(MessageError, ValueError):
 
 
 NO_SUCH_FILE = QT_TRANSLATE_NOOP("Import", "{file}: no such file")
+METADATA_LACKS = QT_TRANSLATE_NOOP("Import", "{file}: the metadata lacks {key!r}: not a Gyrosoft export")
 TOO_MANY_CHANNELS = QT_TRANSLATE_NOOP(
     "Import", "{file}: {channels} channels; Gyrosoft handles at most {most}"
 )
@@ -164,7 +165,11 @@ def _read_text(path: Path) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
                     lines = (ln.replace(",", ".") for ln in fh) if metadata.get("decimal_mark") == "," else fh
                     rows = np.loadtxt(lines, delimiter=delimiter, ndmin=2, dtype=np.float64)
             except ValueError as exc:
-                raise FileFormatError(f"{path.name}: {_loadtxt_place(exc, number)}") from None
+                raise FileFormatError(
+                    QT_TRANSLATE_NOOP("Import", "{file}: {place}"),
+                    file=path.name,
+                    place=_loadtxt_place(exc, number),
+                ) from None
     except UnicodeDecodeError:
         raise FileFormatError(
             QT_TRANSLATE_NOOP("Import", "{file}: not a text file in UTF-8"), file=path.name
@@ -172,16 +177,17 @@ def _read_text(path: Path) -> tuple[dict[str, Any], list[str], np.ndarray, int]:
     return metadata, header, rows, number + 1
 
 
-def _loadtxt_place(exc: ValueError, header_line: int) -> str:
-    """numpy's message, with its row number made a line number of the file."""
+def _loadtxt_place(exc: ValueError, header_line: int) -> Message:
+    """numpy's message (its English), with its row number made a line number of the file."""
     text = str(exc)
     marker = "at row "
     at = text.find(marker)
     if at >= 0:
         digits = "".join(ch for ch in text[at + len(marker) :] if ch.isdigit() or ch == ",").split(",")[0]
         if digits.isdigit():
-            return f"line {header_line + 1 + int(digits)}: {text}"
-    return text
+            words = QT_TRANSLATE_NOOP("Import", "line {line}: {text}")
+            return Message("Import", words, {"line": header_line + 1 + int(digits), "text": text})
+    return Message("Import", text)
 
 
 def check_xlsx_archive(path: Path) -> None:
@@ -191,34 +197,61 @@ def check_xlsx_archive(path: Path) -> None:
 
     if not openpyxl.DEFUSEDXML:
         raise FileFormatError(
-            f"{path.name}: reading xlsx needs the defusedxml package (protection against XML entity "
-            "attacks); install it"
+            QT_TRANSLATE_NOOP(
+                "Import",
+                "{file}: reading xlsx needs the defusedxml package (protection against XML entity "
+                "attacks); install it",
+            ),
+            file=path.name,
         )
     with open(path, "rb") as fh:
         magic = fh.read(4)
     if magic not in (b"PK\x03\x04", b"PK\x05\x06"):
-        raise FileFormatError(f"{path.name}: not a readable xlsx workbook: not a zip archive, as an xlsx is")
+        raise FileFormatError(
+            QT_TRANSLATE_NOOP(
+                "Import", "{file}: not a readable xlsx workbook: not a zip archive, as an xlsx is"
+            ),
+            file=path.name,
+        )
     try:
         with zipfile.ZipFile(path) as zf:
             infos = zf.infolist()
             if len(infos) > MAX_ZIP_MEMBERS:
                 raise FileFormatError(
-                    f"{path.name}: refused: the zip holds {len(infos):,} files, more than the "
-                    f"{MAX_ZIP_MEMBERS:,} an xlsx may have"
+                    QT_TRANSLATE_NOOP(
+                        "Import",
+                        "{file}: refused: the zip holds {n:,} files, more than the {most:,} an xlsx may have",
+                    ),
+                    file=path.name,
+                    n=len(infos),
+                    most=MAX_ZIP_MEMBERS,
                 )
             total = sum(i.file_size for i in infos)
             if total > MAX_XLSX_UNPACKED_BYTES:
                 raise FileFormatError(
-                    f"{path.name}: refused: it would unpack to {total:,} bytes, more than the limit of "
-                    f"{MAX_XLSX_UNPACKED_BYTES:,} bytes ({MAX_XLSX_UNPACKED_BYTES >> 20} MiB) for an xlsx "
-                    "(a zip bomb?)"
+                    QT_TRANSLATE_NOOP(
+                        "Import",
+                        "{file}: refused: it would unpack to {total:,} bytes, more than the limit of "
+                        "{limit:,} bytes ({mib} MiB) for an xlsx (a zip bomb?)",
+                    ),
+                    file=path.name,
+                    total=total,
+                    limit=MAX_XLSX_UNPACKED_BYTES,
+                    mib=MAX_XLSX_UNPACKED_BYTES >> 20,
                 )
             for info in infos:
                 ratio = info.file_size / max(info.compress_size, 1)
                 if info.file_size > ZIP_RATIO_FROM_BYTES and ratio > MAX_ZIP_RATIO:
                     raise FileFormatError(
-                        f"{path.name}: refused: {info.filename} would unpack {ratio:,.0f} times its packed "
-                        f"size, more than the limit of {MAX_ZIP_RATIO} (a zip bomb?)"
+                        QT_TRANSLATE_NOOP(
+                            "Import",
+                            "{file}: refused: {member} would unpack {ratio:,.0f} times its packed size, "
+                            "more than the limit of {limit} (a zip bomb?)",
+                        ),
+                        file=path.name,
+                        member=info.filename,
+                        ratio=ratio,
+                        limit=MAX_ZIP_RATIO,
                     )
             for info in infos:
                 if info.filename.lower().endswith((".xml", ".rels", ".vml")):
@@ -226,14 +259,23 @@ def check_xlsx_archive(path: Path) -> None:
                         head = member.read(XML_PROLOGUE_BYTES)
                     if any(marker in head for marker in _DTD_MARKERS):
                         raise FileFormatError(
-                            f"{path.name}: refused: {info.filename} declares a document type or entities, "
-                            "which no xlsx needs (an XML entity attack?)"
+                            QT_TRANSLATE_NOOP(
+                                "Import",
+                                "{file}: refused: {member} declares a document type or entities, which no "
+                                "xlsx needs (an XML entity attack?)",
+                            ),
+                            file=path.name,
+                            member=info.filename,
                         )
     except (zipfile.BadZipFile, zlib.error, EOFError, NotImplementedError, ValueError) as exc:
         if isinstance(exc, FileFormatError):
             raise
         raise FileFormatError(
-            f"{path.name}: not a readable xlsx workbook: truncated or damaged ({exc})"
+            QT_TRANSLATE_NOOP(
+                "Import", "{file}: not a readable xlsx workbook: truncated or damaged ({reason})"
+            ),
+            file=path.name,
+            reason=exc,
         ) from None
 
 
@@ -276,11 +318,21 @@ def xlsx_failure(path: Path, exc: BaseException) -> FileFormatError:
             break
         if isinstance(cause, DefusedXmlException):
             return FileFormatError(
-                f"{path.name}: not a readable xlsx workbook: refused: its XML declares entities or a "
-                f"document type, which no xlsx needs (an XML entity attack?) ({type(cause).__name__})"
+                QT_TRANSLATE_NOOP(
+                    "Import",
+                    "{file}: not a readable xlsx workbook: refused: its XML declares entities or a "
+                    "document type, which no xlsx needs (an XML entity attack?) ({kind})",
+                ),
+                file=path.name,
+                kind=type(cause).__name__,
             )
         cause = cause.__cause__ or cause.__context__
-    return FileFormatError(f"{path.name}: not a readable xlsx workbook ({type(exc).__name__}: {exc})")
+    return FileFormatError(
+        QT_TRANSLATE_NOOP("Import", "{file}: not a readable xlsx workbook ({kind}: {reason})"),
+        file=path.name,
+        kind=type(exc).__name__,
+        reason=exc,
+    )
 
 
 def xlsx_metadata(wb: Any) -> dict[str, Any]:
@@ -323,8 +375,12 @@ def _xlsx_rows(path: Path, wb: Any) -> tuple[dict[str, Any], list[str], np.ndarr
     first = next(wb["Data"].iter_rows(max_row=1, values_only=True), ())
     if first[:1] == ("Таблица",):
         raise FileFormatError(
-            f"{path.name}: the old program's layout (channels in rows) holds no sample rate or ADC "
-            "description: not a Gyrosoft export that can be read back"
+            QT_TRANSLATE_NOOP(
+                "Import",
+                "{file}: the old program's layout (channels in rows) holds no sample rate or ADC "
+                "description: not a Gyrosoft export that can be read back",
+            ),
+            file=path.name,
         )
     header: list[str] = []
     parts = []
@@ -336,8 +392,12 @@ def _xlsx_rows(path: Path, wb: Any) -> tuple[dict[str, Any], list[str], np.ndarr
             parts.append(np.array(values, dtype=np.float64).reshape(len(values), len(header)))
         except (TypeError, ValueError):
             bad = next(i for i, r in enumerate(values) if not _numbers(r, len(header)))
-            where = f"sheet {name}, row {bad + 2}"
-            raise FileFormatError(f"{path.name}: {where}: not a row of numbers") from None
+            raise FileFormatError(
+                QT_TRANSLATE_NOOP("Import", "{file}: sheet {sheet}, row {row}: not a row of numbers"),
+                file=path.name,
+                sheet=name,
+                row=bad + 2,
+            ) from None
     return metadata, header, np.concatenate(parts) if parts else np.zeros((0, len(header))), 2
 
 
@@ -384,12 +444,16 @@ def _to_codes(
     except KeyError as exc:
         missing = exc.args[0]
         raise FileFormatError(
-            QT_TRANSLATE_NOOP("Import", "{file}: the metadata lacks {key!r}: not a Gyrosoft export"),
+            METADATA_LACKS,
             file=path.name,
             key=missing,
         ) from None
     except (TypeError, ValueError) as exc:
-        raise FileFormatError(f"{path.name}: unusable conversion in the metadata ({exc})") from None
+        raise FileFormatError(
+            QT_TRANSLATE_NOOP("Import", "{file}: unusable conversion in the metadata ({reason})"),
+            file=path.name,
+            reason=exc,
+        ) from None
     _check_rows(path, rate, header, rows, first_line)
     exact_index = rows[:, 0] * rate
     index = np.rint(exact_index).astype(np.int64)
@@ -403,8 +467,13 @@ def _to_codes(
     if off.any():
         bad = int(np.flatnonzero(off)[0])
         raise FileFormatError(
-            f"{path.name}: row {first_line + bad}: values are not those of the ADC and sample clock "
-            "the metadata describes (edited by hand?)"
+            QT_TRANSLATE_NOOP(
+                "Import",
+                "{file}: row {row}: values are not those of the ADC and sample clock the metadata "
+                "describes (edited by hand?)",
+            ),
+            file=path.name,
+            row=first_line + bad,
         )
     check_claims(path, metadata, index, rows.shape[1] - 1)
     return LoadedRecording(metadata, conv, rate, index, codes.astype(np.uint16))
@@ -448,12 +517,16 @@ def _to_volts(
         rate = float(metadata["sample_rate_hz"])
     except KeyError:
         raise FileFormatError(
-            QT_TRANSLATE_NOOP("Import", "{file}: the metadata lacks {key!r}: not a Gyrosoft export"),
+            METADATA_LACKS,
             file=path.name,
             key="sample_rate_hz",
         ) from None
     except (TypeError, ValueError) as exc:
-        raise FileFormatError(f"{path.name}: unusable sample_rate_hz in the metadata ({exc})") from None
+        raise FileFormatError(
+            QT_TRANSLATE_NOOP("Import", "{file}: unusable sample_rate_hz in the metadata ({reason})"),
+            file=path.name,
+            reason=exc,
+        ) from None
     _check_rows(path, rate, header, rows, first_line)
     exact_index = rows[:, 0] * rate
     index = np.rint(exact_index).astype(np.int64)
@@ -463,8 +536,13 @@ def _to_volts(
     if off.any():
         bad = int(np.flatnonzero(off)[0])
         raise FileFormatError(
-            f"{path.name}: row {first_line + bad}: the time is not on the sample clock the metadata "
-            "describes (edited by hand?)"
+            QT_TRANSLATE_NOOP(
+                "Import",
+                "{file}: row {row}: the time is not on the sample clock the metadata describes "
+                "(edited by hand?)",
+            ),
+            file=path.name,
+            row=first_line + bad,
         )
     check_claims(path, metadata, index, rows.shape[1] - 1)
     return LoadedVolts(metadata, rate, index, np.ascontiguousarray(rows[:, 1:]))
@@ -480,31 +558,56 @@ def check_claims(path: Path, metadata: dict[str, Any], index: np.ndarray, channe
     not lists of them (a file edited by hand, or made by something else)."""
     name = path.name
 
-    def lie(text: str) -> FileFormatError:
-        return FileFormatError(f"{name}: the metadata says {text} (edited by hand?)")
+    def lie(text: str, /, **params: Any) -> FileFormatError:
+        claim = Message("Import", text, params)
+        words = QT_TRANSLATE_NOOP("Import", "{file}: the metadata says {claim} (edited by hand?)")
+        return FileFormatError(words, file=name, claim=claim)
 
     claimed = metadata.get("channels", channels)
     if claimed != channels:
-        raise lie(f"{claimed!r} channels; the table has {channels}")
+        raise lie(
+            QT_TRANSLATE_NOOP("Import", "{claimed!r} channels; the table has {n}"),
+            claimed=claimed,
+            n=channels,
+        )
     claimed = metadata.get("samples_per_channel", index.size)
     if claimed != index.size:
-        raise lie(f"{claimed!r} samples per channel; the table has {index.size}")
+        raise lie(
+            QT_TRANSLATE_NOOP("Import", "{claimed!r} samples per channel; the table has {n}"),
+            claimed=claimed,
+            n=index.size,
+        )
     gaps = metadata.get("gaps", [])
     if not isinstance(gaps, list) or not all(
         isinstance(g, dict) and _whole(g.get("index")) and _whole(g.get("count"), 1) for g in gaps
     ):
-        raise lie(f"gaps: {str(gaps)[:60]!r}, not a list of {{index, count}}")
+        raise lie(
+            QT_TRANSLATE_NOOP("Import", "gaps: {text!r}, not a list of {{index, count}}"), text=str(gaps)[:60]
+        )
     events = metadata.get("events", [])
     if not isinstance(events, list) or not all(
         isinstance(e, dict) and _whole(e.get("index")) and isinstance(e.get("kind"), str) for e in events
     ):
-        raise lie(f"events: {str(events)[:60]!r}, not a list of {{index, kind, …}}")
+        raise lie(
+            QT_TRANSLATE_NOOP("Import", "events: {text!r}, not a list of {{index, kind, …}}"),
+            text=str(events)[:60],
+        )
     jumps = np.flatnonzero(np.diff(index) != 1)
     described = {(g["index"], g["count"]) for g in gaps}
     for k in jumps.tolist():
         gap = (int(index[k]) + 1, int(index[k + 1] - index[k] - 1))
         if gap not in described:
-            raise lie(f"no gap of {gap[1]} samples at sample {gap[0]}, where the rows have one")
+            raise lie(
+                QT_TRANSLATE_NOOP(
+                    "Import", "no gap of {n} samples at sample {index}, where the rows have one"
+                ),
+                n=gap[1],
+                index=gap[0],
+            )
     lost = metadata.get("samples_lost", sum(g["count"] for g in gaps))
     if lost != sum(g["count"] for g in gaps):
-        raise lie(f"{lost!r} samples lost; its gaps add up to {sum(g['count'] for g in gaps)}")
+        raise lie(
+            QT_TRANSLATE_NOOP("Import", "{lost!r} samples lost; its gaps add up to {n}"),
+            lost=lost,
+            n=sum(g["count"] for g in gaps),
+        )
