@@ -1516,6 +1516,222 @@
         <translation>{file}: собственная частота дискретизации файла — {own:g} Гц, а не указанные {given:g} Гц</translation>
     </message>
     <message>
+        <source>{value!r} is not a number</source>
+        <translation>{value!r} не является числом</translation>
+    </message>
+    <message>
+        <source>{file}: sheet {sheet} is empty</source>
+        <translation>{file}: лист {sheet} пуст</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xls workbook ({kind}: {reason})</source>
+        <translation>{file}: не читаемая книга xls ({kind}: {reason})</translation>
+    </message>
+    <message>
+        <source>line {line}</source>
+        <translation>строка {line}</translation>
+    </message>
+    <message>
+        <source>sheet {sheet}, row {row}</source>
+        <translation>лист {sheet}, строка {row}</translation>
+    </message>
+    <message>
+        <source>line {line}, column {column}</source>
+        <translation>строка {line}, столбец {column}</translation>
+    </message>
+    <message>
+        <source>sheet {sheet}, cell {cell}</source>
+        <translation>лист {sheet}, ячейка {cell}</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: {problem}</source>
+        <translation>{file}: {place}: {problem}</translation>
+    </message>
+    <message>
+        <source>{value!r} is not a finite number</source>
+        <translation>{value!r} не является конечным числом</translation>
+    </message>
+    <message>
+        <source>an empty cell where a number belongs</source>
+        <translation>пустая ячейка там, где должно быть число</translation>
+    </message>
+    <message>
+        <source>{value!r} has {mark!r} as its decimal mark, {first} has {had!r}</source>
+        <translation>{value!r} имеет десятичный знак {mark!r}, а {first} — {had!r}</translation>
+    </message>
+    <message>
+        <source>{value!r} is too large a number</source>
+        <translation>{value!r} — слишком большое число</translation>
+    </message>
+    <message>
+        <source>a new table begins before any &apos;Канал&apos; row of the one above</source>
+        <translation>новая таблица начинается раньше любой строки &apos;Канал&apos; предыдущей</translation>
+    </message>
+    <message>
+        <source>expected the title {title!r} first</source>
+        <translation>сначала ожидался заголовок {title!r}</translation>
+    </message>
+    <message>
+        <source>a second row of sample indices, with no &apos;Канал&apos; row after the first</source>
+        <translation>вторая строка номеров отсчётов без строки &apos;Канал&apos; после первой</translation>
+    </message>
+    <message>
+        <source>{label!r} before any row of sample indices</source>
+        <translation>{label!r} раньше любой строки номеров отсчётов</translation>
+    </message>
+    <message>
+        <source>{label!r} a second time in the table of {place}</source>
+        <translation>{label!r} второй раз в таблице ({place})</translation>
+    </message>
+    <message>
+        <source>{label} has {k} values, fewer than the {n} sample indices of {place}</source>
+        <translation>{label} имеет {k} значений, меньше {n} номеров отсчётов ({place})</translation>
+    </message>
+    <message>
+        <source>{label} has {k} values, more than the {n} sample indices of {place}</source>
+        <translation>{label} имеет {k} значений, больше {n} номеров отсчётов ({place})</translation>
+    </message>
+    <message>
+        <source>{label!r}: expected &apos;Канал N&apos;, a row of sample indices or {title!r}</source>
+        <translation>{label!r}: ожидался &apos;Канал N&apos;, строка номеров отсчётов или {title!r}</translation>
+    </message>
+    <message>
+        <source>{file}: an old Gyrosoft table with no row of sample indices</source>
+        <translation>{file}: таблица старого Gyrosoft без строки номеров отсчётов</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: sample indices with no &apos;Канал&apos; row after them</source>
+        <translation>{file}: {place}: номера отсчётов без строки &apos;Канал&apos; после них</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: this table has the channels {these}, the first one {first}</source>
+        <translation>{file}: {place}: в этой таблице каналы {these}, в первой — {first}</translation>
+    </message>
+    <message>
+        <source>sample index {index} after {before}: the indices must increase (tables in order, none repeated)</source>
+        <translation>номер отсчёта {index} после {before}: номера должны возрастать (таблицы по порядку, без повторов)</translation>
+    </message>
+    <message>
+        <source>{value!r} is not a whole sample index</source>
+        <translation>{value!r} не является целым номером отсчёта</translation>
+    </message>
+    <message>
+        <source>a row of sample indices with none in it</source>
+        <translation>строка номеров отсчётов без единого номера</translation>
+    </message>
+    <message>
+        <source>{file}: not valid UTF-16 text (byte {byte})</source>
+        <translation>{file}: неправильный текст UTF-16 (байт {byte})</translation>
+    </message>
+    <message>
+        <source>{file}: not a text table: a binary file (it holds NUL bytes)</source>
+        <translation>{file}: не текстовая таблица: двоичный файл (содержит байты NUL)</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: neither UTF-8 nor cp1251 (Russian Windows) text</source>
+        <translation>{file}: строка {line}: текст ни в UTF-8, ни в cp1251 (русская Windows)</translation>
+    </message>
+    <message>
+        <source>{file}: no table in it (only blank or comment lines)</source>
+        <translation>{file}: таблицы нет (только пустые строки или комментарии)</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: an old Gyrosoft table, but not tab- or ;-separated</source>
+        <translation>{file}: строка {line}: таблица старого Gyrosoft, но не разделённая табуляциями или ;</translation>
+    </message>
+    <message>
+        <source>{file}: no rows of data after the header (line {line})</source>
+        <translation>{file}: после заголовка (строка {line}) нет строк данных</translation>
+    </message>
+    <message>
+        <source>line {line}: {n} cells, the header (line {header}) has {k}</source>
+        <translation>строка {line}: ячеек {n}, а в заголовке (строка {header}) — {k}</translation>
+    </message>
+    <message>
+        <source>{file}: {place}</source>
+        <translation>{file}: {place}</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: not a table Gyrosoft knows: expected the old Gyrosoft layout ({title!r} first), a Gyrosoft export, or a header row, then rows of a time in seconds and one value per channel, separated by commas, semicolons or tabs</source>
+        <translation>{file}: строка {line}: таблица, неизвестная Gyrosoft: ожидалась компоновка старого Gyrosoft ({title!r} сначала), экспорт Gyrosoft или строка заголовка, а далее строки со временем в секундах и значением на каждый канал, разделённые запятыми, точками с запятой или табуляциями</translation>
+    </message>
+    <message>
+        <source>the header (line {line})</source>
+        <translation>заголовок (строка {line})</translation>
+    </message>
+    <message>
+        <source>{cell!r} is not a number</source>
+        <translation>{cell!r} не является числом</translation>
+    </message>
+    <message>
+        <source>{cell!r} has {other!r} as its decimal mark, {at} has {mark!r}</source>
+        <translation>{cell!r} имеет десятичный знак {other!r}, а {at} — {mark!r}</translation>
+    </message>
+    <message>
+        <source>{file}: {reason}</source>
+        <translation>{file}: {reason}</translation>
+    </message>
+    <message>
+        <source>{file}: no rows of data after {place}</source>
+        <translation>{file}: нет строк данных после: {place}</translation>
+    </message>
+    <message>
+        <source>{file}: {n} columns, {place} has {k}</source>
+        <translation>{file}: столбцов {n}, а {place} имеет {k}</translation>
+    </message>
+    <message>
+        <source>{file}: a time column and at least one channel are needed</source>
+        <translation>{file}: нужны столбец времени и хотя бы один канал</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: a number too large for a float</source>
+        <translation>{file}: строка {line}: число, слишком большое для числа с плавающей запятой</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: {n} cells, {place} has {k}</source>
+        <translation>{file}: строка {line}: ячеек {n}, а {place} имеет {k}</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: an empty cell</source>
+        <translation>{file}: {place}: пустая ячейка</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: the time {t!r} s does not come after {before!r} s</source>
+        <translation>{file}: строка {line}: время {t!r} с не следует за {before!r} с</translation>
+    </message>
+    <message>
+        <source>{file}: one row: its sample rate cannot be told from its time; give it</source>
+        <translation>{file}: одна строка: частоту дискретизации не определить по её времени; укажите её</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: the time {t!r} s is not on the {rate:g} Hz sample clock of the other rows (times must be uniform to {tolerance:g} of a period; missing rows may only skip whole periods)</source>
+        <translation>{file}: строка {line}: время {t!r} с не лежит на сетке дискретизации {rate:g} Гц других строк (время должно быть равномерным с точностью до {tolerance:g} периода; пропущенные строки могут пропускать только целые периоды)</translation>
+    </message>
+    <message>
+        <source>{error} (sheet {sheet}, row {row})</source>
+        <translation>{error} (лист {sheet}, строка {row})</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: {value!r}: neither the old Gyrosoft layout ({title!r} in the first row) nor a Gyrosoft export (sheets Data and Metadata)</source>
+        <translation>{file}: {place}: {value!r}: ни компоновка старого Gyrosoft ({title!r} в первой строке), ни экспорт Gyrosoft (листы Data и Metadata)</translation>
+    </message>
+    <message>
+        <source>{file}: unusable rate or conversion in the metadata ({reason})</source>
+        <translation>{file}: непригодная частота или преобразование в метаданных ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: {label}, sample {index}: not a value of the ADC the metadata describes (edited by hand?)</source>
+        <translation>{file}: {label}, отсчёт {index}: не значение АЦП, описанного в метаданных (отредактировано вручную?)</translation>
+    </message>
+    <message>
+        <source>{file}: a workbook without sheets</source>
+        <translation>{file}: книга без листов</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: {value!r}: not the old Gyrosoft layout ({title!r} in the first row)</source>
+        <translation>{file}: {place}: {value!r}: не компоновка старого Gyrosoft ({title!r} в первой строке)</translation>
+    </message>
+    <message>
         <source>{file}: no such file</source>
         <translation>{file}: такого файла нет</translation>
     </message>
@@ -1540,12 +1756,104 @@
         <translation>{file}: не текстовый файл в UTF-8</translation>
     </message>
     <message>
+        <source>line {line}: {text}</source>
+        <translation>строка {line}: {text}</translation>
+    </message>
+    <message>
+        <source>{file}: reading xlsx needs the defusedxml package (protection against XML entity attacks); install it</source>
+        <translation>{file}: для чтения xlsx нужен пакет defusedxml (защита от атак через сущности XML); установите его</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook: not a zip archive, as an xlsx is</source>
+        <translation>{file}: не читаемая книга xlsx: не zip-архив, которым является xlsx</translation>
+    </message>
+    <message>
+        <source>{file}: refused: the zip holds {n:,} files, more than the {most:,} an xlsx may have</source>
+        <translation>{file}: отклонено: zip содержит {n:,} файлов, больше {most:,}, которые может иметь xlsx</translation>
+    </message>
+    <message>
+        <source>{file}: refused: it would unpack to {total:,} bytes, more than the limit of {limit:,} bytes ({mib} MiB) for an xlsx (a zip bomb?)</source>
+        <translation>{file}: отклонено: распаковался бы в {total:,} байтов, больше предела {limit:,} байтов ({mib} МиБ) для xlsx (zip-бомба?)</translation>
+    </message>
+    <message>
+        <source>{file}: refused: {member} would unpack {ratio:,.0f} times its packed size, more than the limit of {limit} (a zip bomb?)</source>
+        <translation>{file}: отклонено: {member} распаковался бы в {ratio:,.0f} раз больше сжатого размера, сверх предела {limit} (zip-бомба?)</translation>
+    </message>
+    <message>
+        <source>{file}: refused: {member} declares a document type or entities, which no xlsx needs (an XML entity attack?)</source>
+        <translation>{file}: отклонено: {member} объявляет тип документа или сущности, которые ни одному xlsx не нужны (атака через сущности XML?)</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook: truncated or damaged ({reason})</source>
+        <translation>{file}: не читаемая книга xlsx: обрезана или повреждена ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook: refused: its XML declares entities or a document type, which no xlsx needs (an XML entity attack?) ({kind})</source>
+        <translation>{file}: не читаемая книга xlsx: отклонено: её XML объявляет сущности или тип документа, которые ни одному xlsx не нужны (атака через сущности XML?) ({kind})</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook ({kind}: {reason})</source>
+        <translation>{file}: не читаемая книга xlsx ({kind}: {reason})</translation>
+    </message>
+    <message>
         <source>{file}: no Data and Metadata sheets: not a Gyrosoft export</source>
         <translation>{file}: нет листов Data и Metadata: не экспорт Gyrosoft</translation>
     </message>
     <message>
+        <source>{file}: unusable sample_rate_hz in the metadata ({reason})</source>
+        <translation>{file}: непригодное sample_rate_hz в метаданных ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: row {row}: the time is not on the sample clock the metadata describes (edited by hand?)</source>
+        <translation>{file}: строка {row}: время не лежит на сетке дискретизации, описанной в метаданных (отредактировано вручную?)</translation>
+    </message>
+    <message>
+        <source>{file}: the metadata says {claim} (edited by hand?)</source>
+        <translation>{file}: в метаданных указано {claim} (отредактировано вручную?)</translation>
+    </message>
+    <message>
+        <source>{claimed!r} channels; the table has {n}</source>
+        <translation>каналов: {claimed!r}; в таблице их {n}</translation>
+    </message>
+    <message>
+        <source>{claimed!r} samples per channel; the table has {n}</source>
+        <translation>отсчётов на канал: {claimed!r}; в таблице их {n}</translation>
+    </message>
+    <message>
+        <source>gaps: {text!r}, not a list of {{index, count}}</source>
+        <translation>пропуски: {text!r}, а не список {{index, count}}</translation>
+    </message>
+    <message>
+        <source>events: {text!r}, not a list of {{index, kind, …}}</source>
+        <translation>события: {text!r}, а не список {{index, kind, …}}</translation>
+    </message>
+    <message>
+        <source>no gap of {n} samples at sample {index}, where the rows have one</source>
+        <translation>нет пропуска в {n} отсчётов на отсчёте {index}, где он есть в строках</translation>
+    </message>
+    <message>
+        <source>{lost!r} samples lost; its gaps add up to {n}</source>
+        <translation>потеряно отсчётов: {lost!r}; её пропуски в сумме дают {n}</translation>
+    </message>
+    <message>
         <source>{file}: the metadata lacks {key!r}: not a Gyrosoft export</source>
         <translation>{file}: в метаданных нет {key!r}: не экспорт Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{file}: the old program&apos;s layout (channels in rows) holds no sample rate or ADC description: not a Gyrosoft export that can be read back</source>
+        <translation>{file}: компоновка старой программы (каналы в строках) не содержит частоты дискретизации или описания АЦП: это не экспорт Gyrosoft, который можно прочитать обратно</translation>
+    </message>
+    <message>
+        <source>{file}: sheet {sheet}, row {row}: not a row of numbers</source>
+        <translation>{file}: лист {sheet}, строка {row}: не строка чисел</translation>
+    </message>
+    <message>
+        <source>{file}: unusable conversion in the metadata ({reason})</source>
+        <translation>{file}: непригодное преобразование в метаданных ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: row {row}: values are not those of the ADC and sample clock the metadata describes (edited by hand?)</source>
+        <translation>{file}: строка {row}: значения не соответствуют АЦП и сетке дискретизации, описанным в метаданных (отредактировано вручную?)</translation>
     </message>
     <message>
         <source>{file}: sample_rate_hz must be from {low:g} to {high:g} (got {rate!r})</source>

@@ -1516,6 +1516,222 @@
         <translation>{file}: власна частота дискретизації файлу — {own:g} Гц, а не вказані {given:g} Гц</translation>
     </message>
     <message>
+        <source>{value!r} is not a number</source>
+        <translation>{value!r} не є числом</translation>
+    </message>
+    <message>
+        <source>{file}: sheet {sheet} is empty</source>
+        <translation>{file}: аркуш {sheet} порожній</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xls workbook ({kind}: {reason})</source>
+        <translation>{file}: не читана книга xls ({kind}: {reason})</translation>
+    </message>
+    <message>
+        <source>line {line}</source>
+        <translation>рядок {line}</translation>
+    </message>
+    <message>
+        <source>sheet {sheet}, row {row}</source>
+        <translation>аркуш {sheet}, рядок {row}</translation>
+    </message>
+    <message>
+        <source>line {line}, column {column}</source>
+        <translation>рядок {line}, стовпець {column}</translation>
+    </message>
+    <message>
+        <source>sheet {sheet}, cell {cell}</source>
+        <translation>аркуш {sheet}, комірка {cell}</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: {problem}</source>
+        <translation>{file}: {place}: {problem}</translation>
+    </message>
+    <message>
+        <source>{value!r} is not a finite number</source>
+        <translation>{value!r} не є скінченним числом</translation>
+    </message>
+    <message>
+        <source>an empty cell where a number belongs</source>
+        <translation>порожня комірка там, де має бути число</translation>
+    </message>
+    <message>
+        <source>{value!r} has {mark!r} as its decimal mark, {first} has {had!r}</source>
+        <translation>{value!r} має десятковий знак {mark!r}, а {first} — {had!r}</translation>
+    </message>
+    <message>
+        <source>{value!r} is too large a number</source>
+        <translation>{value!r} — надто велике число</translation>
+    </message>
+    <message>
+        <source>a new table begins before any &apos;Канал&apos; row of the one above</source>
+        <translation>нова таблиця починається раніше за будь-який рядок &apos;Канал&apos; попередньої</translation>
+    </message>
+    <message>
+        <source>expected the title {title!r} first</source>
+        <translation>спочатку очікувався заголовок {title!r}</translation>
+    </message>
+    <message>
+        <source>a second row of sample indices, with no &apos;Канал&apos; row after the first</source>
+        <translation>другий рядок номерів відліків без рядка &apos;Канал&apos; після першого</translation>
+    </message>
+    <message>
+        <source>{label!r} before any row of sample indices</source>
+        <translation>{label!r} раніше за будь-який рядок номерів відліків</translation>
+    </message>
+    <message>
+        <source>{label!r} a second time in the table of {place}</source>
+        <translation>{label!r} удруге в таблиці ({place})</translation>
+    </message>
+    <message>
+        <source>{label} has {k} values, fewer than the {n} sample indices of {place}</source>
+        <translation>{label} має {k} значень, менше за {n} номерів відліків ({place})</translation>
+    </message>
+    <message>
+        <source>{label} has {k} values, more than the {n} sample indices of {place}</source>
+        <translation>{label} має {k} значень, більше за {n} номерів відліків ({place})</translation>
+    </message>
+    <message>
+        <source>{label!r}: expected &apos;Канал N&apos;, a row of sample indices or {title!r}</source>
+        <translation>{label!r}: очікувався &apos;Канал N&apos;, рядок номерів відліків або {title!r}</translation>
+    </message>
+    <message>
+        <source>{file}: an old Gyrosoft table with no row of sample indices</source>
+        <translation>{file}: таблиця старого Gyrosoft без рядка номерів відліків</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: sample indices with no &apos;Канал&apos; row after them</source>
+        <translation>{file}: {place}: номери відліків без рядка &apos;Канал&apos; після них</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: this table has the channels {these}, the first one {first}</source>
+        <translation>{file}: {place}: у цій таблиці канали {these}, у першій — {first}</translation>
+    </message>
+    <message>
+        <source>sample index {index} after {before}: the indices must increase (tables in order, none repeated)</source>
+        <translation>номер відліку {index} після {before}: номери мають зростати (таблиці по порядку, без повторів)</translation>
+    </message>
+    <message>
+        <source>{value!r} is not a whole sample index</source>
+        <translation>{value!r} не є цілим номером відліку</translation>
+    </message>
+    <message>
+        <source>a row of sample indices with none in it</source>
+        <translation>рядок номерів відліків без жодного номера</translation>
+    </message>
+    <message>
+        <source>{file}: not valid UTF-16 text (byte {byte})</source>
+        <translation>{file}: неправильний текст UTF-16 (байт {byte})</translation>
+    </message>
+    <message>
+        <source>{file}: not a text table: a binary file (it holds NUL bytes)</source>
+        <translation>{file}: не текстова таблиця: двійковий файл (містить байти NUL)</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: neither UTF-8 nor cp1251 (Russian Windows) text</source>
+        <translation>{file}: рядок {line}: текст ні в UTF-8, ні в cp1251 (російська Windows)</translation>
+    </message>
+    <message>
+        <source>{file}: no table in it (only blank or comment lines)</source>
+        <translation>{file}: таблиці немає (лише порожні рядки або коментарі)</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: an old Gyrosoft table, but not tab- or ;-separated</source>
+        <translation>{file}: рядок {line}: таблиця старого Gyrosoft, але не розділена табуляціями чи ;</translation>
+    </message>
+    <message>
+        <source>{file}: no rows of data after the header (line {line})</source>
+        <translation>{file}: після заголовка (рядок {line}) немає рядків даних</translation>
+    </message>
+    <message>
+        <source>line {line}: {n} cells, the header (line {header}) has {k}</source>
+        <translation>рядок {line}: комірок {n}, а в заголовку (рядок {header}) — {k}</translation>
+    </message>
+    <message>
+        <source>{file}: {place}</source>
+        <translation>{file}: {place}</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: not a table Gyrosoft knows: expected the old Gyrosoft layout ({title!r} first), a Gyrosoft export, or a header row, then rows of a time in seconds and one value per channel, separated by commas, semicolons or tabs</source>
+        <translation>{file}: рядок {line}: таблиця, невідома Gyrosoft: очікувалося компонування старого Gyrosoft ({title!r} спочатку), експорт Gyrosoft або рядок заголовка, а далі рядки з часом у секундах і значенням на кожен канал, розділені комами, крапками з комою чи табуляціями</translation>
+    </message>
+    <message>
+        <source>the header (line {line})</source>
+        <translation>заголовок (рядок {line})</translation>
+    </message>
+    <message>
+        <source>{cell!r} is not a number</source>
+        <translation>{cell!r} не є числом</translation>
+    </message>
+    <message>
+        <source>{cell!r} has {other!r} as its decimal mark, {at} has {mark!r}</source>
+        <translation>{cell!r} має десятковий знак {other!r}, а {at} — {mark!r}</translation>
+    </message>
+    <message>
+        <source>{file}: {reason}</source>
+        <translation>{file}: {reason}</translation>
+    </message>
+    <message>
+        <source>{file}: no rows of data after {place}</source>
+        <translation>{file}: немає рядків даних після: {place}</translation>
+    </message>
+    <message>
+        <source>{file}: {n} columns, {place} has {k}</source>
+        <translation>{file}: стовпців {n}, а {place} має {k}</translation>
+    </message>
+    <message>
+        <source>{file}: a time column and at least one channel are needed</source>
+        <translation>{file}: потрібні стовпець часу й принаймні один канал</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: a number too large for a float</source>
+        <translation>{file}: рядок {line}: число, надто велике для числа з рухомою комою</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: {n} cells, {place} has {k}</source>
+        <translation>{file}: рядок {line}: комірок {n}, а {place} має {k}</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: an empty cell</source>
+        <translation>{file}: {place}: порожня комірка</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: the time {t!r} s does not come after {before!r} s</source>
+        <translation>{file}: рядок {line}: час {t!r} с не йде після {before!r} с</translation>
+    </message>
+    <message>
+        <source>{file}: one row: its sample rate cannot be told from its time; give it</source>
+        <translation>{file}: один рядок: частоту дискретизації не визначити за його часом; вкажіть її</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: the time {t!r} s is not on the {rate:g} Hz sample clock of the other rows (times must be uniform to {tolerance:g} of a period; missing rows may only skip whole periods)</source>
+        <translation>{file}: рядок {line}: час {t!r} с не лежить на сітці дискретизації {rate:g} Гц інших рядків (час має бути рівномірним з точністю до {tolerance:g} періоду; пропущені рядки можуть пропускати лише цілі періоди)</translation>
+    </message>
+    <message>
+        <source>{error} (sheet {sheet}, row {row})</source>
+        <translation>{error} (аркуш {sheet}, рядок {row})</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: {value!r}: neither the old Gyrosoft layout ({title!r} in the first row) nor a Gyrosoft export (sheets Data and Metadata)</source>
+        <translation>{file}: {place}: {value!r}: ні компонування старого Gyrosoft ({title!r} у першому рядку), ні експорт Gyrosoft (аркуші Data і Metadata)</translation>
+    </message>
+    <message>
+        <source>{file}: unusable rate or conversion in the metadata ({reason})</source>
+        <translation>{file}: непридатна частота або перетворення в метаданих ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: {label}, sample {index}: not a value of the ADC the metadata describes (edited by hand?)</source>
+        <translation>{file}: {label}, відлік {index}: не значення АЦП, описаного в метаданих (редаговано вручну?)</translation>
+    </message>
+    <message>
+        <source>{file}: a workbook without sheets</source>
+        <translation>{file}: книга без аркушів</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: {value!r}: not the old Gyrosoft layout ({title!r} in the first row)</source>
+        <translation>{file}: {place}: {value!r}: не компонування старого Gyrosoft ({title!r} у першому рядку)</translation>
+    </message>
+    <message>
         <source>{file}: no such file</source>
         <translation>{file}: такого файлу немає</translation>
     </message>
@@ -1540,12 +1756,104 @@
         <translation>{file}: не текстовий файл у UTF-8</translation>
     </message>
     <message>
+        <source>line {line}: {text}</source>
+        <translation>рядок {line}: {text}</translation>
+    </message>
+    <message>
+        <source>{file}: reading xlsx needs the defusedxml package (protection against XML entity attacks); install it</source>
+        <translation>{file}: для читання xlsx потрібен пакет defusedxml (захист від атак через сутності XML); установіть його</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook: not a zip archive, as an xlsx is</source>
+        <translation>{file}: не читана книга xlsx: не zip-архів, яким є xlsx</translation>
+    </message>
+    <message>
+        <source>{file}: refused: the zip holds {n:,} files, more than the {most:,} an xlsx may have</source>
+        <translation>{file}: відхилено: zip містить {n:,} файлів, більше за {most:,}, які може мати xlsx</translation>
+    </message>
+    <message>
+        <source>{file}: refused: it would unpack to {total:,} bytes, more than the limit of {limit:,} bytes ({mib} MiB) for an xlsx (a zip bomb?)</source>
+        <translation>{file}: відхилено: розпакувався б у {total:,} байтів, більше за межу {limit:,} байтів ({mib} МіБ) для xlsx (zip-бомба?)</translation>
+    </message>
+    <message>
+        <source>{file}: refused: {member} would unpack {ratio:,.0f} times its packed size, more than the limit of {limit} (a zip bomb?)</source>
+        <translation>{file}: відхилено: {member} розпакувався б у {ratio:,.0f} разів більше за стиснений розмір, понад межу {limit} (zip-бомба?)</translation>
+    </message>
+    <message>
+        <source>{file}: refused: {member} declares a document type or entities, which no xlsx needs (an XML entity attack?)</source>
+        <translation>{file}: відхилено: {member} оголошує тип документа або сутності, які жодному xlsx не потрібні (атака через сутності XML?)</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook: truncated or damaged ({reason})</source>
+        <translation>{file}: не читана книга xlsx: обрізана або пошкоджена ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook: refused: its XML declares entities or a document type, which no xlsx needs (an XML entity attack?) ({kind})</source>
+        <translation>{file}: не читана книга xlsx: відхилено: її XML оголошує сутності або тип документа, які жодному xlsx не потрібні (атака через сутності XML?) ({kind})</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook ({kind}: {reason})</source>
+        <translation>{file}: не читана книга xlsx ({kind}: {reason})</translation>
+    </message>
+    <message>
         <source>{file}: no Data and Metadata sheets: not a Gyrosoft export</source>
         <translation>{file}: немає аркушів Data і Metadata: не експорт Gyrosoft</translation>
     </message>
     <message>
+        <source>{file}: unusable sample_rate_hz in the metadata ({reason})</source>
+        <translation>{file}: непридатне sample_rate_hz у метаданих ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: row {row}: the time is not on the sample clock the metadata describes (edited by hand?)</source>
+        <translation>{file}: рядок {row}: час не лежить на сітці дискретизації, описаній у метаданих (редаговано вручну?)</translation>
+    </message>
+    <message>
+        <source>{file}: the metadata says {claim} (edited by hand?)</source>
+        <translation>{file}: у метаданих зазначено {claim} (редаговано вручну?)</translation>
+    </message>
+    <message>
+        <source>{claimed!r} channels; the table has {n}</source>
+        <translation>каналів: {claimed!r}; у таблиці їх {n}</translation>
+    </message>
+    <message>
+        <source>{claimed!r} samples per channel; the table has {n}</source>
+        <translation>відліків на канал: {claimed!r}; у таблиці їх {n}</translation>
+    </message>
+    <message>
+        <source>gaps: {text!r}, not a list of {{index, count}}</source>
+        <translation>пропуски: {text!r}, а не список {{index, count}}</translation>
+    </message>
+    <message>
+        <source>events: {text!r}, not a list of {{index, kind, …}}</source>
+        <translation>події: {text!r}, а не список {{index, kind, …}}</translation>
+    </message>
+    <message>
+        <source>no gap of {n} samples at sample {index}, where the rows have one</source>
+        <translation>немає пропуску в {n} відліків на відліку {index}, де він є в рядках</translation>
+    </message>
+    <message>
+        <source>{lost!r} samples lost; its gaps add up to {n}</source>
+        <translation>втрачено відліків: {lost!r}; її пропуски в сумі дають {n}</translation>
+    </message>
+    <message>
         <source>{file}: the metadata lacks {key!r}: not a Gyrosoft export</source>
         <translation>{file}: у метаданих немає {key!r}: не експорт Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{file}: the old program&apos;s layout (channels in rows) holds no sample rate or ADC description: not a Gyrosoft export that can be read back</source>
+        <translation>{file}: компонування старої програми (канали в рядках) не містить частоти дискретизації чи опису АЦП: це не експорт Gyrosoft, який можна прочитати назад</translation>
+    </message>
+    <message>
+        <source>{file}: sheet {sheet}, row {row}: not a row of numbers</source>
+        <translation>{file}: аркуш {sheet}, рядок {row}: не рядок чисел</translation>
+    </message>
+    <message>
+        <source>{file}: unusable conversion in the metadata ({reason})</source>
+        <translation>{file}: непридатне перетворення в метаданих ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: row {row}: values are not those of the ADC and sample clock the metadata describes (edited by hand?)</source>
+        <translation>{file}: рядок {row}: значення не відповідають АЦП і сітці дискретизації, описаним у метаданих (редаговано вручну?)</translation>
     </message>
     <message>
         <source>{file}: sample_rate_hz must be from {low:g} to {high:g} (got {rate!r})</source>
