@@ -18,6 +18,7 @@ import numpy as np
 from openpyxl import Workbook
 from openpyxl.writer.excel import ExcelWriter
 
+from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.chunks import ChunkReader, ExportError, ExportOptions
 from gyrosoft.storage.metadata import as_text
@@ -39,9 +40,16 @@ def header(channels: int, options: ExportOptions | None = None) -> list[str]:
 def write_xlsx(reader: ChunkReader, path: Path, options: ExportOptions) -> None:
     if options.legacy_layout and reader.total > LEGACY_MAX_SAMPLES:
         raise ExportError(
-            f"{path.name}: the old program's layout holds at most {LEGACY_MAX_SAMPLES:,} samples per "
-            f"channel (Excel's limit is {EXCEL_MAX_COLUMNS:,} columns); this recording has "
-            f"{reader.total:,}. Use the standard layout, which has no such limit."
+            QT_TRANSLATE_NOOP(
+                "Export",
+                "{file}: the old program's layout holds at most {most:,} samples per channel (Excel's limit "
+                "is {columns:,} columns); this recording has {n:,}. Use the standard layout, which has no "
+                "such limit.",
+            ),
+            file=path.name,
+            most=LEGACY_MAX_SAMPLES,
+            columns=EXCEL_MAX_COLUMNS,
+            n=reader.total,
         )
     wb = Workbook(write_only=True)
     try:

@@ -1353,6 +1353,10 @@
         <source>{file}: {reason}</source>
         <translation>{file}: {reason}</translation>
     </message>
+    <message>
+        <source>{file}: the old program&apos;s layout holds at most {most:,} samples per channel (Excel&apos;s limit is {columns:,} columns); this recording has {n:,}. Use the standard layout, which has no such limit.</source>
+        <translation>{file}: компоновка старой программы вмещает не более {most:,} отсчётов на канал (предел Excel — {columns:,} столбцов); в этой записи их {n:,}. Используйте стандартную компоновку, у которой такого предела нет.</translation>
+    </message>
 </context>
 <context>
     <name>ExportDialog</name>

@@ -1353,6 +1353,10 @@
         <source>{file}: {reason}</source>
         <translation>{file}: {reason}</translation>
     </message>
+    <message>
+        <source>{file}: the old program&apos;s layout holds at most {most:,} samples per channel (Excel&apos;s limit is {columns:,} columns); this recording has {n:,}. Use the standard layout, which has no such limit.</source>
+        <translation>{file}: компонування старої програми вміщує щонайбільше {most:,} відліків на канал (межа Excel — {columns:,} стовпців); у цьому записі їх {n:,}. Використайте стандартне компонування, яке такої межі не має.</translation>
+    </message>
 </context>
 <context>
     <name>ExportDialog</name>
