@@ -42,16 +42,21 @@ class Message:
         return self.english
 
     def to_json(self) -> dict[str, Any]:
-        """What a stored result keeps: the marked text and its parameters (to translate it
-        later), and the English sentence for readers of the JSON."""
-        params = {k: v.english if isinstance(v, Message) else v for k, v in self.params.items()}
+        """What a stored result keeps: the marked text and its parameters (one that is itself a
+        message as such a dict), to translate it later, and the English sentence for readers of
+        the JSON."""
+        params = {k: v.to_json() if isinstance(v, Message) else v for k, v in self.params.items()}
         return {"context": self.context, "text": self.text, "params": params, "message": self.english}
 
     @classmethod
     def from_json(cls, data: Mapping[str, Any], context: str) -> Message:
         """The inverse of :meth:`to_json`; *context* is the one of results stored before the
         JSON named it."""
-        return cls(data.get("context", context), data["text"], dict(data.get("params", {})))
+        params = {
+            k: cls.from_json(v, context) if isinstance(v, Mapping) and "text" in v else v
+            for k, v in dict(data.get("params", {})).items()
+        }
+        return cls(data.get("context", context), data["text"], params)
 
 
 class MessageError(Exception):

@@ -92,7 +92,8 @@ def test_reconnecting_is_told_in_russian(qtbot, config_dir, board, monkeypatch):
         window = make_window(qtbot, config_dir, spec=f"serial:{board.link}?reconnect=1")
         window.apply_settings(AcquisitionSettings(step_ms=500, points=1000, channels=2))
         window.action_start.trigger()
-        qtbot.waitUntil(lambda: window.recording is not None and window.recording.n_samples > 200, timeout=5000)
+        started = lambda: window.recording is not None and window.recording.n_samples > 200  # noqa: E731
+        qtbot.waitUntil(started, timeout=5000)
         board.unplug()
         link = window.status.labels["link"]
         qtbot.waitUntil(lambda: "переподключение" in link.text(), timeout=3000)

@@ -150,5 +150,8 @@ def test_an_error_says_its_english_and_keeps_its_message():
     assert str(error) == "Cannot open COM3: busy" and error.message.params["port"] == "COM3"
     nested = Message("Engine", "device error: {reason}", {"reason": error.message})
     assert nested.english == "device error: Cannot open COM3: busy"
-    assert nested.to_json()["params"] == {"reason": "Cannot open COM3: busy"}
+    stored = nested.to_json()
+    assert stored["params"]["reason"]["text"] == "Cannot open {port}: {reason}"  # kept to translate
+    assert stored["message"] == "device error: Cannot open COM3: busy"
+    assert Message.from_json(stored, "Engine") == nested
     assert Message("Import", "{braces} as they are").english == "{braces} as they are"

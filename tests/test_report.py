@@ -251,7 +251,7 @@ def test_every_text_of_the_report_goes_through_the_translator(full_session):
         data = report_data(session)
     finally:
         session.close()
-    report = build_report(data, lambda text: f"«{text}»")
+    report = build_report(data, lambda text, context="Report": f"«{text}»")
     assert all(s.title.startswith("«") for s in report.sections)
     assert all(f.caption.startswith("«") for f in report.figures)
     assert report.title_page.title == "«Lab report»"

@@ -116,6 +116,7 @@ def _calibration(args: argparse.Namespace, parser: argparse.ArgumentParser, para
             raise Failed(f"{path}: {exc.message.english}") from None
         out: dict[str, Any] = {"file": str(path), **result.to_json()}
         out["notes"] = [m.english for m in loaded.notes] + out["notes"]
+        out["note_messages"] = [m.to_json() for m in loaded.notes] + out["note_messages"]
         if isinstance(params, StaticParams):
             try:
                 out["fourier"] = run(loaded.positions, FourierParams(params.local_g_mps2)).result.to_json()

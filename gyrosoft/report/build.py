@@ -8,6 +8,7 @@ from gyrosoft.report import sections as s
 from gyrosoft.report.document import Report, TitlePage, Translate, english
 from gyrosoft.report.sections import num
 from gyrosoft.report.sources import ReportData
+from gyrosoft.report.units import quantity
 
 PROCEDURES = (  # (the procedure's name, the sections it gives)
     QT_TRANSLATE_NOOP("Report", "Factory method"),
@@ -23,18 +24,18 @@ def title_page(tr: Translate, data: ReportData) -> TitlePage:
     b = data.bench
     simple = {k: v for k, v in b.identification.items() if isinstance(v, (str, int, float))}
     ident = ", ".join(f"{k}: {v}" for k, v in simple.items()) or "—"  # nested parts are the device's own
-    volts = "—" if b.vmin_v is None else f"{num(b.vmin_v)} … {num(b.vmax_v)} V"
+    volts = "—" if b.vmin_v is None else quantity(tr, f"{num(b.vmin_v)} … {num(b.vmax_v)}", "V")
     facts = (
         (tr(QT_TRANSLATE_NOOP("Report", "Session")), data.file_name),
         (tr(QT_TRANSLATE_NOOP("Report", "Sensor serial number")), b.serial or "—"),
         (tr(QT_TRANSLATE_NOOP("Report", "Operator")), b.operator or "—"),
         (tr(QT_TRANSLATE_NOOP("Report", "Date (UTC)")), b.date_utc[:19].replace("T", " ") or "—"),
-        (tr(QT_TRANSLATE_NOOP("Report", "Local g")), f"{num(b.local_g_mps2, 7)} m/s²"),
+        (tr(QT_TRANSLATE_NOOP("Report", "Local g")), quantity(tr, num(b.local_g_mps2, 7), "m/s²")),
         (tr(QT_TRANSLATE_NOOP("Report", "Amplifier gain")), num(b.gain)),
         (tr(QT_TRANSLATE_NOOP("Report", "ADC input range")), volts),
         (
             tr(QT_TRANSLATE_NOOP("Report", "Step, points")),
-            f"{num(b.step_ms)} ms, {b.points if b.points else '—'}",
+            f"{quantity(tr, num(b.step_ms), 'ms')}, {b.points if b.points else '—'}",
         ),
         (tr(QT_TRANSLATE_NOOP("Report", "Device")), b.device or "—"),
         (

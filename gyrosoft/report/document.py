@@ -10,10 +10,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-Translate = Callable[[str], str]  # marked English text (context "Report") -> the reader's language
+#: (marked English text, its context: "Report" unless said) -> the text in the reader's language.
+#: The notes results carry are messages of the analyses' contexts (Calibration, Noise …).
+Translate = Callable[..., str]
 
 
-def english(text: str) -> str:
+def english(text: str, context: str = "Report") -> str:
     """The translator of a report in the source language."""
     return text
 

@@ -15,6 +15,7 @@ from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.report.document import Paragraph, Section, Table, Translate
 from gyrosoft.report.plots import Series, plot
 from gyrosoft.report.sources import ReportData, TaskResult
+from gyrosoft.report.units import quantity, unit
 
 CONTEXT = "Report"  # for translate() at run time; each mark spells it out, as lupdate reads only literals
 Json = dict[str, Any]
@@ -64,19 +65,41 @@ def _origin(tr: Translate, task: TaskResult) -> Paragraph:
     )
 
 
-def _notes(tr: Translate, notes: list) -> list[Paragraph]:
-    texts = [n if isinstance(n, str) else n.get("message", "") for n in notes]
+def note_text(tr: Translate, note: Any, context: str = "Noise") -> str:
+    """A note a result carries, in the reader's language: a stored message (its context, marked
+    text and parameters, see gyrosoft.i18n.Message.to_json) translated and filled in; a bare
+    English sentence (a result stored before its notes kept their messages) as it is."""
+    if isinstance(note, str):
+        return note
+    if not isinstance(note, dict) or not isinstance(note.get("text"), str):
+        return ""
+    context = note.get("context", context)
+    params = {
+        k: note_text(tr, v, context) if isinstance(v, dict) and "text" in v else v
+        for k, v in (note.get("params") or {}).items()
+    }
+    text = tr(note["text"], context)
+    try:
+        return text.format(**params) if params else text
+    except (KeyError, IndexError, ValueError):  # a translation that lost a field: the English
+        return str(note.get("message", ""))
+
+
+def _notes(tr: Translate, j: Json | list) -> list[Paragraph]:
+    """The notes of result *j* (its translatable messages where it has them), or of a list."""
+    notes = j if isinstance(j, list) else j.get("note_messages") or j.get("notes", [])
+    texts = [note_text(tr, n) for n in notes]
     return [Paragraph(tr(QT_TRANSLATE_NOOP("Report", "Note: {0}")).format(t)) for t in texts if t]
 
 
 def factory(tr: Translate, task: TaskResult) -> Section:
     j = task.json
     rows = [
-        *((f"U{i}", pm(j.get(f"U{i}_V"), j.get(f"U{i}_std_V")), "V") for i in range(1, 5)),
-        ("Ku", pm(j.get("Ku_V_per_g"), j.get("Ku_std_V_per_g")), "V/g"),
-        ("Ki", pm(j.get("Ki_A_per_g"), j.get("Ki_std_A_per_g")), "A/g"),
-        ("U0", pm(j.get("U0_V"), j.get("U0_std_V")), "V"),
-        ("A0", pm(j.get("A0_mg"), j.get("A0_std_mg")), "mg"),
+        *((f"U{i}", pm(j.get(f"U{i}_V"), j.get(f"U{i}_std_V")), unit(tr, "V")) for i in range(1, 5)),
+        ("Ku", pm(j.get("Ku_V_per_g"), j.get("Ku_std_V_per_g")), unit(tr, "V/g")),
+        ("Ki", pm(j.get("Ki_A_per_g"), j.get("Ki_std_A_per_g")), unit(tr, "A/g")),
+        ("U0", pm(j.get("U0_V"), j.get("U0_std_V")), unit(tr, "V")),
+        ("A0", pm(j.get("A0_mg"), j.get("A0_std_mg")), unit(tr, "mg")),
         ("H1", pm(j.get("H1_percent"), j.get("H1_std_percent")), "%"),
         ("H2", pm(j.get("H2_percent"), j.get("H2_std_percent")), "%"),
     ]
@@ -109,7 +132,7 @@ def factory(tr: Translate, task: TaskResult) -> Section:
                 check,
                 tuple((name, verdict(tr, v)) for name, v in limits),
             ),
-            *_notes(tr, j.get("notes", [])),
+            *_notes(tr, j),
         ),
     )
 
@@ -122,12 +145,12 @@ def static(tr: Translate, task: TaskResult) -> Section:
         tr(QT_TRANSLATE_NOOP("Report", "Unit")),
     )
     rows = (
-        ("K0", pm(j.get("K0_V"), j.get("K0_std_V")), "V"),
-        ("K1", pm(j.get("K1_V_per_g"), j.get("K1_std_V_per_g")), "V/g"),
-        (tr(QT_TRANSLATE_NOOP("Report", "bias")), pm(j.get("bias_mg"), j.get("bias_std_mg")), "mg"),
-        ("K2", pm(j.get("K2_V_per_g2"), j.get("K2_std_V_per_g2")), "V/g²"),
+        ("K0", pm(j.get("K0_V"), j.get("K0_std_V")), unit(tr, "V")),
+        ("K1", pm(j.get("K1_V_per_g"), j.get("K1_std_V_per_g")), unit(tr, "V/g")),
+        (tr(QT_TRANSLATE_NOOP("Report", "bias")), pm(j.get("bias_mg"), j.get("bias_std_mg")), unit(tr, "mg")),
+        ("K2", pm(j.get("K2_V_per_g2"), j.get("K2_std_V_per_g2")), unit(tr, "V/g²")),
         (tr(QT_TRANSLATE_NOOP("Report", "nonlinearity")), num(j.get("nonlinearity_percent")), "%"),
-        (tr(QT_TRANSLATE_NOOP("Report", "residual std")), num(j.get("residual_std_V")), "V"),
+        (tr(QT_TRANSLATE_NOOP("Report", "residual std")), num(j.get("residual_std_V")), unit(tr, "V")),
         (tr(QT_TRANSLATE_NOOP("Report", "hysteresis")), num(j.get("hysteresis_percent")), "%"),
     )
     res = j.get("residuals", [])
@@ -159,7 +182,7 @@ def static(tr: Translate, task: TaskResult) -> Section:
                 tr(QT_TRANSLATE_NOOP("Report", "residual, mV")),
             )
         )
-    blocks += _notes(tr, j.get("notes", []))
+    blocks += _notes(tr, j)
     return Section(tr(QT_TRANSLATE_NOOP("Report", "Static characteristic")), tuple(blocks))
 
 
@@ -172,12 +195,12 @@ def statistics(tr: Translate, task: TaskResult) -> Section:
     )
     rows = [
         (tr(QT_TRANSLATE_NOOP("Report", "samples")), str(j.get("samples", "")), ""),
-        (tr(QT_TRANSLATE_NOOP("Report", "sample rate")), num(j.get("fs_Hz")), "Hz"),
-        (tr(QT_TRANSLATE_NOOP("Report", "mean")), num(j.get("mean"), 7), "V"),
-        (tr(QT_TRANSLATE_NOOP("Report", "standard deviation")), num(j.get("std")), "V"),
-        (tr(QT_TRANSLATE_NOOP("Report", "RMS instability")), num(j.get("rms_instability")), "V"),
-        (tr(QT_TRANSLATE_NOOP("Report", "minimum")), num(j.get("min"), 7), "V"),
-        (tr(QT_TRANSLATE_NOOP("Report", "maximum")), num(j.get("max"), 7), "V"),
+        (tr(QT_TRANSLATE_NOOP("Report", "sample rate")), num(j.get("fs_Hz")), unit(tr, "Hz")),
+        (tr(QT_TRANSLATE_NOOP("Report", "mean")), num(j.get("mean"), 7), unit(tr, "V")),
+        (tr(QT_TRANSLATE_NOOP("Report", "standard deviation")), num(j.get("std")), unit(tr, "V")),
+        (tr(QT_TRANSLATE_NOOP("Report", "RMS instability")), num(j.get("rms_instability")), unit(tr, "V")),
+        (tr(QT_TRANSLATE_NOOP("Report", "minimum")), num(j.get("min"), 7), unit(tr, "V")),
+        (tr(QT_TRANSLATE_NOOP("Report", "maximum")), num(j.get("max"), 7), unit(tr, "V")),
     ]
     normality = j.get("normality")
     if normality:
@@ -318,7 +341,7 @@ def shaping(tr: Translate, j: Json, data: ReportData) -> Section | None:
     blocks: list = [
         Paragraph(
             tr(QT_TRANSLATE_NOOP("Report", "Shaping filter of the model {0}: {1}")).format(
-                f["model"], f["equation"]
+                f["model"], note_text(tr, f.get("equation_message") or f["equation"])
             )
         )
     ]
@@ -391,7 +414,7 @@ def allan(tr: Translate, j: Json) -> Section | None:
             term_name(tr, t)
             + (" (" + tr(QT_TRANSLATE_NOOP("Report", "upper bound")) + ")" if t.get("upper_bound") else ""),
             num(t.get("value"), 4),
-            t["unit"],
+            unit(tr, t["unit"]),
             num(t.get("read_at_tau_s"), 3),
         )
         for t in j.get("noise_terms", [])
@@ -415,7 +438,12 @@ def least_squares(tr: Translate, task: TaskResult) -> Section:
     )
     yes, no = tr(QT_TRANSLATE_NOOP("Report", "yes")), tr(QT_TRANSLATE_NOOP("Report", "no"))
     rows = tuple(
-        (name, pm(p.get("value"), p.get("std"), 6), p.get("unit", ""), yes if p.get("estimable") else no)
+        (
+            name,
+            pm(p.get("value"), p.get("std"), 6),
+            unit(tr, p.get("unit", "")),
+            yes if p.get("estimable") else no,
+        )
         for name, p in (j.get("parameters") or {}).items()
     )
     text = tr(
@@ -448,7 +476,7 @@ def least_squares(tr: Translate, task: TaskResult) -> Section:
         blocks.append(
             Paragraph(
                 tr(QT_TRANSLATE_NOOP("Report", "Estimable combination {0} = {1} {2}.")).format(
-                    c["name"], pm(c.get("value"), c.get("std")), c.get("unit", "")
+                    c["name"], pm(c.get("value"), c.get("std")), unit(tr, c.get("unit", ""))
                 )
             )
         )
@@ -470,7 +498,7 @@ def least_squares(tr: Translate, task: TaskResult) -> Section:
                 tr(QT_TRANSLATE_NOOP("Report", "residual, mV")),
             )
         )
-    blocks += _notes(tr, j.get("notes", []))
+    blocks += _notes(tr, j)
     return Section(tr(QT_TRANSLATE_NOOP("Report", "Least squares and identifiability")), tuple(blocks))
 
 
@@ -481,7 +509,7 @@ def bandwidth(tr: Translate, task: TaskResult) -> Section:
         tr(QT_TRANSLATE_NOOP("Report", "Frequency, Hz")),
         tr(QT_TRANSLATE_NOOP("Report", "Amplitude, V")),
         tr(QT_TRANSLATE_NOOP("Report", "Ratio")),
-        "dB",
+        unit(tr, "dB"),
     )
     rows = tuple(
         (
@@ -516,7 +544,7 @@ def bandwidth(tr: Translate, task: TaskResult) -> Section:
                 tr(QT_TRANSLATE_NOOP("Report", "ratio, dB")),
                 x_log=True,
             ),
-            *_notes(tr, j.get("notes", [])),
+            *_notes(tr, j),
         ),
     )
 
@@ -528,14 +556,14 @@ def conversion(tr: Translate, data: ReportData) -> Section | None:
         return None
     rows = []
 
-    def volts(label: str, value: Any, unit: str) -> None:
+    def volts(label: str, value: Any, volts_unit: str) -> None:
         if isinstance(value, (int, float)):
             rows.append(
                 (
                     label,
-                    f"{num(value, 4)} {unit}",
-                    f"{num(value / k * 1e3, 4)} m{unit.replace('V', 'g')}",
-                    f"{num(value / k * g, 4)} {unit.replace('V', 'm/s²')}",
+                    quantity(tr, num(value, 4), volts_unit),
+                    quantity(tr, num(value / k * 1e3, 4), "m" + volts_unit.replace("V", "g")),
+                    quantity(tr, num(value / k * g, 4), volts_unit.replace("V", "m/s²")),
                 )
             )
 
@@ -546,10 +574,12 @@ def conversion(tr: Translate, data: ReportData) -> Section | None:
             if isinstance(value, (int, float)):
                 rows.append(
                     (
-                        tr(QT_TRANSLATE_NOOP("Report", "null signal {0}")).format(key),
+                        tr(QT_TRANSLATE_NOOP("Report", "null signal {0}")).format(
+                            key if key == "A0" else tr(QT_TRANSLATE_NOOP("Report", "bias"))
+                        ),
                         "",
-                        f"{num(value * 1e3, 4)} mg",
-                        f"{num(value * g, 4)} m/s²",
+                        quantity(tr, num(value * 1e3, 4), "mg"),
+                        quantity(tr, num(value * g, 4), "m/s²"),
                     )
                 )
     if data.noise is not None:
@@ -562,7 +592,7 @@ def conversion(tr: Translate, data: ReportData) -> Section | None:
         tr(QT_TRANSLATE_NOOP("Report", "Quantity")),
         tr(QT_TRANSLATE_NOOP("Report", "at the output")),
         "g",
-        "m/s²",
+        unit(tr, "m/s²"),
     )
     text = tr(QT_TRANSLATE_NOOP("Report", "Scale factor {0} V/g, local g = {1} m/s².")).format(
         num(k, 6), num(g, 7)
@@ -583,12 +613,12 @@ def datasheet(tr: Translate, data: ReportData) -> Section | None:
         rows += [
             (
                 tr(QT_TRANSLATE_NOOP("Report", "Scale factor Ki, 1 mA/g ± 15 %")),
-                pm(j.get("Ki_A_per_g"), j.get("Ki_std_A_per_g")) + " A/g",
+                quantity(tr, pm(j.get("Ki_A_per_g"), j.get("Ki_std_A_per_g")), "A/g"),
                 verdict(tr, j.get("scale_verdict")),
             ),
             (
                 tr(QT_TRANSLATE_NOOP("Report", "Null signal |A0| ≤ 20·10⁻³ g")),
-                pm(j.get("A0_mg"), j.get("A0_std_mg")) + " mg",
+                quantity(tr, pm(j.get("A0_mg"), j.get("A0_std_mg")), "mg"),
                 verdict(tr, j.get("bias_verdict")),
             ),
             (
@@ -602,7 +632,7 @@ def datasheet(tr: Translate, data: ReportData) -> Section | None:
         rows.append(
             (
                 tr(QT_TRANSLATE_NOOP("Report", "Bandwidth f(−3 dB) ≥ 100 Hz")),
-                num(j.get("f3dB_Hz"), 4) + " Hz",
+                quantity(tr, num(j.get("f3dB_Hz"), 4), "Hz"),
                 verdict(tr, j.get("verdict")),
             )
         )

@@ -68,6 +68,7 @@ class BandwidthRun:
                     point["f_entered_Hz"] = found.freq_hz
                     point["f_fitted_Hz"] = found.fit.freq_hz
         out["notes"] = [m.english for m in self.notes] + out["notes"]
+        out["note_messages"] = [m.to_json() for m in self.notes] + out["note_messages"]
         return out
 
 

@@ -96,6 +96,7 @@ class CalibrationRun:
             if p.flags
         ]
         out["notes"] = [m.english for m in self.notes] + out["notes"]
+        out["note_messages"] = [m.to_json() for m in self.notes] + out["note_messages"]
         return out
 
 

@@ -24,8 +24,8 @@ from gyrosoft.ui.jobs import JobCancelled, JobError, Progress, Work
 from gyrosoft.ui.report_pdf import write_report_pdf
 
 
-def translate(text: str) -> str:
-    return QCoreApplication.translate(CONTEXT, text)
+def translate(text: str, context: str = CONTEXT) -> str:
+    return QCoreApplication.translate(context, text)
 
 
 def report_work(session_path: Path, out: Path, channel: int = 0) -> Work:

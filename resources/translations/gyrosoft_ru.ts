@@ -2336,12 +2336,36 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
         <translation>слишком мало сдвигов ({lags}), чтобы аппроксимировать {params} параметров</translation>
     </message>
     <message>
+        <source>{equation};  plus white noise of intensity {a} V²/Hz (one-sided level {level})</source>
+        <translation>{equation};  плюс белый шум интенсивности {a} В²/Гц (односторонний уровень {level})</translation>
+    </message>
+    <message>
+        <source>ε(t) = {A}·cos(2π·{f0}·t + φ), φ uniform on [0, 2π): a sine, no noise filter</source>
+        <translation>ε(t) = {A}·cos(2π·{f0}·t + φ), φ равномерна на [0, 2π): синусоида, без фильтра шума</translation>
+    </message>
+    <message>
+        <source>ε(t) = {k}·w(t)</source>
+        <translation>ε(t) = {k}·w(t)</translation>
+    </message>
+    <message>
+        <source>ε = w(t) through an ideal low-pass at B = {B} Hz, level a = {a} V²/Hz: no finite-order filter</source>
+        <translation>ε = w(t) через идеальный фильтр нижних частот с B = {B} Гц, уровень a = {a} В²/Гц: нет фильтра конечного порядка</translation>
+    </message>
+    <message>
         <source>no shaping filter: σ and μ must be positive (σ = {sigma}, μ = {mu})</source>
         <translation>нет формирующего фильтра: σ и μ должны быть положительными (σ = {sigma}, μ = {mu})</translation>
     </message>
     <message>
+        <source>ε̇ + {mu}·ε = {gain}·w(t)   (μ = {mu} 1/s, σ√(2μ) = {gain})</source>
+        <translation>ε̇ + {mu}·ε = {gain}·w(t)   (μ = {mu} 1/с, σ√(2μ) = {gain})</translation>
+    </message>
+    <message>
         <source>not a valid correlation function: |c|·ω0 = {cw0:.4g} exceeds b·μ = {bmu:.4g} (its spectral density would be negative), so no shaping filter exists</source>
         <translation>недопустимая корреляционная функция: |c|·ω0 = {cw0:.4g} превышает b·μ = {bmu:.4g} (её спектральная плотность была бы отрицательной), поэтому формирующего фильтра не существует</translation>
+    </message>
+    <message>
+        <source>ε̈ + {two_mu}·ε̇ + {d2}·ε = {rhs}   (d² = μ² + ω0² = {d2} 1/s², β1 = σ√(2(bμ − cω0)) = {beta1}, β0 = dσ√(2(bμ + cω0)) = {beta0})</source>
+        <translation>ε̈ + {two_mu}·ε̇ + {d2}·ε = {rhs}   (d² = μ² + ω0² = {d2} 1/с², β1 = σ√(2(bμ − cω0)) = {beta1}, β0 = dσ√(2(bμ + cω0)) = {beta0})</translation>
     </message>
     <message>
         <source>unknown window {window!r}</source>
@@ -3803,6 +3827,55 @@ h = {0:g}°,  δ = {1:g}°</translation>
     <message>
         <source>A verdict is “pass” only when the value is inside the limit by more than two standard uncertainties, “fail” when outside by as much.</source>
         <translation>Заключение «соответствует» даётся, только когда значение лежит внутри допуска с запасом более двух стандартных неопределённостей, «не соответствует» — когда оно настолько же вне допуска.</translation>
+    </message>
+    <message>
+        <source>V</source>
+        <extracomment>The symbols units are made of (SI symbols, and the manual&apos;s mg); g, °C and % are the same in every language the report speaks.</extracomment>
+        <translation>В</translation>
+    </message>
+    <message>
+        <source>mV</source>
+        <translation>мВ</translation>
+    </message>
+    <message>
+        <source>µV</source>
+        <translation>мкВ</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>А</translation>
+    </message>
+    <message>
+        <source>mA</source>
+        <translation>мА</translation>
+    </message>
+    <message>
+        <source>Hz</source>
+        <translation>Гц</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>с</translation>
+    </message>
+    <message>
+        <source>ms</source>
+        <translation>мс</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <translation>м</translation>
+    </message>
+    <message>
+        <source>mg</source>
+        <translation>мg</translation>
+    </message>
+    <message>
+        <source>dB</source>
+        <translation>дБ</translation>
+    </message>
+    <message>
+        <source>rad</source>
+        <translation>рад</translation>
     </message>
 </context>
 <context>

@@ -148,6 +148,7 @@ class BandwidthResult:
                 for p in self.points
             ],
             "notes": [m.english for m in self.notes],
+            "note_messages": [m.to_json() for m in self.notes],
         }
 
 

@@ -78,6 +78,7 @@ class FactoryResult:
         out["nonlinearity_verdict"] = self.nonlinearity_verdict
         out["g_mps2"] = self.local_g_mps2
         out["notes"] = [m.english for m in self.notes]
+        out["note_messages"] = [m.to_json() for m in self.notes]
         return out
 
 

@@ -71,6 +71,7 @@ class FourierResult:
             "residuals_V": list(self.residuals_v),
             "g_mps2": self.local_g_mps2,
             "notes": [m.english for m in self.notes],
+            "note_messages": [m.to_json() for m in self.notes],
         }
 
 

@@ -152,6 +152,7 @@ class LeastSquaresResult:
             "nominal_K_V_per_g": self.nominal_k_v_per_g,
             "g_mps2": g,
             "notes": [m.english for m in self.notes],
+            "note_messages": [m.to_json() for m in self.notes],
         }
 
 

@@ -138,6 +138,7 @@ class PlanCheck:
             "residual_dof": self.residual_dof,
             "identifiable_terms": list(self.identifiable_terms),
             "notes": [m.english for m in self.notes],
+            "note_messages": [m.to_json() for m in self.notes],
         }
 
 

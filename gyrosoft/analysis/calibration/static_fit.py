@@ -119,6 +119,7 @@ class StaticResult:
             ],
             "g_mps2": self.local_g_mps2,
             "notes": [m.english for m in self.notes],
+            "note_messages": [m.to_json() for m in self.notes],
         }
 
 

@@ -46,8 +46,9 @@ class ShapingFilter:
     valid: bool
     numerator: tuple[float, ...]  # H(s) = numerator/denominator, highest power of s first
     denominator: tuple[float, ...]
-    equation: str
+    equation: str  # in English (the CLI's); equation_message is the same, translatable
     problem: Message | None = None
+    equation_message: Message | None = None
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -60,6 +61,7 @@ class ShapingFilter:
             "denominator": [num(v) for v in self.denominator],
             "equation": self.equation,
             "problem": self.problem.to_json() if self.problem else None,
+            "equation_message": self.equation_message.to_json() if self.equation_message else None,
         }
 
     @classmethod
@@ -74,6 +76,7 @@ class ShapingFilter:
             tuple(unnum(v) for v in data["denominator"]),
             data["equation"],
             problem_from_json(data["problem"]) if data.get("problem") else None,
+            problem_from_json(data["equation_message"]) if data.get("equation_message") else None,
         )
 
     @property
@@ -85,10 +88,22 @@ def _g(x: float) -> str:
     return f"{x:.4g}"
 
 
-def _floor_text(floor_a: float) -> str:
+def _equation(text: str, floor_a: float, /, **figures: float | str) -> Message:
+    """The filter's equation: marked *text* with its *figures* (numbers to 4 significant digits),
+    and the white noise floor added to it when there is one."""
+    equation = Message("Noise", text, {k: v if isinstance(v, str) else _g(v) for k, v in figures.items()})
     if not (math.isfinite(floor_a) and floor_a > 0):
-        return ""
-    return f";  plus white noise of intensity {_g(floor_a)} V²/Hz (one-sided level {_g(2 * floor_a)})"
+        return equation
+    words = QT_TRANSLATE_NOOP(
+        "Noise", "{equation};  plus white noise of intensity {a} V²/Hz (one-sided level {level})"
+    )
+    return Message("Noise", words, {"equation": equation, "a": _g(floor_a), "level": _g(2 * floor_a)})
+
+
+def _valid(
+    model: str, p: dict[str, float], floor_a: float, order: int | None, num, den, eq: Message
+) -> ShapingFilter:
+    return ShapingFilter(model, p, floor_a, order, True, tuple(num), tuple(den), eq.english, None, eq)
 
 
 def _invalid(model: str, p: dict[str, float], floor_a: float, text: str, **params: Any) -> ShapingFilter:
@@ -101,18 +116,19 @@ def shaping_filter(model: str, params: Mapping[str, float], floor_a: float = 0.0
     models.check_name(model)
     p = {k: float(v) for k, v in params.items()}
     if model == "harmonic":
-        eq = f"ε(t) = {_g(p['A'])}·cos(2π·{_g(p['f0'])}·t + φ), φ uniform on [0, 2π): a sine, no noise filter"
-        return ShapingFilter(model, p, floor_a, None, True, (), (), eq + _floor_text(floor_a))
+        words = QT_TRANSLATE_NOOP(
+            "Noise", "ε(t) = {A}·cos(2π·{f0}·t + φ), φ uniform on [0, 2π): a sine, no noise filter"
+        )
+        return _valid(model, p, floor_a, None, (), (), _equation(words, floor_a, A=p["A"], f0=p["f0"]))
     if model == "white":
-        return ShapingFilter(
-            model, p, floor_a, 0, True, (math.sqrt(p["a"]),), (1.0,), f"ε(t) = {_g(math.sqrt(p['a']))}·w(t)"
-        )
+        eq = Message("Noise", QT_TRANSLATE_NOOP("Noise", "ε(t) = {k}·w(t)"), {"k": _g(math.sqrt(p["a"]))})
+        return _valid(model, p, floor_a, 0, (math.sqrt(p["a"]),), (1.0,), eq)
     if model == "bandlimited_white":
-        eq = (
-            f"ε = w(t) through an ideal low-pass at B = {_g(p['B'])} Hz, level a = {_g(p['a'])} V²/Hz: "
-            "no finite-order filter"
+        words = QT_TRANSLATE_NOOP(
+            "Noise",
+            "ε = w(t) through an ideal low-pass at B = {B} Hz, level a = {a} V²/Hz: no finite-order filter",
         )
-        return ShapingFilter(model, p, floor_a, None, True, (), (), eq + _floor_text(floor_a))
+        return _valid(model, p, floor_a, None, (), (), _equation(words, floor_a, B=p["B"], a=p["a"]))
     sigma, mu = p["sigma"], p["mu"]
     if not (sigma > 0 and mu > 0):
         return _invalid(
@@ -125,8 +141,8 @@ def shaping_filter(model: str, params: Mapping[str, float], floor_a: float = 0.0
         )
     if model == "exponential":
         gain = sigma * math.sqrt(2 * mu)
-        eq = f"ε̇ + {_g(mu)}·ε = {_g(gain)}·w(t)   (μ = {_g(mu)} 1/s, σ√(2μ) = {_g(gain)})"
-        return ShapingFilter(model, p, floor_a, 1, True, (gain,), (1.0, mu), eq + _floor_text(floor_a))
+        words = QT_TRANSLATE_NOOP("Noise", "ε̇ + {mu}·ε = {gain}·w(t)   (μ = {mu} 1/s, σ√(2μ) = {gain})")
+        return _valid(model, p, floor_a, 1, (gain,), (1.0, mu), _equation(words, floor_a, mu=mu, gain=gain))
     b, c = (1.0, 0.0) if model == "exp_cosine" else (p["b"], p["c"])
     w0 = 2 * math.pi * p["f0"]
     if not (b > 0 and abs(c) * w0 <= b * mu * (1 + 1e-12)):
@@ -145,14 +161,14 @@ def shaping_filter(model: str, params: Mapping[str, float], floor_a: float = 0.0
     d2 = mu**2 + w0**2
     beta1 = sigma * math.sqrt(max(2 * (b * mu - c * w0), 0.0))
     beta0 = math.sqrt(d2) * sigma * math.sqrt(max(2 * (b * mu + c * w0), 0.0))
-    rhs = f"{_g(beta1)}·ẇ(t) + {_g(beta0)}·w(t)" if beta1 > 0 else f"{_g(beta0)}·w(t)"
-    eq = (
-        f"ε̈ + {_g(2 * mu)}·ε̇ + {_g(d2)}·ε = {rhs}   (d² = μ² + ω0² = {_g(d2)} 1/s², "
-        f"β1 = σ√(2(bμ − cω0)) = {_g(beta1)}, β0 = dσ√(2(bμ + cω0)) = {_g(beta0)})"
+    rhs = f"{_g(beta1)}·ẇ(t) + {_g(beta0)}·w(t)" if beta1 > 0 else f"{_g(beta0)}·w(t)"  # no words
+    words = QT_TRANSLATE_NOOP(
+        "Noise",
+        "ε̈ + {two_mu}·ε̇ + {d2}·ε = {rhs}   (d² = μ² + ω0² = {d2} 1/s², β1 = σ√(2(bμ − cω0)) = {beta1}, "
+        "β0 = dσ√(2(bμ + cω0)) = {beta0})",
     )
-    return ShapingFilter(
-        model, p, floor_a, 2, True, (beta1, beta0), (1.0, 2 * mu, d2), eq + _floor_text(floor_a)
-    )
+    eq = _equation(words, floor_a, two_mu=2 * mu, d2=d2, rhs=rhs, beta1=beta1, beta0=beta0)
+    return _valid(model, p, floor_a, 2, (beta1, beta0), (1.0, 2 * mu, d2), eq)
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,7 @@ from PySide6.QtWidgets import QHBoxLayout, QLabel, QPushButton, QSplitter, QVBox
 
 from gyrosoft.analysis.noise.shaping import ShapingFilter
 from gyrosoft.studies.noise import NoiseResult, SimulatedComponent
-from gyrosoft.ui.language import fill
+from gyrosoft.ui.language import fill, translated
 from gyrosoft.ui.tabs.noise import curves
 from gyrosoft.ui.tabs.noise.figure import ExportPlace, PlotPanel
 from gyrosoft.ui.tabs.noise.text import count, problem_text
@@ -18,6 +18,12 @@ from gyrosoft.ui.tabs.noise.text import count, problem_text
 MEASURED = "#1f77b4"
 SIMULATED = "#2ca02c"
 MODEL = "#d62728"
+
+
+def equation_text(shaping: ShapingFilter) -> str:
+    """The filter's equation in the interface's language (a result stored before equations were
+    messages: its English)."""
+    return translated(shaping.equation_message) if shaping.equation_message else shaping.equation
 
 
 class SimulationView(QWidget):
@@ -85,7 +91,7 @@ class SimulationView(QWidget):
             return
         order = {0: self.tr("no dynamics"), 1: self.tr("first order"), 2: self.tr("second order")}
         if not shaping.valid:
-            reason = problem_text(shaping.problem) if shaping.problem else shaping.equation
+            reason = problem_text(shaping.problem) if shaping.problem else equation_text(shaping)
             self.equation.setText(fill(self.tr("<b>Shaping filter of {0}: invalid.</b> {1}"), model, reason))
         else:
             kind = order.get(shaping.order, self.tr("no finite-order filter"))
@@ -94,7 +100,7 @@ class SimulationView(QWidget):
                     self.tr("<b>Shaping filter of {0}</b> ({1}; w(t) white noise of unit intensity):<br>{2}"),
                     model,
                     kind,
-                    shaping.equation,
+                    equation_text(shaping),
                 )
             )
         self.again.setEnabled(shaping.valid)
