@@ -17,21 +17,28 @@ from gyrosoft.acquisition.device import Device
 from gyrosoft.acquisition.serial_device import SerialDevice, SerialOptions
 from gyrosoft.acquisition.sim_model import SimParams
 from gyrosoft.acquisition.simulator import SimulatorDevice
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message, MessageError
 from gyrosoft.storage.replay import ReplayDevice
 
 KINDS = ("sim", "serial", "replay")
 _TRUE, _FALSE = ("1", "true", "yes", "on"), ("0", "false", "no", "off")
 
 
-class DeviceSpecError(ValueError):
+class DeviceSpecError(MessageError, ValueError):
     """A device spec that cannot be used; the message names the part that is wrong.
 
-    *detail* is the reason without the spec, for a dialog that shows it beside the field it
-    concerns rather than as spec syntax."""
+    *detail* is the reason without the spec (a Message: *text* marked in the Device context with
+    its fields), for a dialog that shows it beside the field it concerns rather than as spec
+    syntax."""
 
-    def __init__(self, spec: str, detail: str) -> None:
-        super().__init__(f"device spec {spec!r}: {detail}")
-        self.spec, self.detail = spec, detail
+    CONTEXT = "Device"
+
+    def __init__(self, spec: str, text: str | Message, /, **params: object) -> None:
+        self.spec = spec
+        self.detail = text if isinstance(text, Message) else Message(self.CONTEXT, text, params)
+        super().__init__(
+            QT_TRANSLATE_NOOP("Device", "device spec {spec!r}: {detail}"), spec=spec, detail=self.detail
+        )
 
 
 def parse_options(spec: str, text: str) -> dict[str, str]:
@@ -39,7 +46,9 @@ def parse_options(spec: str, text: str) -> dict[str, str]:
     for part in filter(None, (p.strip() for p in text.split(","))):
         name, sep, value = part.partition("=")
         if not sep or not name.strip():
-            raise DeviceSpecError(spec, f"expected name=value, got {part!r}")
+            raise DeviceSpecError(
+                spec, QT_TRANSLATE_NOOP("Device", "expected name=value, got {part!r}"), part=part
+            )
         options[name.strip()] = value.strip()
     return options
 
@@ -59,8 +68,13 @@ def _typed(spec: str, name: str, raw: str, kind: str) -> object:
             return float(raw)
         return raw
     except ValueError:
-        what = "yes/no value (1/0)" if "bool" in kind else "whole number" if "int" in kind else "number"
-        raise DeviceSpecError(spec, f"{name}={raw!r} is not a {what}") from None
+        if "bool" in kind:
+            text = QT_TRANSLATE_NOOP("Device", "{name}={raw!r} is not a yes/no value (1/0)")
+        elif "int" in kind:
+            text = QT_TRANSLATE_NOOP("Device", "{name}={raw!r} is not a whole number")
+        else:
+            text = QT_TRANSLATE_NOOP("Device", "{name}={raw!r} is not a number")
+        raise DeviceSpecError(spec, text, name=name, raw=raw) from None
 
 
 def sim_params(spec: str, options: dict[str, str]) -> SimParams:
@@ -69,7 +83,10 @@ def sim_params(spec: str, options: dict[str, str]) -> SimParams:
     for name, raw in options.items():
         if name not in known:
             raise DeviceSpecError(
-                spec, f"unknown simulator parameter {name!r} (known: {', '.join(sorted(known))})"
+                spec,
+                QT_TRANSLATE_NOOP("Device", "unknown simulator parameter {name!r} (known: {known})"),
+                name=name,
+                known=", ".join(sorted(known)),
             )
         values[name] = _typed(spec, name, raw, str(known[name].type))
     params = SimParams(**values)  # type: ignore[arg-type]
@@ -107,9 +124,16 @@ def open_device(spec: str) -> Device:
         return SerialDevice(serial_options(spec, rest))
     if kind == "replay":
         if not rest:
-            raise DeviceSpecError(spec, "name the file to replay, e.g. replay:run.txt")
+            raise DeviceSpecError(
+                spec, QT_TRANSLATE_NOOP("Device", "name the file to replay, e.g. replay:run.txt")
+            )
         return ReplayDevice(Path(rest).expanduser())
-    raise DeviceSpecError(spec, f"unknown device kind {kind!r} (known: {', '.join(KINDS)})")
+    raise DeviceSpecError(
+        spec,
+        QT_TRANSLATE_NOOP("Device", "unknown device kind {kind!r} (known: {known})"),
+        kind=kind,
+        known=", ".join(KINDS),
+    )
 
 
 def serial_spec(options: SerialOptions) -> str:

@@ -128,3 +128,15 @@ def test_an_export_that_cannot_be_written_is_told_in_ukrainian(qtbot, config_dir
     assert warning_text(qtbot, window) == f"{target}: теки {target.parent} не існує"
     assert not target.parent.exists()
     window.close()
+
+
+def test_a_bad_stored_device_is_told_in_ukrainian(qtbot, config_dir, ukrainian):
+    config_dir.mkdir(parents=True, exist_ok=True)
+    stored = {"ui": {"device": "sim:bits=99"}}
+    (config_dir / "settings.json").write_text(json.dumps(stored), encoding="utf-8")
+    window = MainWindow(settings_file=SettingsFile(config_dir / "settings.json"))
+    qtbot.addWidget(window)
+    message = window.statusBar().currentMessage()
+    assert "опис пристрою 'sim:bits=99': bits має бути 1…16 (отримано 99)" in message, message
+    assert window.device_spec == "sim"
+    window.close()

@@ -46,22 +46,26 @@ class SerialOptions:
     oversample: int = 1
     silence_s: float = 5.0  # no data for this long ends the run with a message
 
-    def validate(self) -> list[str]:
-        problems = []
+    def validate(self) -> list[Message]:
+        problems: list[Message] = []
+
+        def say(text: str, value: object) -> None:
+            problems.append(Message("Device", text, {"value": value}))
+
         if not self.url:
-            problems.append("no port given")
+            problems.append(Message("Device", QT_TRANSLATE_NOOP("Device", "no port given")))
         if self.format not in ("binary", "ascii"):
-            problems.append(f"format must be binary or ascii (got {self.format!r})")
+            say(QT_TRANSLATE_NOOP("Device", "format must be binary or ascii (got {value!r})"), self.format)
         if self.values not in ("codes", "volts"):
-            problems.append(f"values must be codes or volts (got {self.values!r})")
+            say(QT_TRANSLATE_NOOP("Device", "values must be codes or volts (got {value!r})"), self.values)
         if not 1 <= self.bits <= 16:
-            problems.append(f"bits must be 1…16 (got {self.bits})")
+            say(QT_TRANSLATE_NOOP("Device", "bits must be 1…16 (got {value})"), self.bits)
         if not 50 <= self.baud <= 100_000_000:
-            problems.append(f"baud must be 50…100000000 (got {self.baud})")
+            say(QT_TRANSLATE_NOOP("Device", "baud must be 50…100000000 (got {value})"), self.baud)
         if not 1 <= self.oversample <= 1024:
-            problems.append(f"oversample must be 1…1024 (got {self.oversample})")
+            say(QT_TRANSLATE_NOOP("Device", "oversample must be 1…1024 (got {value})"), self.oversample)
         if not self.silence_s > 0:
-            problems.append(f"silence_s must be positive (got {self.silence_s})")
+            say(QT_TRANSLATE_NOOP("Device", "silence_s must be positive (got {value})"), self.silence_s)
         return problems
 
 

@@ -19,6 +19,7 @@ import numpy as np
 from scipy.signal import lfilter
 
 from gyrosoft.bench import KYIV_HEIGHT_M, KYIV_LATITUDE_DEG, STANDARD_GRAVITY, normal_gravity
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 
 TEMPERATURE_CHANNEL = 1
 TEMP_SENSOR_V_AT_20C = -2.7  # datasheet: −2.7 ± 0.5 V at normal conditions
@@ -26,6 +27,9 @@ TEMP_SENSOR_V_PER_C = 8e-3  # datasheet: 8 ± 0.5 mV/°C
 
 _AXES = {"z": (2, 0, 1), "x": (0, 1, 2), "y": (1, 2, 0)}  # (input, first, second perpendicular)
 _AXIS_CYCLE = ("z", "x", "y")
+
+
+MUST_BE_POSITIVE = QT_TRANSLATE_NOOP("Device", "{name} must be positive (got {value})")
 
 
 @dataclass(frozen=True)
@@ -67,24 +71,37 @@ class SimParams:
     test_hz: float = 0.0
     test_amp_g: float = 0.0
 
-    def validate(self) -> list[str]:
-        """Problems, each naming the parameter."""
-        problems = []
+    def validate(self) -> list[Message]:
+        """Problems, each naming the parameter (translatable, in the Device context)."""
+        problems: list[Message] = []
+
+        def say(text: str, **params: object) -> None:
+            problems.append(Message("Device", text, params))
+
         if self.pace not in ("realtime", "fast"):
-            problems.append(f"pace must be 'realtime' or 'fast' (got {self.pace!r})")
+            say(
+                QT_TRANSLATE_NOOP("Device", "pace must be 'realtime' or 'fast' (got {value!r})"),
+                value=self.pace,
+            )
         if not 1 <= self.bits <= 16:
-            problems.append(f"bits must be 1…16 (got {self.bits})")
+            say(QT_TRANSLATE_NOOP("Device", "bits must be 1…16 (got {value})"), value=self.bits)
         if self.seed is not None and self.seed < 0:
-            problems.append(f"seed must be 0 or more (got {self.seed})")
+            say(QT_TRANSLATE_NOOP("Device", "seed must be 0 or more (got {value})"), value=self.seed)
         if not 0.0 <= self.h_deg <= 90.0:
-            problems.append(f"h_deg must be 0…90 (got {self.h_deg:g})")
+            say(QT_TRANSLATE_NOOP("Device", "h_deg must be 0…90 (got {value:g})"), value=self.h_deg)
         if not 0.0 <= self.delta_deg < 360.0:
-            problems.append(f"delta_deg must be 0 or more and below 360 (got {self.delta_deg:g})")
+            say(
+                QT_TRANSLATE_NOOP("Device", "delta_deg must be 0 or more and below 360 (got {value:g})"),
+                value=self.delta_deg,
+            )
         if not -90.0 <= self.latitude_deg <= 90.0:
-            problems.append(f"latitude_deg must be −90…90 (got {self.latitude_deg})")
+            say(
+                QT_TRANSLATE_NOOP("Device", "latitude_deg must be −90…90 (got {value})"),
+                value=self.latitude_deg,
+            )
         for name in ("scale_ma_per_g", "load_ohm", "gm_tau_s", "temp_tau_s", "natural_hz", "damping"):
             if not getattr(self, name) > 0:
-                problems.append(f"{name} must be positive (got {getattr(self, name)})")
+                say(MUST_BE_POSITIVE, name=name, value=getattr(self, name))
         for name in (
             "white_v",
             "gm_sigma_v",
@@ -95,14 +112,30 @@ class SimParams:
             "test_amp_g",
         ):
             if not getattr(self, name) >= 0:
-                problems.append(f"{name} must be 0 or more (got {getattr(self, name)})")
+                say(
+                    QT_TRANSLATE_NOOP("Device", "{name} must be 0 or more (got {value})"),
+                    name=name,
+                    value=getattr(self, name),
+                )
         for name, value in vars(self).items():
             if isinstance(value, float) and not math.isfinite(value):
-                problems.append(f"{name} must be a finite number (got {value})")
+                say(
+                    QT_TRANSLATE_NOOP("Device", "{name} must be a finite number (got {value})"),
+                    name=name,
+                    value=value,
+                )
             elif name in PARAM_BOUNDS:
                 low, high = PARAM_BOUNDS[name]
                 if not low <= value <= high:
-                    problems.append(f"{name} must be from {low:g} to {high:g} (got {value:g})")
+                    say(
+                        QT_TRANSLATE_NOOP(
+                            "Device", "{name} must be from {low:g} to {high:g} (got {value:g})"
+                        ),
+                        name=name,
+                        low=low,
+                        high=high,
+                        value=value,
+                    )
         return problems
 
 

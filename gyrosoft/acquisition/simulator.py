@@ -38,7 +38,8 @@ class SimulatorDevice:
         problems = self.params.validate()
         if problems:
             raise DeviceError(
-                QT_TRANSLATE_NOOP("Device", "Simulator: {problems}"), problems="; ".join(problems)
+                QT_TRANSLATE_NOOP("Device", "Simulator: {problems}"),
+                problems="; ".join(p.english for p in problems),
             )
         # The seed actually used is recorded with every run, so that any run can be redone.
         self.entropy = self.params.seed if self.params.seed is not None else secrets.randbits(31)

@@ -32,7 +32,7 @@ from PySide6.QtWidgets import (
 
 from gyrosoft.acquisition.serial_device import SerialOptions, list_ports
 from gyrosoft.devices import KINDS, DeviceSpecError, open_device, serial_options, serial_spec
-from gyrosoft.ui.language import fill
+from gyrosoft.ui.language import fill, translated
 
 BAUD_RATES = (9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600, 1000000, 2000000)
 MIN_BAUD, MAX_BAUD = 50, 100_000_000  # as SerialOptions.validate accepts
@@ -317,10 +317,12 @@ class DevicePanel(QWidget):
         except DeviceSpecError as exc:
             if kind == "sim":
                 found["sim_options"] = fill(
-                    self.tr("These simulator options cannot be used: {0}."), exc.detail
+                    self.tr("These simulator options cannot be used: {0}."), translated(exc.detail)
                 )
             else:
-                found["device"] = fill(self.tr("These port options cannot be used: {0}."), exc.detail)
+                found["device"] = fill(
+                    self.tr("These port options cannot be used: {0}."), translated(exc.detail)
+                )
         return found
 
     def problem(self) -> str:

@@ -114,7 +114,9 @@ class MainWindow(QMainWindow):
         try:
             open_device(stored)
         except DeviceSpecError as exc:
-            return "sim", fill(self.tr("Stored device unusable ({0}); using the simulator."), exc)
+            return "sim", fill(
+                self.tr("Stored device unusable ({0}); using the simulator."), translated(exc.message)
+            )
         return stored, None
 
     def _action(self, name: str, text: str, slot, icon: str | None = None, shortcut=None) -> QAction:

@@ -1004,6 +1004,34 @@
         <translation>Соединение с {port} потеряно; переподключение</translation>
     </message>
     <message>
+        <source>no port given</source>
+        <translation>порт не указан</translation>
+    </message>
+    <message>
+        <source>format must be binary or ascii (got {value!r})</source>
+        <translation>format должен быть binary или ascii (получено {value!r})</translation>
+    </message>
+    <message>
+        <source>values must be codes or volts (got {value!r})</source>
+        <translation>values должно быть codes или volts (получено {value!r})</translation>
+    </message>
+    <message>
+        <source>bits must be 1…16 (got {value})</source>
+        <translation>bits должно быть 1…16 (получено {value})</translation>
+    </message>
+    <message>
+        <source>baud must be 50…100000000 (got {value})</source>
+        <translation>baud должна быть 50…100000000 (получено {value})</translation>
+    </message>
+    <message>
+        <source>oversample must be 1…1024 (got {value})</source>
+        <translation>oversample должно быть 1…1024 (получено {value})</translation>
+    </message>
+    <message>
+        <source>silence_s must be positive (got {value})</source>
+        <translation>silence_s должно быть положительным (получено {value})</translation>
+    </message>
+    <message>
         <source>{port}: {reason}</source>
         <translation>{port}: {reason}</translation>
     </message>
@@ -1074,6 +1102,74 @@
     <message>
         <source>Cannot replay {file}: {reason}</source>
         <translation>Не удаётся воспроизвести {file}: {reason}</translation>
+    </message>
+    <message>
+        <source>{name} must be positive (got {value})</source>
+        <translation>{name} должен быть положительным (получено {value})</translation>
+    </message>
+    <message>
+        <source>pace must be &apos;realtime&apos; or &apos;fast&apos; (got {value!r})</source>
+        <translation>pace должен быть &apos;realtime&apos; или &apos;fast&apos; (получено {value!r})</translation>
+    </message>
+    <message>
+        <source>seed must be 0 or more (got {value})</source>
+        <translation>seed должен быть 0 или больше (получено {value})</translation>
+    </message>
+    <message>
+        <source>h_deg must be 0…90 (got {value:g})</source>
+        <translation>h_deg должен быть 0…90 (получено {value:g})</translation>
+    </message>
+    <message>
+        <source>delta_deg must be 0 or more and below 360 (got {value:g})</source>
+        <translation>delta_deg должен быть не меньше 0 и меньше 360 (получено {value:g})</translation>
+    </message>
+    <message>
+        <source>latitude_deg must be −90…90 (got {value})</source>
+        <translation>latitude_deg должна быть −90…90 (получено {value})</translation>
+    </message>
+    <message>
+        <source>{name} must be 0 or more (got {value})</source>
+        <translation>{name} должен быть 0 или больше (получено {value})</translation>
+    </message>
+    <message>
+        <source>{name} must be a finite number (got {value})</source>
+        <translation>{name} должен быть конечным числом (получено {value})</translation>
+    </message>
+    <message>
+        <source>{name} must be from {low:g} to {high:g} (got {value:g})</source>
+        <translation>{name} должен быть от {low:g} до {high:g} (получено {value:g})</translation>
+    </message>
+    <message>
+        <source>device spec {spec!r}: {detail}</source>
+        <translation>описание устройства {spec!r}: {detail}</translation>
+    </message>
+    <message>
+        <source>expected name=value, got {part!r}</source>
+        <translation>ожидалось имя=значение, получено {part!r}</translation>
+    </message>
+    <message>
+        <source>{name}={raw!r} is not a yes/no value (1/0)</source>
+        <translation>{name}={raw!r} не является значением да/нет (1/0)</translation>
+    </message>
+    <message>
+        <source>{name}={raw!r} is not a whole number</source>
+        <translation>{name}={raw!r} не является целым числом</translation>
+    </message>
+    <message>
+        <source>{name}={raw!r} is not a number</source>
+        <translation>{name}={raw!r} не является числом</translation>
+    </message>
+    <message>
+        <source>unknown simulator parameter {name!r} (known: {known})</source>
+        <translation>неизвестный параметр симулятора {name!r} (известные: {known})</translation>
+    </message>
+    <message>
+        <source>name the file to replay, e.g. replay:run.txt</source>
+        <translation>укажите файл для воспроизведения, напр. replay:run.txt</translation>
+    </message>
+    <message>
+        <source>unknown device kind {kind!r} (known: {known})</source>
+        <translation>неизвестный вид устройства {kind!r} (известные: {known})</translation>
     </message>
 </context>
 <context>

@@ -1004,6 +1004,34 @@
         <translation>З&apos;єднання з {port} втрачено; перепідключення</translation>
     </message>
     <message>
+        <source>no port given</source>
+        <translation>порт не вказано</translation>
+    </message>
+    <message>
+        <source>format must be binary or ascii (got {value!r})</source>
+        <translation>format має бути binary або ascii (отримано {value!r})</translation>
+    </message>
+    <message>
+        <source>values must be codes or volts (got {value!r})</source>
+        <translation>values має бути codes або volts (отримано {value!r})</translation>
+    </message>
+    <message>
+        <source>bits must be 1…16 (got {value})</source>
+        <translation>bits має бути 1…16 (отримано {value})</translation>
+    </message>
+    <message>
+        <source>baud must be 50…100000000 (got {value})</source>
+        <translation>baud має бути 50…100000000 (отримано {value})</translation>
+    </message>
+    <message>
+        <source>oversample must be 1…1024 (got {value})</source>
+        <translation>oversample має бути 1…1024 (отримано {value})</translation>
+    </message>
+    <message>
+        <source>silence_s must be positive (got {value})</source>
+        <translation>silence_s має бути додатним (отримано {value})</translation>
+    </message>
+    <message>
         <source>{port}: {reason}</source>
         <translation>{port}: {reason}</translation>
     </message>
@@ -1074,6 +1102,74 @@
     <message>
         <source>Cannot replay {file}: {reason}</source>
         <translation>Не вдається відтворити {file}: {reason}</translation>
+    </message>
+    <message>
+        <source>{name} must be positive (got {value})</source>
+        <translation>{name} має бути додатним (отримано {value})</translation>
+    </message>
+    <message>
+        <source>pace must be &apos;realtime&apos; or &apos;fast&apos; (got {value!r})</source>
+        <translation>pace має бути &apos;realtime&apos; або &apos;fast&apos; (отримано {value!r})</translation>
+    </message>
+    <message>
+        <source>seed must be 0 or more (got {value})</source>
+        <translation>seed має бути 0 або більше (отримано {value})</translation>
+    </message>
+    <message>
+        <source>h_deg must be 0…90 (got {value:g})</source>
+        <translation>h_deg має бути 0…90 (отримано {value:g})</translation>
+    </message>
+    <message>
+        <source>delta_deg must be 0 or more and below 360 (got {value:g})</source>
+        <translation>delta_deg має бути не менше 0 і менше 360 (отримано {value:g})</translation>
+    </message>
+    <message>
+        <source>latitude_deg must be −90…90 (got {value})</source>
+        <translation>latitude_deg має бути −90…90 (отримано {value})</translation>
+    </message>
+    <message>
+        <source>{name} must be 0 or more (got {value})</source>
+        <translation>{name} має бути 0 або більше (отримано {value})</translation>
+    </message>
+    <message>
+        <source>{name} must be a finite number (got {value})</source>
+        <translation>{name} має бути скінченним числом (отримано {value})</translation>
+    </message>
+    <message>
+        <source>{name} must be from {low:g} to {high:g} (got {value:g})</source>
+        <translation>{name} має бути від {low:g} до {high:g} (отримано {value:g})</translation>
+    </message>
+    <message>
+        <source>device spec {spec!r}: {detail}</source>
+        <translation>опис пристрою {spec!r}: {detail}</translation>
+    </message>
+    <message>
+        <source>expected name=value, got {part!r}</source>
+        <translation>очікувалося ім&apos;я=значення, отримано {part!r}</translation>
+    </message>
+    <message>
+        <source>{name}={raw!r} is not a yes/no value (1/0)</source>
+        <translation>{name}={raw!r} не є значенням так/ні (1/0)</translation>
+    </message>
+    <message>
+        <source>{name}={raw!r} is not a whole number</source>
+        <translation>{name}={raw!r} не є цілим числом</translation>
+    </message>
+    <message>
+        <source>{name}={raw!r} is not a number</source>
+        <translation>{name}={raw!r} не є числом</translation>
+    </message>
+    <message>
+        <source>unknown simulator parameter {name!r} (known: {known})</source>
+        <translation>невідомий параметр симулятора {name!r} (відомі: {known})</translation>
+    </message>
+    <message>
+        <source>name the file to replay, e.g. replay:run.txt</source>
+        <translation>вкажіть файл для відтворення, напр. replay:run.txt</translation>
+    </message>
+    <message>
+        <source>unknown device kind {kind!r} (known: {known})</source>
+        <translation>невідомий вид пристрою {kind!r} (відомі: {known})</translation>
     </message>
 </context>
 <context>
