@@ -16,7 +16,7 @@ from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.storage.chunks import ChunkReader, ExportCancelled, ExportError, ExportOptions, Progress
 from gyrosoft.storage.csv_export import write_csv
 from gyrosoft.storage.mat_export import write_mat
-from gyrosoft.storage.output_check import CANNOT_WRITE, OutputError, check_output, reason
+from gyrosoft.storage.output_check import CANNOT_WRITE, OutputError, check_output, reason_message
 from gyrosoft.storage.text_export import write_text
 from gyrosoft.storage.xlsx_export import write_xlsx
 
@@ -74,5 +74,5 @@ def export_recording(
     try:
         writer(reader, path, options)
     except OSError as exc:
-        raise ExportError(CANNOT_WRITE, file=path, reason=reason(exc)) from None
+        raise ExportError(CANNOT_WRITE, file=path, reason=reason_message(exc)) from None
     return path

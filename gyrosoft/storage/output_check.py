@@ -25,9 +25,13 @@ class OutputError(MessageError):
     CONTEXT = "Export"
 
 
-def reason(exc: OSError) -> Message:
-    """The user's words for why a file could not be written (the system's own, untranslated,
-    for a cause not listed here)."""
+def reason(exc: OSError) -> str:
+    """The user's words for why a file could not be written, in English."""
+    return reason_message(exc).english
+
+
+def reason_message(exc: OSError) -> Message:
+    """The same, translatable (the system's own words, untranslated, for a cause not listed)."""
     words = {
         errno.ENOSPC: QT_TRANSLATE_NOOP("Export", "the disk is full"),
         errno.EFBIG: QT_TRANSLATE_NOOP(
@@ -60,7 +64,7 @@ def check_output(path: Path) -> None:
     try:
         folder_there = folder.is_dir()
     except OSError as exc:  # a folder name too long, or a file in the way
-        raise OutputError(CANNOT_WRITE, file=path, reason=reason(exc)) from None
+        raise OutputError(CANNOT_WRITE, file=path, reason=reason_message(exc)) from None
     if not folder_there:
         raise OutputError(
             QT_TRANSLATE_NOOP("Export", "{file}: the folder {folder} does not exist"),
@@ -84,6 +88,6 @@ def check_output(path: Path) -> None:
     try:
         fd = os.open(probe, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
     except OSError as exc:
-        raise OutputError(CANNOT_WRITE, file=path, reason=reason(exc)) from None
+        raise OutputError(CANNOT_WRITE, file=path, reason=reason_message(exc)) from None
     os.close(fd)
     os.unlink(probe)

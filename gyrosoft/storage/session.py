@@ -38,7 +38,7 @@ from gyrosoft.analysis.envelope import Run, bin_size_for, coarsen_envelope, minm
 from gyrosoft.i18n import QT_TRANSLATE_NOOP, MessageError
 from gyrosoft.settings import AcquisitionSettings
 from gyrosoft.storage.filelock import FileLock
-from gyrosoft.storage.output_check import OutputError, check_output, reason
+from gyrosoft.storage.output_check import OutputError, check_output, reason_message
 from gyrosoft.storage.session_schema import (
     CHUNK_ROWS,
     FORMAT,
@@ -129,7 +129,7 @@ class Session:
                 raise SessionError(
                     QT_TRANSLATE_NOOP("Session", "{path}: cannot be opened: {reason}"),
                     path=self.path,
-                    reason=reason(exc),
+                    reason=reason_message(exc),
                 ) from None
             raise
 
