@@ -14,6 +14,7 @@ from report_session import every_procedure
 from gyrosoft.cli import main
 from gyrosoft.report.sections import note_text
 from gyrosoft.report.units import unit
+from gyrosoft.ui.language import TRANSLATIONS
 
 # A unit in Latin letters where the report is in Cyrillic: alone (a table's unit column) or
 # after a number. g, °C, % and the names of quantities (K0, U1, Ki) are not units to translate.
@@ -23,6 +24,14 @@ LATIN_UNIT = re.compile(
 # Four or more English words in a row: a sentence (the notes), not a name (the device's
 # identification on the title page is its own, as is "Kzy, Kxx, Kxy").
 ENGLISH = re.compile(r"\b[A-Za-z]{3,}(?:[ ,]+[A-Za-z]{3,}){3,}")
+
+
+@pytest.fixture(autouse=True)
+def english_after():
+    """``report --language`` installs the language for the rest of the process: the next test
+    starts in English."""
+    yield
+    TRANSLATIONS.install("en")
 
 
 @pytest.fixture(scope="module")
