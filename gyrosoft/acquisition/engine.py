@@ -42,7 +42,7 @@ from gyrosoft.settings import AcquisitionSettings
 log = logging.getLogger(__name__)
 
 # Why a run ended, in the words recordings keep (English); the window shows them translated: the
-# state callback and Status.reason carry them as Messages.
+# state callback carries them as Messages.
 STOPPED_BY_USER = QT_TRANSLATE_NOOP("Engine", "stopped by the user")
 LENGTH_REACHED = QT_TRANSLATE_NOOP("Engine", "recording length reached")
 END_OF_DATA = QT_TRANSLATE_NOOP("Engine", "end of the device's data")
@@ -101,7 +101,6 @@ class Status:
     message: str = ""  # why the run ended, in English (the CLI's words)
     link: dict[str, int] = field(default_factory=dict)  # the device link's counters, if it has a link
     note: str = ""  # what the link is doing now ("reconnecting…"), if anything
-    reason: Message = NO_MESSAGE  # message, translatable
     note_message: Message | None = None  # note, translatable
 
 
@@ -202,7 +201,6 @@ class Engine:
             message=self._message.english,
             link=self.device.link_counters() if isinstance(self.device, SupportsLink) else {},
             note=self.device.note if isinstance(self.device, SupportsLink) else "",
-            reason=self._message,
             note_message=self.device.note_message if isinstance(self.device, SupportsLink) else None,
         )
 
