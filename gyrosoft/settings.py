@@ -22,7 +22,7 @@ from typing import Any
 from gyrosoft.files import in_use
 from gyrosoft.files.folders import documents_folder
 from gyrosoft.files.in_use import FileInUseError
-from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message, MessageError
 
 CONTEXT = "Settings"
 
@@ -46,6 +46,15 @@ RANGE_PRESETS: tuple[tuple[float, float], ...] = (
     (0.0, 5.0),
     (0.0, 3.3),
 )
+
+
+class SettingValueError(MessageError, ValueError):
+    """A stored or typed-in value that is not a number at all, naming the field."""
+
+    CONTEXT = "Settings"
+
+
+NOT_A_NUMBER = QT_TRANSLATE_NOOP("Settings", "{field}: expected a number, got {raw!r}")
 
 
 @dataclass(frozen=True)
@@ -212,11 +221,11 @@ class AcquisitionSettings:
                 continue
             raw = data[f.name]
             if isinstance(raw, bool):
-                raise ValueError(f"{f.name}: expected a number, got {raw!r}")
+                raise SettingValueError(NOT_A_NUMBER, field=f.name, raw=raw)
             try:
                 values[f.name] = _as_int(raw) if f.type in ("int", int) else float(raw)
             except (TypeError, ValueError):
-                raise ValueError(f"{f.name}: expected a number, got {raw!r}") from None
+                raise SettingValueError(NOT_A_NUMBER, field=f.name, raw=raw) from None
         return replace(cls(), **values)
 
 
@@ -345,7 +354,7 @@ class SettingsFile:
                 QT_TRANSLATE_NOOP(
                     "Settings", "Stored acquisition settings are unusable ({reason}); using defaults."
                 ),
-                {"reason": str(exc)},
+                {"reason": getattr(exc, "message", str(exc))},
             )
         errors = settings.validate()
         if errors:

@@ -26,6 +26,7 @@ from gyrosoft.acquisition.adc import Conversion
 from gyrosoft.acquisition.ascii_lines import AsciiLineParser
 from gyrosoft.acquisition.device import Block, DeviceError, DeviceInfo, StreamFormat
 from gyrosoft.acquisition.protocol import FrameParser, LinkCounters, SequenceTracker
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 from gyrosoft.settings import AcquisitionSettings
 
 IDN_TIMEOUT_S = 0.5  # the contract: no answer within 0.5 s means a listen-only source
@@ -40,7 +41,6 @@ RX_BUFFER_BYTES = 1 << 20
 # None, 5)" — the middle text is in the system's language, the numbers are not.
 WINDOWS_ACCESS_DENIED = re.compile(r"PermissionError\(13,.*,\s*5\)")
 PLATFORM = sys.platform  # read when a port fails to open (tests set it)
-PORT_HOLDERS = "the Arduino IDE, Thonny, PuTTY, a serial monitor or another Gyrosoft"
 
 
 @dataclass(frozen=True)
@@ -59,22 +59,26 @@ class SerialOptions:
     oversample: int = 1
     silence_s: float = 5.0  # no data for this long ends the run with a message
 
-    def validate(self) -> list[str]:
-        problems = []
+    def validate(self) -> list[Message]:
+        problems: list[Message] = []
+
+        def say(text: str, value: object) -> None:
+            problems.append(Message("Device", text, {"value": value}))
+
         if not self.url:
-            problems.append("no port given")
+            problems.append(Message("Device", QT_TRANSLATE_NOOP("Device", "no port given")))
         if self.format not in ("binary", "ascii"):
-            problems.append(f"format must be binary or ascii (got {self.format!r})")
+            say(QT_TRANSLATE_NOOP("Device", "format must be binary or ascii (got {value!r})"), self.format)
         if self.values not in ("codes", "volts"):
-            problems.append(f"values must be codes or volts (got {self.values!r})")
+            say(QT_TRANSLATE_NOOP("Device", "values must be codes or volts (got {value!r})"), self.values)
         if not 1 <= self.bits <= 16:
-            problems.append(f"bits must be 1…16 (got {self.bits})")
+            say(QT_TRANSLATE_NOOP("Device", "bits must be 1…16 (got {value})"), self.bits)
         if not 50 <= self.baud <= 100_000_000:
-            problems.append(f"baud must be 50…100000000 (got {self.baud})")
+            say(QT_TRANSLATE_NOOP("Device", "baud must be 50…100000000 (got {value})"), self.baud)
         if not 1 <= self.oversample <= 1024:
-            problems.append(f"oversample must be 1…1024 (got {self.oversample})")
+            say(QT_TRANSLATE_NOOP("Device", "oversample must be 1…1024 (got {value})"), self.oversample)
         if not self.silence_s > 0:
-            problems.append(f"silence_s must be positive (got {self.silence_s})")
+            say(QT_TRANSLATE_NOOP("Device", "silence_s must be positive (got {value})"), self.silence_s)
         return problems
 
 
@@ -139,14 +143,20 @@ def _board_name(port: object, vid: object, pid: object) -> str:
     return description
 
 
-def open_failure(url: str, exc: BaseException) -> str:
+def open_failure(url: str, exc: BaseException) -> Message:
     """One sentence saying why *url* did not open: on Windows "in use by another program" for
     the access refusal that means so (a port there is open to one program at a time; on Linux
     the same errno means a missing permission, and pyserial's words say so)."""
     in_use = isinstance(exc, PermissionError) or WINDOWS_ACCESS_DENIED.search(str(exc))
     if PLATFORM == "win32" and in_use:
-        return f"{url} is in use by another program (close {PORT_HOLDERS} that has it open)."
-    return f"Cannot open {url}: {exc}"
+        text = QT_TRANSLATE_NOOP(
+            "Device",
+            "{port} is in use by another program (close the Arduino IDE, Thonny, PuTTY, a serial"
+            " monitor or another Gyrosoft that has it open).",
+        )
+        return Message("Device", text, {"port": url})
+    text = QT_TRANSLATE_NOOP("Device", "Cannot open {port}: {reason}")
+    return Message("Device", text, {"port": url, "reason": exc})
 
 
 class SerialDevice:
@@ -161,6 +171,7 @@ class SerialDevice:
         self._clock = clock
         self.counters = LinkCounters()
         self.note = ""  # what the link is doing, for the status bar ("reconnecting…")
+        self.note_message: Message | None = None  # the same, translatable
         self._port: serial.SerialBase | None = None
         self._commands = False
         self._identification: dict[str, str] = {}
@@ -228,7 +239,9 @@ class SerialDevice:
         try:
             yield
         except (serial.SerialException, OSError) as exc:
-            raise DeviceError(f"{self.name}: {exc}") from exc
+            raise DeviceError(
+                QT_TRANSLATE_NOOP("Device", "{port}: {reason}"), port=self.name, reason=exc
+            ) from exc
 
     def read_block(self, timeout_s: float) -> Block | None:
         if self._queue:
@@ -256,13 +269,27 @@ class SerialDevice:
         if not self._queue and now - self._last_data > self._silence_s():
             if self._bytes_since_valid:
                 raise DeviceError(
-                    f"{self.name}: bytes arrive but no valid frame in {self._silence_s():g} s "
-                    f"({self._bytes_since_valid:,} bytes): wrong baud rate or format? "
-                    f"(baud {self.options.baud}, {self.options.format} format)"
+                    QT_TRANSLATE_NOOP(
+                        "Device",
+                        "{port}: bytes arrive but no valid frame in {s:g} s ({n:,} bytes): wrong baud "
+                        "rate or format? (baud {baud}, {format} format)",
+                    ),
+                    port=self.name,
+                    s=self._silence_s(),
+                    n=self._bytes_since_valid,
+                    baud=self.options.baud,
+                    format=self.options.format,
                 )
             raise DeviceError(
-                f"No data from {self.name} for {self._silence_s():g} s: is the device connected and "
-                f"sending? (baud {self.options.baud}, {self.options.format} format)"
+                QT_TRANSLATE_NOOP(
+                    "Device",
+                    "No data from {port} for {s:g} s: is the device connected and sending? "
+                    "(baud {baud}, {format} format)",
+                ),
+                port=self.name,
+                s=self._silence_s(),
+                baud=self.options.baud,
+                format=self.options.format,
             )
         return self._queue.popleft() if self._queue else None
 
@@ -325,8 +352,13 @@ class SerialDevice:
         period_us = self._settings.sample_period_s * 1e6
         if abs(period_us - round(period_us)) > 1e-6:
             raise DeviceError(
-                f"{self.name} takes the sample period in whole microseconds; Step/Points gives "
-                f"{period_us:.4f} µs. Choose Step and Points whose ratio is a whole number of µs."
+                QT_TRANSLATE_NOOP(
+                    "Device",
+                    "{port} takes the sample period in whole microseconds; Step/Points gives {us:.4f} µs. "
+                    "Choose Step and Points whose ratio is a whole number of µs.",
+                ),
+                port=self.name,
+                us=period_us,
             )
         self._command(f"CONF {round(period_us)} {self._settings.channels} {self.options.oversample}")
 
@@ -339,18 +371,49 @@ class SerialDevice:
             if self._waited_bytes:
                 # Alive but deaf: a board whose sampling leaves no time for its command input.
                 raise DeviceError(
-                    f"{self.name} kept sending ({self._waited_bytes:,} bytes) but did not answer {name} "
-                    f"within {ANSWER_TIMEOUT_S:g} s: the board is too busy streaming to read commands; "
-                    "choose a longer sample period or less oversampling"
+                    QT_TRANSLATE_NOOP(
+                        "Device",
+                        "{port} kept sending ({n:,} bytes) but did not answer {command} within {s:g} s: "
+                        "the board is too busy streaming to read commands; choose a longer sample "
+                        "period or less oversampling",
+                    ),
+                    port=self.name,
+                    n=self._waited_bytes,
+                    command=name,
+                    s=ANSWER_TIMEOUT_S,
                 )
             raise DeviceError(
-                f"{self.name} did not answer {name} within {ANSWER_TIMEOUT_S:g} s and sent nothing: "
-                "is the board connected, running its firmware, and is this its port?"
+                QT_TRANSLATE_NOOP(
+                    "Device",
+                    "{port} did not answer {command} within {s:g} s and sent nothing: is the board "
+                    "connected, running its firmware, and is this its port?",
+                ),
+                port=self.name,
+                command=name,
+                s=ANSWER_TIMEOUT_S,
             )
         if answer.startswith("ERR"):
-            raise DeviceError(f"{self.name} refused {command!r}: {answer[3:].strip() or 'no reason given'}")
+            why = answer[3:].strip()
+            if not why:
+                raise DeviceError(
+                    QT_TRANSLATE_NOOP("Device", "{port} refused {command!r}: no reason given"),
+                    port=self.name,
+                    command=command,
+                )
+            # The board's own words follow, untranslated: they are the firmware's.
+            raise DeviceError(
+                QT_TRANSLATE_NOOP("Device", "{port} refused {command!r}: {reason}"),
+                port=self.name,
+                command=command,
+                reason=why,
+            )
         if not answer.startswith("OK"):
-            raise DeviceError(f"{self.name} answered {command.split()[0]} with {answer!r}, not OK or ERR")
+            raise DeviceError(
+                QT_TRANSLATE_NOOP("Device", "{port} answered {command} with {answer!r}, not OK or ERR"),
+                port=self.name,
+                command=command.split()[0],
+                answer=answer,
+            )
         return answer
 
     def _read_answer(self, timeout_s: float, discard: bool = False) -> str | None:
@@ -424,8 +487,16 @@ class SerialDevice:
             channels = frame.codes.shape[1]
             if channels != self._format.channels or frame.bits != self.options.bits:
                 raise DeviceError(
-                    f"{self.name} sends {channels} channels of {frame.bits}-bit codes; the settings say "
-                    f"{self._format.channels} channels of {self.options.bits} bits"
+                    QT_TRANSLATE_NOOP(
+                        "Device",
+                        "{port} sends {channels} channels of {bits}-bit codes; the settings say "
+                        "{set_channels} channels of {set_bits} bits",
+                    ),
+                    port=self.name,
+                    channels=channels,
+                    bits=frame.bits,
+                    set_channels=self._format.channels,
+                    set_bits=self.options.bits,
                 )
             first, new_segment = self._tracker.place(frame)
             self._emit(first, frame.codes, new_segment)
@@ -471,8 +542,17 @@ class SerialDevice:
     def _lost(self, exc: Exception) -> None:
         self.close()
         if not self.options.reconnect:
-            raise DeviceError(f"Lost the connection to {self.name}: {exc}") from exc
-        self.note = f"Connection to {self.name} lost; reconnecting…"
+            raise DeviceError(
+                QT_TRANSLATE_NOOP("Device", "Lost the connection to {port}: {reason}"),
+                port=self.name,
+                reason=exc,
+            ) from exc
+        self.note_message = Message(
+            "Device",
+            QT_TRANSLATE_NOOP("Device", "Connection to {port} lost; reconnecting…"),
+            {"port": self.name},
+        )
+        self.note = self.note_message.english
         self._next_reconnect = self._clock()
 
     def _try_reconnect(self, timeout_s: float) -> None:
@@ -486,7 +566,9 @@ class SerialDevice:
             self._port = self._open()
             self._identify()
             if was_commands and not self._commands:
-                raise DeviceError("the board did not answer yet")  # still booting: try again
+                raise DeviceError(
+                    QT_TRANSLATE_NOOP("Device", "the board did not answer yet")
+                )  # still booting: try again
             if self._commands:
                 self._send_conf()
                 self._command("START")
@@ -496,4 +578,4 @@ class SerialDevice:
             return
         self._reset_stream()
         self._restarted = True  # the first block after this begins a new segment
-        self.note = ""
+        self.note, self.note_message = "", None

@@ -998,6 +998,185 @@
     </message>
 </context>
 <context>
+    <name>Device</name>
+    <message>
+        <source>{port} is in use by another program (close the Arduino IDE, Thonny, PuTTY, a serial monitor or another Gyrosoft that has it open).</source>
+        <translation>{port} занят другой программой (закройте Arduino IDE, Thonny, PuTTY, монитор порта или другой Gyrosoft, который его открыл).</translation>
+    </message>
+    <message>
+        <source>Connection to {port} lost; reconnecting</source>
+        <translation>Соединение с {port} потеряно; переподключение</translation>
+    </message>
+    <message>
+        <source>no port given</source>
+        <translation>порт не указан</translation>
+    </message>
+    <message>
+        <source>format must be binary or ascii (got {value!r})</source>
+        <translation>format должен быть binary или ascii (получено {value!r})</translation>
+    </message>
+    <message>
+        <source>values must be codes or volts (got {value!r})</source>
+        <translation>values должно быть codes или volts (получено {value!r})</translation>
+    </message>
+    <message>
+        <source>bits must be 1…16 (got {value})</source>
+        <translation>bits должно быть 1…16 (получено {value})</translation>
+    </message>
+    <message>
+        <source>baud must be 50…100000000 (got {value})</source>
+        <translation>baud должна быть 50…100000000 (получено {value})</translation>
+    </message>
+    <message>
+        <source>oversample must be 1…1024 (got {value})</source>
+        <translation>oversample должно быть 1…1024 (получено {value})</translation>
+    </message>
+    <message>
+        <source>silence_s must be positive (got {value})</source>
+        <translation>silence_s должно быть положительным (получено {value})</translation>
+    </message>
+    <message>
+        <source>{port}: {reason}</source>
+        <translation>{port}: {reason}</translation>
+    </message>
+    <message>
+        <source>{port}: bytes arrive but no valid frame in {s:g} s ({n:,} bytes): wrong baud rate or format? (baud {baud}, {format} format)</source>
+        <translation>{port}: байты приходят, но ни одного правильного кадра за {s:g} с ({n:,} байтов): неверная скорость или формат? (скорость {baud} бод, формат {format})</translation>
+    </message>
+    <message>
+        <source>No data from {port} for {s:g} s: is the device connected and sending? (baud {baud}, {format} format)</source>
+        <translation>Нет данных от {port} в течение {s:g} с: подключено ли устройство и передаёт ли оно данные? (скорость {baud} бод, формат {format})</translation>
+    </message>
+    <message>
+        <source>Cannot open {port}: {reason}</source>
+        <translation>Не удаётся открыть {port}: {reason}</translation>
+    </message>
+    <message>
+        <source>{port} takes the sample period in whole microseconds; Step/Points gives {us:.4f} µs. Choose Step and Points whose ratio is a whole number of µs.</source>
+        <translation>{port} принимает период дискретизации в целых микросекундах; Шаг/Точки даёт {us:.4f} мкс. Выберите Шаг и Точки, отношение которых — целое число мкс.</translation>
+    </message>
+    <message>
+        <source>{port} kept sending ({n:,} bytes) but did not answer {command} within {s:g} s: the board is too busy streaming to read commands; choose a longer sample period or less oversampling</source>
+        <translation>{port} продолжал передавать ({n:,} байтов), но не ответил на {command} за {s:g} с: плата слишком занята передачей, чтобы читать команды; выберите больший период дискретизации или меньшую передискретизацию</translation>
+    </message>
+    <message>
+        <source>{port} did not answer {command} within {s:g} s and sent nothing: is the board connected, running its firmware, and is this its port?</source>
+        <translation>{port} не ответил на {command} за {s:g} с и ничего не передал: подключена ли плата, работает ли её прошивка и её ли это порт?</translation>
+    </message>
+    <message>
+        <source>{port} refused {command!r}: no reason given</source>
+        <translation>{port} отклонил {command!r}: причина не указана</translation>
+    </message>
+    <message>
+        <source>{port} refused {command!r}: {reason}</source>
+        <translation>{port} отклонил {command!r}: {reason}</translation>
+    </message>
+    <message>
+        <source>{port} answered {command} with {answer!r}, not OK or ERR</source>
+        <translation>{port} ответил на {command} строкой {answer!r}, а не OK или ERR</translation>
+    </message>
+    <message>
+        <source>{port} sends {channels} channels of {bits}-bit codes; the settings say {set_channels} channels of {set_bits} bits</source>
+        <translation>{port} передаёт {channels} каналов {bits}-битных кодов; в настройках {set_channels} каналов по {set_bits} бит</translation>
+    </message>
+    <message>
+        <source>Lost the connection to {port}: {reason}</source>
+        <translation>Потеряно соединение с {port}: {reason}</translation>
+    </message>
+    <message>
+        <source>Connection to {port} lost; reconnecting…</source>
+        <translation>Соединение с {port} потеряно; переподключение…</translation>
+    </message>
+    <message>
+        <source>the board did not answer yet</source>
+        <translation>плата ещё не ответила</translation>
+    </message>
+    <message>
+        <source>Simulator: {problems}</source>
+        <translation>Симулятор: {problems}</translation>
+    </message>
+    <message>
+        <source>Simulator: configure() must come before start()</source>
+        <translation>Симулятор: configure() должен предшествовать start()</translation>
+    </message>
+    <message>
+        <source>Simulator: read_block() before start()</source>
+        <translation>Симулятор: read_block() до start()</translation>
+    </message>
+    <message>
+        <source>Cannot replay {file}: {reason}</source>
+        <translation>Не удаётся воспроизвести {file}: {reason}</translation>
+    </message>
+    <message>
+        <source>{name} must be positive (got {value})</source>
+        <translation>{name} должен быть положительным (получено {value})</translation>
+    </message>
+    <message>
+        <source>pace must be &apos;realtime&apos; or &apos;fast&apos; (got {value!r})</source>
+        <translation>pace должен быть &apos;realtime&apos; или &apos;fast&apos; (получено {value!r})</translation>
+    </message>
+    <message>
+        <source>seed must be 0 or more (got {value})</source>
+        <translation>seed должен быть 0 или больше (получено {value})</translation>
+    </message>
+    <message>
+        <source>h_deg must be 0…90 (got {value:g})</source>
+        <translation>h_deg должен быть 0…90 (получено {value:g})</translation>
+    </message>
+    <message>
+        <source>delta_deg must be 0 or more and below 360 (got {value:g})</source>
+        <translation>delta_deg должен быть не меньше 0 и меньше 360 (получено {value:g})</translation>
+    </message>
+    <message>
+        <source>latitude_deg must be −90…90 (got {value})</source>
+        <translation>latitude_deg должна быть −90…90 (получено {value})</translation>
+    </message>
+    <message>
+        <source>{name} must be 0 or more (got {value})</source>
+        <translation>{name} должен быть 0 или больше (получено {value})</translation>
+    </message>
+    <message>
+        <source>{name} must be a finite number (got {value})</source>
+        <translation>{name} должен быть конечным числом (получено {value})</translation>
+    </message>
+    <message>
+        <source>{name} must be from {low:g} to {high:g} (got {value:g})</source>
+        <translation>{name} должен быть от {low:g} до {high:g} (получено {value:g})</translation>
+    </message>
+    <message>
+        <source>device spec {spec!r}: {detail}</source>
+        <translation>описание устройства {spec!r}: {detail}</translation>
+    </message>
+    <message>
+        <source>expected name=value, got {part!r}</source>
+        <translation>ожидалось имя=значение, получено {part!r}</translation>
+    </message>
+    <message>
+        <source>{name}={raw!r} is not a yes/no value (1/0)</source>
+        <translation>{name}={raw!r} не является значением да/нет (1/0)</translation>
+    </message>
+    <message>
+        <source>{name}={raw!r} is not a whole number</source>
+        <translation>{name}={raw!r} не является целым числом</translation>
+    </message>
+    <message>
+        <source>{name}={raw!r} is not a number</source>
+        <translation>{name}={raw!r} не является числом</translation>
+    </message>
+    <message>
+        <source>unknown simulator parameter {name!r} (known: {known})</source>
+        <translation>неизвестный параметр симулятора {name!r} (известные: {known})</translation>
+    </message>
+    <message>
+        <source>name the file to replay, e.g. replay:run.txt</source>
+        <translation>укажите файл для воспроизведения, напр. replay:run.txt</translation>
+    </message>
+    <message>
+        <source>unknown device kind {kind!r} (known: {known})</source>
+        <translation>неизвестный вид устройства {kind!r} (известные: {known})</translation>
+    </message>
+</context>
+<context>
     <name>DevicePanel</name>
     <message>
         <source>Simulator of the bench</source>
@@ -1156,16 +1335,127 @@
         <translation>запись заполнила выделенную для неё память: экспортируйте её, затем начните снова</translation>
     </message>
     <message>
-        <source>write error: {0}</source>
-        <translation>ошибка записи: {0}</translation>
+        <source>write error: {reason}</source>
+        <translation>ошибка записи: {reason}</translation>
     </message>
     <message>
-        <source>device error: {0}: not back by the end of the recording length ({1:g} s)</source>
-        <translation>ошибка устройства: {0}: не восстановилось до конца длительности записи ({1:g} с)</translation>
+        <source>device error: {reason}</source>
+        <translation>ошибка устройства: {reason}</translation>
     </message>
     <message>
-        <source>device error: the device sent nothing in the last {0:g} s of the recording length</source>
-        <translation>ошибка устройства: устройство ничего не присылало в последние {0:g} с длительности записи</translation>
+        <source>internal error: {reason}</source>
+        <translation>внутренняя ошибка: {reason}</translation>
+    </message>
+    <message>
+        <source>Internal error in acquisition: {reason}</source>
+        <translation>Внутренняя ошибка сбора данных: {reason}</translation>
+    </message>
+    <message>
+        <source>Could not finish writing the recording: {reason}</source>
+        <translation>Не удалось завершить запись: {reason}</translation>
+    </message>
+    <message>
+        <source>device error: {note}: not back by the end of the recording length ({s:g} s)</source>
+        <translation>ошибка устройства: {note}: не восстановилось до конца длительности записи ({s:g} с)</translation>
+    </message>
+    <message>
+        <source>device error: the device sent nothing in the last {s:g} s of the recording length</source>
+        <translation>ошибка устройства: устройство ничего не передавало в последние {s:g} с длительности записи</translation>
+    </message>
+</context>
+<context>
+    <name>Export</name>
+    <message>
+        <source>{file}: a byte order mark is offered for .csv only</source>
+        <translation>{file}: метка порядка байтов (BOM) возможна только для .csv</translation>
+    </message>
+    <message>
+        <source>{file}: unknown export format {suffix!r}; use one of {known}</source>
+        <translation>{file}: неизвестный формат экспорта {suffix!r}; используйте один из {known}</translation>
+    </message>
+    <message>
+        <source>{file}: the recording holds no samples yet</source>
+        <translation>{file}: запись ещё не содержит отсчётов</translation>
+    </message>
+    <message>
+        <source>{file}: the old program&apos;s layout is offered for .xlsx only</source>
+        <translation>{file}: компоновка старой программы доступна только для .xlsx</translation>
+    </message>
+    <message>
+        <source>{file}: the span chosen holds no samples</source>
+        <translation>{file}: выбранный промежуток не содержит отсчётов</translation>
+    </message>
+    <message>
+        <source>{file}: {n:,} samples × {channels} channels are too many for a MATLAB format 5 file (4 GiB a variable); export a time span, or use .csv</source>
+        <translation>{file}: {n:,} отсчётов × {channels} каналов — слишком много для файла MATLAB формата 5 (4 ГиБ на переменную); экспортируйте промежуток времени или используйте .csv</translation>
+    </message>
+    <message>
+        <source>{file}: a .mat export of {n:,} samples needs about {need:.1f} GiB of memory, more than the {budget:.1f} GiB allowed (half of this machine&apos;s); export a time span, or use .csv, which streams</source>
+        <translation>{file}: экспорт .mat из {n:,} отсчётов требует около {need:.1f} ГиБ памяти, больше разрешённых {budget:.1f} ГиБ (половины памяти этого компьютера); экспортируйте промежуток времени или используйте .csv, который пишется потоком</translation>
+    </message>
+    <message>
+        <source>{file}: cannot be written: {reason}</source>
+        <translation>{file}: не удаётся записать: {reason}</translation>
+    </message>
+    <message>
+        <source>the disk is full</source>
+        <translation>диск заполнен</translation>
+    </message>
+    <message>
+        <source>the disk is full (or the file grew past the largest the system allows)</source>
+        <translation>диск заполнен (или файл превысил наибольший размер, допустимый системой)</translation>
+    </message>
+    <message>
+        <source>the folder is on a read-only medium</source>
+        <translation>папка на носителе только для чтения</translation>
+    </message>
+    <message>
+        <source>no permission to write in that folder</source>
+        <translation>нет разрешения на запись в эту папку</translation>
+    </message>
+    <message>
+        <source>the file name is too long</source>
+        <translation>имя файла слишком длинное</translation>
+    </message>
+    <message>
+        <source>that is a folder, not a file</source>
+        <translation>это папка, а не файл</translation>
+    </message>
+    <message>
+        <source>the folder does not exist</source>
+        <translation>папка не существует</translation>
+    </message>
+    <message>
+        <source>the disk quota is used up</source>
+        <translation>дисковая квота исчерпана</translation>
+    </message>
+    <message>
+        <source>{file}: the folder {folder} does not exist</source>
+        <translation>{file}: папка {folder} не существует</translation>
+    </message>
+    <message>
+        <source>{file}…: the file name is too long ({size} characters; at most {limit})</source>
+        <translation>{file}…: имя файла слишком длинное ({size} символов; не более {limit})</translation>
+    </message>
+    <message>
+        <source>{file}: that is a folder, not a file</source>
+        <translation>{file}: это папка, а не файл</translation>
+    </message>
+    <message>
+        <source>{file}: the session holds no recordings</source>
+        <translation>{file}: сеанс не содержит записей</translation>
+    </message>
+    <message>
+        <source>{file}: no recording of the session holds samples</source>
+        <translation>{file}: ни одна запись сеанса не содержит отсчётов</translation>
+    </message>
+    <message>
+        <source>{file}: {reason}</source>
+        <translation>{file}: {reason}</translation>
+    </message>
+    <message>
+        <source>{file}: the old program&apos;s layout holds at most {most:,} samples per channel (Excel&apos;s limit is {columns:,} columns); this recording has {n:,}. Use the standard layout, which has no such limit.</source>
+        <translation>{file}: компоновка старой программы вмещает не более {most:,} отсчётов на канал (предел Excel — {columns:,} столбцов); в этой записи их {n:,}. Используйте стандартную компоновку, у которой такого предела нет.</translation>
     </message>
 </context>
 <context>
@@ -1320,6 +1610,405 @@
     <message>
         <source>Turn the dividing head by hand, then enter the angles it was set to: they are recorded with the data (nothing is moved).</source>
         <translation>Поверните делительную головку вручную, затем введите углы, на которые она установлена: они записываются вместе с данными (ничто не перемещается).</translation>
+    </message>
+</context>
+<context>
+    <name>Import</name>
+    <message>
+        <source>{file}: not a file</source>
+        <translation>{file}: не файл</translation>
+    </message>
+    <message>
+        <source>{file}: cannot be read ({reason})</source>
+        <translation>{file}: не удаётся прочитать ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: empty file</source>
+        <translation>{file}: пустой файл</translation>
+    </message>
+    <message>
+        <source>{file}: refused: {size:,} bytes is more than the {limit:,} bytes ({mib} MiB) a file to import may have</source>
+        <translation>{file}: отклонено: {size:,} байтов — больше {limit:,} байтов ({mib} МиБ), допустимых для импортируемого файла</translation>
+    </message>
+    <message>
+        <source>not a zip archive, as an xlsx is</source>
+        <translation>не zip-архив, которым является xlsx</translation>
+    </message>
+    <message>
+        <source>not an Excel 97-2003 (BIFF) file</source>
+        <translation>не файл Excel 97-2003 (BIFF)</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable {kind} workbook: {what}; nor a text table ({reason})</source>
+        <translation>{file}: не читаемая книга {kind}: {what}; и не текстовая таблица ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: refused: more than {limit:,} bytes</source>
+        <translation>{file}: отклонено: более {limit:,} байтов</translation>
+    </message>
+    <message>
+        <source>{file}: an old Gyrosoft table holds no sample rate: it must be given (samples/s per channel, e.g. --sample-rate HZ)</source>
+        <translation>{file}: таблица старого Gyrosoft не содержит частоты дискретизации: её нужно указать (отсчётов/с на канал, напр. --sample-rate HZ)</translation>
+    </message>
+    <message>
+        <source>{file}: the file&apos;s own sample rate is {own:g} Hz, not the {given:g} Hz given</source>
+        <translation>{file}: собственная частота дискретизации файла — {own:g} Гц, а не указанные {given:g} Гц</translation>
+    </message>
+    <message>
+        <source>{value!r} is not a number</source>
+        <translation>{value!r} не является числом</translation>
+    </message>
+    <message>
+        <source>{file}: sheet {sheet} is empty</source>
+        <translation>{file}: лист {sheet} пуст</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xls workbook ({kind}: {reason})</source>
+        <translation>{file}: не читаемая книга xls ({kind}: {reason})</translation>
+    </message>
+    <message>
+        <source>line {line}</source>
+        <translation>строка {line}</translation>
+    </message>
+    <message>
+        <source>sheet {sheet}, row {row}</source>
+        <translation>лист {sheet}, строка {row}</translation>
+    </message>
+    <message>
+        <source>line {line}, column {column}</source>
+        <translation>строка {line}, столбец {column}</translation>
+    </message>
+    <message>
+        <source>sheet {sheet}, cell {cell}</source>
+        <translation>лист {sheet}, ячейка {cell}</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: {problem}</source>
+        <translation>{file}: {place}: {problem}</translation>
+    </message>
+    <message>
+        <source>{value!r} is not a finite number</source>
+        <translation>{value!r} не является конечным числом</translation>
+    </message>
+    <message>
+        <source>an empty cell where a number belongs</source>
+        <translation>пустая ячейка там, где должно быть число</translation>
+    </message>
+    <message>
+        <source>{value!r} has {mark!r} as its decimal mark, {first} has {had!r}</source>
+        <translation>{value!r} имеет десятичный знак {mark!r}, а {first} — {had!r}</translation>
+    </message>
+    <message>
+        <source>{value!r} is too large a number</source>
+        <translation>{value!r} — слишком большое число</translation>
+    </message>
+    <message>
+        <source>a new table begins before any &apos;Канал&apos; row of the one above</source>
+        <translation>новая таблица начинается раньше любой строки &apos;Канал&apos; предыдущей</translation>
+    </message>
+    <message>
+        <source>expected the title {title!r} first</source>
+        <translation>сначала ожидался заголовок {title!r}</translation>
+    </message>
+    <message>
+        <source>a second row of sample indices, with no &apos;Канал&apos; row after the first</source>
+        <translation>вторая строка номеров отсчётов без строки &apos;Канал&apos; после первой</translation>
+    </message>
+    <message>
+        <source>{label!r} before any row of sample indices</source>
+        <translation>{label!r} раньше любой строки номеров отсчётов</translation>
+    </message>
+    <message>
+        <source>{label!r} a second time in the table of {place}</source>
+        <translation>{label!r} второй раз в таблице ({place})</translation>
+    </message>
+    <message>
+        <source>{label} has {k} values, fewer than the {n} sample indices of {place}</source>
+        <translation>{label} имеет {k} значений, меньше {n} номеров отсчётов ({place})</translation>
+    </message>
+    <message>
+        <source>{label} has {k} values, more than the {n} sample indices of {place}</source>
+        <translation>{label} имеет {k} значений, больше {n} номеров отсчётов ({place})</translation>
+    </message>
+    <message>
+        <source>{label!r}: expected &apos;Канал N&apos;, a row of sample indices or {title!r}</source>
+        <translation>{label!r}: ожидался &apos;Канал N&apos;, строка номеров отсчётов или {title!r}</translation>
+    </message>
+    <message>
+        <source>{file}: an old Gyrosoft table with no row of sample indices</source>
+        <translation>{file}: таблица старого Gyrosoft без строки номеров отсчётов</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: sample indices with no &apos;Канал&apos; row after them</source>
+        <translation>{file}: {place}: номера отсчётов без строки &apos;Канал&apos; после них</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: this table has the channels {these}, the first one {first}</source>
+        <translation>{file}: {place}: в этой таблице каналы {these}, в первой — {first}</translation>
+    </message>
+    <message>
+        <source>sample index {index} after {before}: the indices must increase (tables in order, none repeated)</source>
+        <translation>номер отсчёта {index} после {before}: номера должны возрастать (таблицы по порядку, без повторов)</translation>
+    </message>
+    <message>
+        <source>{value!r} is not a whole sample index</source>
+        <translation>{value!r} не является целым номером отсчёта</translation>
+    </message>
+    <message>
+        <source>a row of sample indices with none in it</source>
+        <translation>строка номеров отсчётов без единого номера</translation>
+    </message>
+    <message>
+        <source>{file}: not valid UTF-16 text (byte {byte})</source>
+        <translation>{file}: неправильный текст UTF-16 (байт {byte})</translation>
+    </message>
+    <message>
+        <source>{file}: not a text table: a binary file (it holds NUL bytes)</source>
+        <translation>{file}: не текстовая таблица: двоичный файл (содержит байты NUL)</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: neither UTF-8 nor cp1251 (Russian Windows) text</source>
+        <translation>{file}: строка {line}: текст ни в UTF-8, ни в cp1251 (русская Windows)</translation>
+    </message>
+    <message>
+        <source>{file}: no table in it (only blank or comment lines)</source>
+        <translation>{file}: таблицы нет (только пустые строки или комментарии)</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: an old Gyrosoft table, but not tab- or ;-separated</source>
+        <translation>{file}: строка {line}: таблица старого Gyrosoft, но не разделённая табуляциями или ;</translation>
+    </message>
+    <message>
+        <source>{file}: no rows of data after the header (line {line})</source>
+        <translation>{file}: после заголовка (строка {line}) нет строк данных</translation>
+    </message>
+    <message>
+        <source>line {line}: {n} cells, the header (line {header}) has {k}</source>
+        <translation>строка {line}: ячеек {n}, а в заголовке (строка {header}) — {k}</translation>
+    </message>
+    <message>
+        <source>{file}: {place}</source>
+        <translation>{file}: {place}</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: not a table Gyrosoft knows: expected the old Gyrosoft layout ({title!r} first), a Gyrosoft export, or a header row, then rows of a time in seconds and one value per channel, separated by commas, semicolons or tabs</source>
+        <translation>{file}: строка {line}: таблица, неизвестная Gyrosoft: ожидалась компоновка старого Gyrosoft ({title!r} сначала), экспорт Gyrosoft или строка заголовка, а далее строки со временем в секундах и значением на каждый канал, разделённые запятыми, точками с запятой или табуляциями</translation>
+    </message>
+    <message>
+        <source>the header (line {line})</source>
+        <translation>заголовок (строка {line})</translation>
+    </message>
+    <message>
+        <source>{cell!r} is not a number</source>
+        <translation>{cell!r} не является числом</translation>
+    </message>
+    <message>
+        <source>{cell!r} has {other!r} as its decimal mark, {at} has {mark!r}</source>
+        <translation>{cell!r} имеет десятичный знак {other!r}, а {at} — {mark!r}</translation>
+    </message>
+    <message>
+        <source>{file}: {reason}</source>
+        <translation>{file}: {reason}</translation>
+    </message>
+    <message>
+        <source>{file}: no rows of data after {place}</source>
+        <translation>{file}: нет строк данных после: {place}</translation>
+    </message>
+    <message>
+        <source>{file}: {n} columns, {place} has {k}</source>
+        <translation>{file}: столбцов {n}, а {place} имеет {k}</translation>
+    </message>
+    <message>
+        <source>{file}: a time column and at least one channel are needed</source>
+        <translation>{file}: нужны столбец времени и хотя бы один канал</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: a number too large for a float</source>
+        <translation>{file}: строка {line}: число, слишком большое для числа с плавающей запятой</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: {n} cells, {place} has {k}</source>
+        <translation>{file}: строка {line}: ячеек {n}, а {place} имеет {k}</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: an empty cell</source>
+        <translation>{file}: {place}: пустая ячейка</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: the time {t!r} s does not come after {before!r} s</source>
+        <translation>{file}: строка {line}: время {t!r} с не следует за {before!r} с</translation>
+    </message>
+    <message>
+        <source>{file}: one row: its sample rate cannot be told from its time; give it</source>
+        <translation>{file}: одна строка: частоту дискретизации не определить по её времени; укажите её</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: the time {t!r} s is not on the {rate:g} Hz sample clock of the other rows (times must be uniform to {tolerance:g} of a period; missing rows may only skip whole periods)</source>
+        <translation>{file}: строка {line}: время {t!r} с не лежит на сетке дискретизации {rate:g} Гц других строк (время должно быть равномерным с точностью до {tolerance:g} периода; пропущенные строки могут пропускать только целые периоды)</translation>
+    </message>
+    <message>
+        <source>{error} (sheet {sheet}, row {row})</source>
+        <translation>{error} (лист {sheet}, строка {row})</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: {value!r}: neither the old Gyrosoft layout ({title!r} in the first row) nor a Gyrosoft export (sheets Data and Metadata)</source>
+        <translation>{file}: {place}: {value!r}: ни компоновка старого Gyrosoft ({title!r} в первой строке), ни экспорт Gyrosoft (листы Data и Metadata)</translation>
+    </message>
+    <message>
+        <source>{file}: unusable rate or conversion in the metadata ({reason})</source>
+        <translation>{file}: непригодная частота или преобразование в метаданных ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: {label}, sample {index}: not a value of the ADC the metadata describes (edited by hand?)</source>
+        <translation>{file}: {label}, отсчёт {index}: не значение АЦП, описанного в метаданных (отредактировано вручную?)</translation>
+    </message>
+    <message>
+        <source>{file}: a workbook without sheets</source>
+        <translation>{file}: книга без листов</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: {value!r}: not the old Gyrosoft layout ({title!r} in the first row)</source>
+        <translation>{file}: {place}: {value!r}: не компоновка старого Gyrosoft ({title!r} в первой строке)</translation>
+    </message>
+    <message>
+        <source>{file}: no such file</source>
+        <translation>{file}: такого файла нет</translation>
+    </message>
+    <message>
+        <source>{file}: {channels} channels; Gyrosoft handles at most {most}</source>
+        <translation>{file}: {channels} каналов; Gyrosoft обрабатывает не более {most}</translation>
+    </message>
+    <message>
+        <source>{file}: holds volts as recorded (an imported table), not ADC codes: it cannot be read back as a device&apos;s codes</source>
+        <translation>{file}: содержит вольты, как они записаны (импортированная таблица), а не коды АЦП: его нельзя прочитать как коды устройства</translation>
+    </message>
+    <message>
+        <source>{file}: not a Gyrosoft recording (.txt, .tsv, .csv or .xlsx)</source>
+        <translation>{file}: не запись Gyrosoft (.txt, .tsv, .csv или .xlsx)</translation>
+    </message>
+    <message>
+        <source>{file}: no column header after the metadata</source>
+        <translation>{file}: после метаданных нет заголовка столбцов</translation>
+    </message>
+    <message>
+        <source>{file}: not a text file in UTF-8</source>
+        <translation>{file}: не текстовый файл в UTF-8</translation>
+    </message>
+    <message>
+        <source>line {line}: {text}</source>
+        <translation>строка {line}: {text}</translation>
+    </message>
+    <message>
+        <source>{file}: reading xlsx needs the defusedxml package (protection against XML entity attacks); install it</source>
+        <translation>{file}: для чтения xlsx нужен пакет defusedxml (защита от атак через сущности XML); установите его</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook: not a zip archive, as an xlsx is</source>
+        <translation>{file}: не читаемая книга xlsx: не zip-архив, которым является xlsx</translation>
+    </message>
+    <message>
+        <source>{file}: refused: the zip holds {n:,} files, more than the {most:,} an xlsx may have</source>
+        <translation>{file}: отклонено: zip содержит {n:,} файлов, больше {most:,}, которые может иметь xlsx</translation>
+    </message>
+    <message>
+        <source>{file}: refused: it would unpack to {total:,} bytes, more than the limit of {limit:,} bytes ({mib} MiB) for an xlsx (a zip bomb?)</source>
+        <translation>{file}: отклонено: распаковался бы в {total:,} байтов, больше предела {limit:,} байтов ({mib} МиБ) для xlsx (zip-бомба?)</translation>
+    </message>
+    <message>
+        <source>{file}: refused: {member} would unpack {ratio:,.0f} times its packed size, more than the limit of {limit} (a zip bomb?)</source>
+        <translation>{file}: отклонено: {member} распаковался бы в {ratio:,.0f} раз больше сжатого размера, сверх предела {limit} (zip-бомба?)</translation>
+    </message>
+    <message>
+        <source>{file}: refused: {member} declares a document type or entities, which no xlsx needs (an XML entity attack?)</source>
+        <translation>{file}: отклонено: {member} объявляет тип документа или сущности, которые ни одному xlsx не нужны (атака через сущности XML?)</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook: truncated or damaged ({reason})</source>
+        <translation>{file}: не читаемая книга xlsx: обрезана или повреждена ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook: refused: its XML declares entities or a document type, which no xlsx needs (an XML entity attack?) ({kind})</source>
+        <translation>{file}: не читаемая книга xlsx: отклонено: её XML объявляет сущности или тип документа, которые ни одному xlsx не нужны (атака через сущности XML?) ({kind})</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook ({kind}: {reason})</source>
+        <translation>{file}: не читаемая книга xlsx ({kind}: {reason})</translation>
+    </message>
+    <message>
+        <source>{file}: no Data and Metadata sheets: not a Gyrosoft export</source>
+        <translation>{file}: нет листов Data и Metadata: не экспорт Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{file}: unusable sample_rate_hz in the metadata ({reason})</source>
+        <translation>{file}: непригодное sample_rate_hz в метаданных ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: row {row}: the time is not on the sample clock the metadata describes (edited by hand?)</source>
+        <translation>{file}: строка {row}: время не лежит на сетке дискретизации, описанной в метаданных (отредактировано вручную?)</translation>
+    </message>
+    <message>
+        <source>{file}: the metadata says {claim} (edited by hand?)</source>
+        <translation>{file}: в метаданных указано {claim} (отредактировано вручную?)</translation>
+    </message>
+    <message>
+        <source>{claimed!r} channels; the table has {n}</source>
+        <translation>каналов: {claimed!r}; в таблице их {n}</translation>
+    </message>
+    <message>
+        <source>{claimed!r} samples per channel; the table has {n}</source>
+        <translation>отсчётов на канал: {claimed!r}; в таблице их {n}</translation>
+    </message>
+    <message>
+        <source>gaps: {text!r}, not a list of {{index, count}}</source>
+        <translation>пропуски: {text!r}, а не список {{index, count}}</translation>
+    </message>
+    <message>
+        <source>events: {text!r}, not a list of {{index, kind, …}}</source>
+        <translation>события: {text!r}, а не список {{index, kind, …}}</translation>
+    </message>
+    <message>
+        <source>no gap of {n} samples at sample {index}, where the rows have one</source>
+        <translation>нет пропуска в {n} отсчётов на отсчёте {index}, где он есть в строках</translation>
+    </message>
+    <message>
+        <source>{lost!r} samples lost; its gaps add up to {n}</source>
+        <translation>потеряно отсчётов: {lost!r}; её пропуски в сумме дают {n}</translation>
+    </message>
+    <message>
+        <source>{file}: the metadata lacks {key!r}: not a Gyrosoft export</source>
+        <translation>{file}: в метаданных нет {key!r}: не экспорт Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{file}: the old program&apos;s layout (channels in rows) holds no sample rate or ADC description: not a Gyrosoft export that can be read back</source>
+        <translation>{file}: компоновка старой программы (каналы в строках) не содержит частоты дискретизации или описания АЦП: это не экспорт Gyrosoft, который можно прочитать обратно</translation>
+    </message>
+    <message>
+        <source>{file}: sheet {sheet}, row {row}: not a row of numbers</source>
+        <translation>{file}: лист {sheet}, строка {row}: не строка чисел</translation>
+    </message>
+    <message>
+        <source>{file}: unusable conversion in the metadata ({reason})</source>
+        <translation>{file}: непригодное преобразование в метаданных ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: row {row}: values are not those of the ADC and sample clock the metadata describes (edited by hand?)</source>
+        <translation>{file}: строка {row}: значения не соответствуют АЦП и сетке дискретизации, описанным в метаданных (отредактировано вручную?)</translation>
+    </message>
+    <message>
+        <source>{file}: sample_rate_hz must be from {low:g} to {high:g} (got {rate!r})</source>
+        <translation>{file}: sample_rate_hz должна быть от {low:g} до {high:g} (получено {rate!r})</translation>
+    </message>
+    <message>
+        <source>{file}: no samples</source>
+        <translation>{file}: нет отсчётов</translation>
+    </message>
+    <message>
+        <source>{file}: expected a time column and one column per channel</source>
+        <translation>{file}: ожидался столбец времени и по столбцу на канал</translation>
+    </message>
+    <message>
+        <source>{file}: row {row}: a value that is not a number</source>
+        <translation>{file}: строка {row}: значение, не являющееся числом</translation>
     </message>
 </context>
 <context>
@@ -1538,10 +2227,6 @@
     <message>
         <source>Acquisition stopped</source>
         <translation>Сбор данных остановлен</translation>
-    </message>
-    <message>
-        <source>write error</source>
-        <translation>ошибка записи</translation>
     </message>
     <message>
         <source>{0}
@@ -1786,12 +2471,36 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
         <translation>слишком мало сдвигов ({lags}), чтобы аппроксимировать {params} параметров</translation>
     </message>
     <message>
+        <source>{equation};  plus white noise of intensity {a} V²/Hz (one-sided level {level})</source>
+        <translation>{equation};  плюс белый шум интенсивности {a} В²/Гц (односторонний уровень {level})</translation>
+    </message>
+    <message>
+        <source>ε(t) = {A}·cos(2π·{f0}·t + φ), φ uniform on [0, 2π): a sine, no noise filter</source>
+        <translation>ε(t) = {A}·cos(2π·{f0}·t + φ), φ равномерна на [0, 2π): синусоида, без фильтра шума</translation>
+    </message>
+    <message>
+        <source>ε(t) = {k}·w(t)</source>
+        <translation>ε(t) = {k}·w(t)</translation>
+    </message>
+    <message>
+        <source>ε = w(t) through an ideal low-pass at B = {B} Hz, level a = {a} V²/Hz: no finite-order filter</source>
+        <translation>ε = w(t) через идеальный фильтр нижних частот с B = {B} Гц, уровень a = {a} В²/Гц: нет фильтра конечного порядка</translation>
+    </message>
+    <message>
         <source>no shaping filter: σ and μ must be positive (σ = {sigma}, μ = {mu})</source>
         <translation>нет формирующего фильтра: σ и μ должны быть положительными (σ = {sigma}, μ = {mu})</translation>
     </message>
     <message>
+        <source>ε̇ + {mu}·ε = {gain}·w(t)   (μ = {mu} 1/s, σ√(2μ) = {gain})</source>
+        <translation>ε̇ + {mu}·ε = {gain}·w(t)   (μ = {mu} 1/с, σ√(2μ) = {gain})</translation>
+    </message>
+    <message>
         <source>not a valid correlation function: |c|·ω0 = {cw0:.4g} exceeds b·μ = {bmu:.4g} (its spectral density would be negative), so no shaping filter exists</source>
         <translation>недопустимая корреляционная функция: |c|·ω0 = {cw0:.4g} превышает b·μ = {bmu:.4g} (её спектральная плотность была бы отрицательной), поэтому формирующего фильтра не существует</translation>
+    </message>
+    <message>
+        <source>ε̈ + {two_mu}·ε̇ + {d2}·ε = {rhs}   (d² = μ² + ω0² = {d2} 1/s², β1 = σ√(2(bμ − cω0)) = {beta1}, β0 = dσ√(2(bμ + cω0)) = {beta0})</source>
+        <translation>ε̈ + {two_mu}·ε̇ + {d2}·ε = {rhs}   (d² = μ² + ω0² = {d2} 1/с², β1 = σ√(2(bμ − cω0)) = {beta1}, β0 = dσ√(2(bμ + cω0)) = {beta0})</translation>
     </message>
     <message>
         <source>unknown window {window!r}</source>
@@ -2610,6 +3319,25 @@ h = {0:g}°,  δ = {1:g}°</translation>
     </message>
 </context>
 <context>
+    <name>Recording</name>
+    <message>
+        <source>{file}: cannot start a recording: {reason}</source>
+        <translation>{file}: не удаётся начать запись: {reason}</translation>
+    </message>
+    <message>
+        <source>{file}: recording {id} is locked by another program</source>
+        <translation>{file}: запись {id} заблокирована другой программой</translation>
+    </message>
+    <message>
+        <source>{file}: up to {n:,} samples could not be written ({reason}); the rest is in the file</source>
+        <translation>{file}: до {n:,} отсчётов не удалось записать ({reason}); остальное есть в файле</translation>
+    </message>
+    <message>
+        <source>{file}: {reason}; the recording stopped: the {n:,} samples per channel ({s:.1f} s) committed before are kept in the file</source>
+        <translation>{file}: {reason}; запись остановлена: {n:,} отсчётов на канал ({s:.1f} с), сохранённых ранее, остаются в файле</translation>
+    </message>
+</context>
+<context>
     <name>RecordingBrowser</name>
     <message>
         <source>Name</source>
@@ -3235,6 +3963,55 @@ h = {0:g}°,  δ = {1:g}°</translation>
         <source>A verdict is “pass” only when the value is inside the limit by more than two standard uncertainties, “fail” when outside by as much.</source>
         <translation>Заключение «соответствует» даётся, только когда значение лежит внутри допуска с запасом более двух стандартных неопределённостей, «не соответствует» — когда оно настолько же вне допуска.</translation>
     </message>
+    <message>
+        <source>V</source>
+        <extracomment>The symbols units are made of (SI symbols, and the manual&apos;s mg); g, °C and % are the same in every language the report speaks.</extracomment>
+        <translation>В</translation>
+    </message>
+    <message>
+        <source>mV</source>
+        <translation>мВ</translation>
+    </message>
+    <message>
+        <source>µV</source>
+        <translation>мкВ</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>А</translation>
+    </message>
+    <message>
+        <source>mA</source>
+        <translation>мА</translation>
+    </message>
+    <message>
+        <source>Hz</source>
+        <translation>Гц</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>с</translation>
+    </message>
+    <message>
+        <source>ms</source>
+        <translation>мс</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <translation>м</translation>
+    </message>
+    <message>
+        <source>mg</source>
+        <translation>мg</translation>
+    </message>
+    <message>
+        <source>dB</source>
+        <translation>дБ</translation>
+    </message>
+    <message>
+        <source>rad</source>
+        <translation>рад</translation>
+    </message>
 </context>
 <context>
     <name>ResultText</name>
@@ -3515,10 +4292,6 @@ h = {0:g}°,  δ = {1:g}°</translation>
         <translation>{path}: файл SQLite, но не сеанс Gyrosoft</translation>
     </message>
     <message>
-        <source>{reason}</source>
-        <translation>{reason}</translation>
-    </message>
-    <message>
         <source>{path}: cannot be created: {reason}</source>
         <translation>{path}: не удаётся создать: {reason}</translation>
     </message>
@@ -3529,6 +4302,19 @@ h = {0:g}°,  δ = {1:g}°</translation>
     <message>
         <source>{file}: the result could not be stored ({reason})</source>
         <translation>{file}: результат не удалось сохранить ({reason})</translation>
+    </message>
+    <message>
+        <source>the disk is full ({text})</source>
+        <extracomment>From version N to N + 1: the statements to run.</extracomment>
+        <translation>диск заполнен ({text})</translation>
+    </message>
+    <message>
+        <source>the file can no longer be written ({text})</source>
+        <translation>в файл больше нельзя записывать ({text})</translation>
+    </message>
+    <message>
+        <source>the disk could not be written: full or failing ({text})</source>
+        <translation>не удалось записать на диск: он заполнен или неисправен ({text})</translation>
     </message>
 </context>
 <context>
@@ -3591,8 +4377,12 @@ Samples per second per channel:</source>
 <context>
     <name>Settings</name>
     <message>
-        <source>Step must be from 1 to {max:g} ms (got {value}).</source>
+        <source>{field}: expected a number, got {raw!r}</source>
         <extracomment>ADC input ranges offered in the settings dialog (volts at the ADC input, before the gain).</extracomment>
+        <translation>{field}: ожидалось число, получено {raw!r}</translation>
+    </message>
+    <message>
+        <source>Step must be from 1 to {max:g} ms (got {value}).</source>
         <translation>Шаг должен быть от 1 до {max:g} мс (получено {value}).</translation>
     </message>
     <message>
