@@ -209,6 +209,23 @@ def scroll_to(area_child: QWidget) -> None:
         parent.verticalScrollBar().setValue(top - 8)
 
 
+#: who the lab report names, per language of the pictures
+OPERATOR = {"en": ("O. Kovalenko", "AT-1104 No. 0417"), "uk": ("О. Коваленко", "AT-1104 № 0417")}
+OPERATOR["ru"] = ("О. Коваленко", "AT-1104 № 0417")
+
+
+def annotate(camera: Camera, window, operator: str, serial: str) -> None:
+    """Type the operator and the sensor's serial number in Recordings for every recording so far,
+    as the operator does (the recordings after them carry both over)."""
+    browser = window.browser
+    for summary in window.sessions.session.recordings():
+        browser.select(summary.id)
+        camera.run_for(0.1)
+        for field, text in ((browser.operator, operator), (browser.sensor, serial)):
+            field.setText(text)
+            field.editingFinished.emit()
+
+
 def show_result(page, table_rows: int, parameter_rows: int, plots: bool = True) -> None:
     """Give the result room at 1280×800, as the operator does by dragging the page's splitters:
     the positions table *table_rows* rows high (0 folds it away), the parameters' table
@@ -315,6 +332,8 @@ def lab(camera: Camera, work: Path) -> None:
     """One session through every procedure: the calibrations, the noise record, the report."""
     window = MainWindow(device_spec="sim:pace=fast")  # unseeded: every position its own noise
     window.apply_settings(AcquisitionSettings(step_ms=100, points=100, channels=2))
+    specs = window.workspace.channels
+    window.apply_channels((specs[0], in_celsius(specs[1]), *specs[2:]))
     window.resize(*SIZE)
     window.show()
     window.tabs.setCurrentWidget(window.calibration_tab)
@@ -345,6 +364,7 @@ def lab(camera: Camera, work: Path) -> None:
     page.method_box.resistance.setValue(1000.0)
     camera.save("calibration-factory-plan", window)
     run_plan("factory", 1)
+    annotate(camera, window, *OPERATOR[camera.folder.name])
     show_result(page, 4, 11, plots=False)
     camera.save("calibration-factory-result", window)
 
@@ -354,6 +374,8 @@ def lab(camera: Camera, work: Path) -> None:
     show_result(page, 0, 4)
     camera.save("calibration-static", window)
 
+    page.table.selectAll()
+    page.remove_selected()  # a plan checked before measuring: nothing measured shown beside it
     plan("least_squares")
     page.method_box.use_nominal.setChecked(True)
     page.method_box.nominal.setValue(1.0)
@@ -378,6 +400,7 @@ def lab(camera: Camera, work: Path) -> None:
         raise SystemExit("screenshots: Apply to channel did not change channel 0")
 
     def channels(dialog) -> None:
+        dialog.table.clearSelection()
         camera.save("calibration-apply", dialog)
         dialog.reject()
 

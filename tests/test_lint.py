@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parents[1]
 @pytest.mark.parametrize("command", [["check"], ["format", "--check"]])
 def test_ruff(command):
     result = subprocess.run(
-        [sys.executable, "-m", "ruff", *command, "gyrosoft", "tests", "benchmarks"],
+        [sys.executable, "-m", "ruff", *command, "gyrosoft", "tests", "benchmarks", "docs"],
         cwd=ROOT,
         capture_output=True,
         text=True,

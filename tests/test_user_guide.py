@@ -15,7 +15,6 @@ ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"
 GUIDES = {"en": DOCS / "user-guide.md", "uk": DOCS / "user-guide.uk.md"}
 IMAGE = re.compile(r"!\[[^\]]*\]\(([^)\s]+)\)")
-LINK = re.compile(r"(?<!!)\[[^\]]*\]\(([^)\s#]+)(#[^)\s]*)?\)")
 
 
 def script():
@@ -36,12 +35,16 @@ def test_the_script_names_each_picture_once():
 
 @pytest.mark.parametrize("language", GUIDES)
 def test_a_guide_shows_every_picture_the_script_takes_and_no_other(language):
-    shown = images(GUIDES[language])
-    prefix = f"images/{language}/"
-    assert [s for s in shown if not s.startswith(prefix)] == []
-    names = [s.removeprefix(prefix).removesuffix(".png") for s in shown]
+    """Its own language's pictures, all of them; another language's only to show that language
+    (the English guide's Languages section shows the window in Ukrainian)."""
     taken = script().all_pictures()
-    assert sorted(set(names)) == sorted(taken), (set(taken) - set(names), set(names) - set(taken))
+    own, other = [], []
+    for target in images(GUIDES[language]):
+        folder, _, name = target.removeprefix("images/").partition("/")
+        assert target.startswith("images/") and folder in GUIDES and name.endswith(".png"), target
+        (own if folder == language else other).append(name.removesuffix(".png"))
+    assert sorted(set(own)) == sorted(taken), (set(taken) - set(own), set(own) - set(taken))
+    assert set(other) <= set(taken), set(other) - set(taken)
 
 
 @pytest.mark.parametrize("language", GUIDES)
@@ -57,9 +60,28 @@ def test_the_readme_and_the_docs_show_only_pictures_that_exist():
             assert (page.parent / target).is_file(), f"{page.name}: {target}"
 
 
+def slugs(page: Path) -> set[str]:
+    """The anchors GitHub gives a page's headings: lower case, punctuation dropped, spaces to
+    hyphens (letters of every script kept)."""
+    headings, fenced = [], False
+    for line in page.read_text(encoding="utf-8").splitlines():
+        if line.startswith("```"):
+            fenced = not fenced
+        elif not fenced and re.match(r"#+ ", line):
+            headings.append(line.lstrip("#").strip())
+    return {re.sub(r"[^\w\- ]", "", h.lower()).replace(" ", "-") for h in headings}
+
+
 @pytest.mark.parametrize("language", GUIDES)
-def test_every_local_link_of_a_guide_leads_to_a_file(language):
+def test_every_local_link_of_a_guide_leads_to_a_file_and_its_heading(language):
     guide = GUIDES[language]
-    for target, _ in LINK.findall(guide.read_text(encoding="utf-8")):
-        if "://" not in target:
-            assert (guide.parent / target).exists(), f"{guide.name}: {target}"
+    links = re.findall(r"(?<!!)\[[^\]]*\]\(([^)\s]+)\)", guide.read_text(encoding="utf-8"))
+    assert len(links) > 40
+    for link in links:
+        if "://" in link:
+            continue
+        target, _, anchor = link.partition("#")
+        page = guide.parent / target if target else guide
+        assert page.exists(), f"{guide.name}: {link}"
+        if anchor:
+            assert anchor in slugs(page), f"{guide.name}: {link}"
