@@ -35,6 +35,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
+import openpyxl
 from PySide6.QtCore import Qt, QTimer
 from PySide6.QtGui import QImage
 from PySide6.QtWidgets import (
@@ -49,6 +50,7 @@ from PySide6.QtWidgets import (
 
 from gyrosoft.channels import in_celsius, in_g
 from gyrosoft.settings import AcquisitionSettings
+from gyrosoft.storage.session_workbook import SUMMARY
 from gyrosoft.ui.app import make_application
 from gyrosoft.ui.main_window import MainWindow
 
@@ -121,12 +123,12 @@ class Camera:
             self.app.processEvents()
             time.sleep(0.005)
 
-    def save(self, name: str, widget: QWidget) -> None:
+    def save(self, name: str, widget: QWidget, settle_s: float = 0.3) -> None:
         if name not in self.scene:
             raise SystemExit(f"screenshots: {name} is not in this scene's list of steps")
         if self.wanted is not None and name not in self.wanted:
             return
-        self.run_for(0.3)  # the plots settle their ranges
+        self.run_for(settle_s)  # the plots settle their ranges
         self.save_image(name, widget.grab().toImage())
         self.done_yet()
 
@@ -207,6 +209,7 @@ def scroll_to(area_child: QWidget) -> None:
         page = parent.widget()
         top = area_child.mapTo(page, area_child.rect().topLeft()).y()
         parent.verticalScrollBar().setValue(top - 8)
+        parent.horizontalScrollBar().setValue(0)  # the labels' side, not the fields'
 
 
 #: who the lab report names, per language of the pictures
@@ -238,6 +241,15 @@ def show_result(page, table_rows: int, parameter_rows: int, plots: bool = True) 
     first(lower, table_rows and (table_rows + 1) * row + 90)
     rows = page.result.parameters.verticalHeader().defaultSectionSize()
     first(page.result.split, (parameter_rows + 1) * rows + 6 if plots else 10_000)
+
+
+def widen_plan_column(page) -> None:
+    """Drag the splitter between the plan's column and the positions so that the column shows
+    its fields whole (in Ukrainian its labels are longer than the default width allows)."""
+    [split] = [s for s in page.findChildren(QSplitter) if s.orientation() == Qt.Orientation.Horizontal]
+    area = split.widget(0)
+    wanted = area.widget().minimumSizeHint().width() + area.verticalScrollBar().sizeHint().width() + 4
+    first(split, min(wanted, 560))
 
 
 def first(splitter: QSplitter, pixels: int) -> None:
@@ -278,11 +290,11 @@ def acquisition(camera: Camera, work: Path) -> None:
     for delta in (90.0, 180.0):
         window.head_panel.set_angles(0.0, delta)
         camera.run_for(4.0)
+    window.action_cursors.trigger()  # Cursors on, as the toolbar button does: in the span in view
     t_end = window.recording.n_samples / window.recording.sample_rate_hz
-    window.plots.set_cursors((t_end - 3.0, t_end - 0.2))
-    window.action_cursors.setChecked(True)
+    window.plots.set_cursors((t_end - 3.0, t_end - 0.2))  # dragged over the last position
     camera.save("acquisition-cursors", window)
-    window.action_cursors.setChecked(False)
+    window.action_cursors.trigger()  # and off
     window.action_next_position.trigger()  # stops, turns the simulated head, records there
     camera.wait_for(
         lambda: window.running and len(window.sessions.session.recordings()) == 2, "the next position"
@@ -310,6 +322,9 @@ def acquisition(camera: Camera, work: Path) -> None:
     camera.wait_for(lambda: window.export_job is None, "the export")
     if not workbook.is_file():
         raise SystemExit(f"screenshots: the export wrote no {workbook}")
+    sheets = openpyxl.load_workbook(workbook, read_only=True).sheetnames
+    if sheets[0] != SUMMARY or len(sheets) < 3:  # the summary, then a sheet per recording
+        raise SystemExit(f"screenshots: {workbook} holds the sheets {sheets}, not the whole session")
     window.close()
 
 
@@ -339,6 +354,10 @@ def lab(camera: Camera, work: Path) -> None:
     window.tabs.setCurrentWidget(window.calibration_tab)
     page = window.calibration_tab.positions
     page.plan_box.settle.setValue(0.0)
+    # At 1280×800 the calibration and noise tabs need the window's width: the docks are closed
+    # for them, as the guide advises (View → Dividing head, View → Recordings).
+    for dock in (window.head_dock, window.browser_dock):
+        dock.toggleViewAction().trigger()
 
     def idle() -> bool:
         return (
@@ -348,12 +367,17 @@ def lab(camera: Camera, work: Path) -> None:
             and page._check_job is None
         )
 
-    def run_plan(kind: str, kept: int) -> None:
+    def run_plan(kind: str, kept: int, shot: str = "", after: int = 0) -> None:
+        """Start the plan; take *shot* while it runs, once *after* positions are measured."""
         page.start_plan()
+        if shot:
+            camera.wait_for(lambda: len(page.positions) >= after, f"{after} positions of the {kind} plan")
+            camera.save(shot, window, settle_s=0.0)  # at once: the simulator's head does not wait
         camera.wait_for(lambda: idle() and page.stored_box.count() == kept, f"the {kind} plan")
         page.table.selectRow(len(page.positions) - 1)
 
     def plan(kind: str) -> None:
+        widen_plan_column(page)
         page.plan_box.set_kind(kind)
         camera.run_for(0.2)
         camera.wait_for(idle, f"the {kind} plan's check")
@@ -362,8 +386,8 @@ def lab(camera: Camera, work: Path) -> None:
     plan("factory")
     page.method_box.use_resistance.setChecked(True)
     page.method_box.resistance.setValue(1000.0)
-    camera.save("calibration-factory-plan", window)
-    run_plan("factory", 1)
+    show_result(page, 12, 11, plots=False)  # room for the table of positions as they come
+    run_plan("factory", 1, "calibration-factory-plan", after=2)
     annotate(camera, window, *OPERATOR[camera.folder.name])
     show_result(page, 4, 11, plots=False)
     camera.save("calibration-factory-result", window)
@@ -374,15 +398,12 @@ def lab(camera: Camera, work: Path) -> None:
     show_result(page, 0, 4)
     camera.save("calibration-static", window)
 
-    page.table.selectAll()
-    page.remove_selected()  # a plan checked before measuring: nothing measured shown beside it
     plan("least_squares")
     page.method_box.use_nominal.setChecked(True)
     page.method_box.nominal.setValue(1.0)
     camera.wait_for(idle, "the least-squares plan's check")
     scroll_to(page.plan_check)
-    camera.save("calibration-ls-plan", window)
-    run_plan("least_squares", 3)
+    run_plan("least_squares", 3, "calibration-ls-plan", after=9)
     show_result(page, 0, 5)
     camera.save("calibration-ls-result", window)
 
@@ -437,17 +458,19 @@ def lab(camera: Camera, work: Path) -> None:
         tab.views.setCurrentWidget(view)
         camera.save(name, window)
 
-    pdf = work / "lab-report.pdf"
+    reports = work / "reports"
+    reports.mkdir()
+    pdf = reports / "lab-report.pdf"
 
     def where(dialog) -> None:
         dialog.findChild(QLineEdit, "fileNameEdit").setText(pdf.name)  # Qt's own file dialog
         camera.save("report-dialog", dialog)
         dialog.accept()
 
-    window._save_pref("export_folder", str(work))
+    window._save_pref("export_folder", str(reports))  # where the dialog opens: an empty folder
     camera.modal(window.report_dialog, where)
     camera.wait_for(lambda: window.report_job is None and pdf.is_file(), "the lab report", 300)
-    pages = render_pdf(pdf, work)
+    pages = render_pdf(pdf, reports)
     for name, number in (("report-title-page", 1), ("report-plots-page", plots_page(pdf))):
         if camera.wanted is None or name in camera.wanted:
             camera.save_image(name, QImage(str(pages[number - 1])))
@@ -499,7 +522,9 @@ def board(camera: Camera, work: Path) -> None:
         return np.clip(codes, 0, 4095).astype(np.uint16)
 
     serial_emulator.ramp_codes = bench_codes
-    emulated = serial_emulator.EmulatedDevice(work, channels=2)
+    # A short folder for the port: the status bar names it, and a long path would crowd it.
+    port_folder = Path(tempfile.mkdtemp(prefix="board-"))
+    emulated = serial_emulator.EmulatedDevice(port_folder, channels=2)
     try:
         window = MainWindow(device_spec="sim")
         window.apply_settings(AcquisitionSettings(step_ms=500, points=1000, channels=2))
@@ -515,6 +540,9 @@ def board(camera: Camera, work: Path) -> None:
             ok(dialog)
 
         camera.modal(window.edit_settings, serial)
+        # The head panel now holds a paragraph on turning the head by hand; its dock is dragged
+        # taller for it, as an operator would (in Ukrainian its last line is clipped otherwise).
+        window.resizeDocks([window.head_dock], [300], Qt.Orientation.Vertical)
         specs = window.workspace.channels
         window.apply_channels((in_g(specs[0]), in_celsius(specs[1]), *specs[2:]))
         window.action_start.trigger()
@@ -531,6 +559,7 @@ def board(camera: Camera, work: Path) -> None:
         window.close()
     finally:
         emulated.close()
+        shutil.rmtree(port_folder, ignore_errors=True)
 
 
 SCENES: dict[str, Callable[[Camera, Path], None]] = {

@@ -85,3 +85,10 @@ def test_every_local_link_of_a_guide_leads_to_a_file_and_its_heading(language):
         assert page.exists(), f"{guide.name}: {link}"
         if anchor:
             assert anchor in slugs(page), f"{guide.name}: {link}"
+
+
+def test_only_refuses_a_picture_the_script_does_not_take(capsys):
+    with pytest.raises(SystemExit) as stop:
+        script().main(["--only", "noise-allan", "noise-alan"])
+    assert stop.value.code == 2
+    assert "--only: no picture or scene named 'noise-alan'" in capsys.readouterr().err
