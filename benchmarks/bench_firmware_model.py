@@ -13,9 +13,13 @@ a Python call, itself costlier than the board's C call plus conversion). The mac
 the OS's pre-emptions are cut out of the clock (counted as ``clamped``), the rest makes the model
 slower still.
 
-Usage: ``python benchmarks/bench_firmware_model.py [--seconds 2] [--check] [--factor F]`` (seconds of
-board time per trial; ``--check``: only the shortest periods CONF accepts, each streamed for that
-long; ``--factor``: a fixed slow-down factor, since the calibration itself varies with the load)
+Usage: ``python benchmarks/bench_firmware_model.py [--seconds 2] [--check] [--trials 10]
+[--path dma|fallback|both] [--limits US,US] [--factor F]`` (seconds of board time per trial;
+``--check``: only the shortest periods CONF accepts, ``--trials`` trials each, streamed that long;
+``--path``: the DMA path (ModelDma: the ADC and DMA at the hardware's rate), the fallback
+(read_u16 in Python at each slot) or both; ``--limits``: per-sample and per-conversion µs to try
+instead of CONF's; ``--factor``: a fixed slow-down factor, since the calibration itself varies
+with the load)
 """
 
 from __future__ import annotations
@@ -71,7 +75,18 @@ def main() -> None:
     parser.add_argument("--seconds", type=float, default=2.0)
     parser.add_argument("--check", action="store_true", help="only the shortest periods CONF accepts")
     parser.add_argument("--factor", type=int, help="the slow-down factor, instead of calibrating it here")
+    parser.add_argument("--trials", type=int, default=10, help="trials per setting with --check")
+    parser.add_argument("--path", choices=("dma", "fallback", "both"), default="both")
+    parser.add_argument("--limits", help="with --check: 'US_PER_SAMPLE,US_PER_CONVERSION' instead of CONF's")
     args = parser.parse_args()
+    limits = None
+    if args.limits:
+        try:
+            limits = tuple(int(part) for part in args.limits.split(","))
+        except ValueError:
+            parser.error(f"--limits: two whole numbers of us, e.g. 1600,90 (got {args.limits!r})")
+        if len(limits) != 2:
+            parser.error(f"--limits: two whole numbers of us, e.g. 1600,90 (got {args.limits!r})")
     us_per_kb = int(run(CALIBRATION))
     factor = args.factor or max(1, round(BOARD_CRC_US_PER_BYTE * 1000 / us_per_kb))
     print(f"machine: {platform.machine()} {platform.processor() or ''}, load {os.getloadavg()[0]:.1f}")
@@ -79,9 +94,14 @@ def main() -> None:
     print(f"table CRC here: {here:.3f} us/byte; factor {factor} (board: {BOARD_CRC_US_PER_BYTE} us/byte)")
     duration = int(args.seconds * 1e6)
     sys.stdout.flush()
-    what = "timing.check" if args.check else "timing.report"
-    script = f"import timing\ntiming.model({factor}, duration_us={duration}, what={what})\n"
-    run(script, show=True)  # printed as it comes
+    paths = {"dma": (True,), "fallback": (False,), "both": (True, False)}[args.path]
+    for dma in paths:
+        if args.check:
+            options = f"what=timing.check, repeat={args.trials}, limits={limits!r}"
+        else:
+            options = "what=timing.report"
+        script = f"import timing\ntiming.model({factor}, duration_us={duration}, dma={dma}, {options})\n"
+        run(script, show=True)  # printed as it comes
 
 
 if __name__ == "__main__":

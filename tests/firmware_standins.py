@@ -11,6 +11,11 @@ a 256-byte TX FIFO emptied by the host; with DTR set a write that does not fit b
 host has made room or 500 ms have passed (the CDC TX timeout), then returns a short count; with
 DTR clear the FIFO overwrites its oldest bytes and every write "succeeds", so data vanish
 without the firmware knowing. The blocking is modelled by moving the shared clock on.
+
+FakeAdcDma is the DMA path's hardware: the ADC converting every ``cycles / 256`` cycles of its
+48 MHz clock, round robin, and the DMA writing each conversion into a ring and counting down
+its transfer count register, all at the rate the clock gives, whatever the firmware does
+meanwhile (it catches up each time the firmware looks at the count).
 """
 
 from array import array
@@ -40,6 +45,19 @@ READINGS = _readings(997)
 def adc_reading(t, channel, k):
     """The k-th conversion of *channel* at tick *t*: what the stand-in ADC's read_u16 gives."""
     return READINGS[(t + 31 * channel + 7 * k) % 997]
+
+
+def dma_reading(j):
+    """The 12-bit code of the j-th conversion since the DMA path's start (any channel)."""
+    return READINGS[(13 * j) % 997] >> 4
+
+
+def expected_dma_code(seq, channel, channels, oversample, stride):
+    """What the DMA path must send for sample slot *seq*: the mean of its channel's conversions."""
+    total = 0
+    for k in range(oversample):
+        total += dma_reading(seq * stride + k * channels + channel)
+    return (total + oversample // 2) // oversample
 
 
 def expected_code(t, channel, oversample):
@@ -251,3 +269,75 @@ class Rp2Usb(FakeIO):
             self.reading = True
             self.clock.advance(CDC_TX_FIFO_BYTES * 1000 // self.rate + 1)
             self._drain()
+
+
+class FakeAdcDma:
+    """The ADC free-running into a DMA ring (main.AdcDma's interface), driven by the clock.
+
+    ``regs`` stands for the DMA channel's registers: word 2, the transfer count, counts down
+    from main.DMA_START_COUNT as the board's does, and *transfers* (gyrolink.dma_transfers,
+    passed in so that this module needs no firmware on its path) reads it as on the board.
+    ``done``: conversions since start(); conversion j is dma_reading(j), at ring[j % ring_len].
+    """
+
+    def __init__(self, clock, transfers, ring_len=1024):
+        self.clock = clock
+        self.transfers = transfers
+        self.ring_len = ring_len
+        self.ring = array("H", [0] * ring_len)
+        self.regs = array("H", [0] * 32)  # 16 words
+        self.running = False
+        self.channels = 0
+        self.cycles = 0
+        self.done = 0
+        self.acc = 0  # elapsed time not yet a whole conversion, in 1/256 ADC cycles
+        self.last = 0
+        self.starts = 0
+        self._count()
+
+    def start(self, channels, cycles):
+        self.channels = channels
+        self.cycles = cycles
+        self.done = 0
+        self.acc = 0
+        self.last = self.clock.now
+        self.running = True
+        self.starts += 1
+        self._count()
+
+    def stop(self):
+        self._run()
+        self.running = False
+
+    def written(self):
+        self._run()
+        return self.transfers(self.regs)
+
+    def _run(self):
+        """The conversions the hardware has made since the last look, written into the ring."""
+        clock = self.clock
+        elapsed = clock.ticks_diff(clock.now, self.last)
+        self.last = clock.now
+        if not self.running:
+            return
+        mask = self.ring_len - 1
+        ring = self.ring
+        while elapsed > 0:
+            step = elapsed if elapsed < 10000 else 10000  # keeps the products small integers
+            elapsed -= step
+            self.acc += step * 12288  # 48 cycles per us, in 1/256 cycles
+            n = self.acc // self.cycles
+            self.acc -= n * self.cycles
+            new = self.done + n
+            first = self.done if n <= self.ring_len else new - self.ring_len
+            for j in range(first, new):
+                ring[j & mask] = dma_reading(j)
+            self.done = new
+        self._count()
+
+    def _count(self):
+        """TRANS_COUNT = DMA_START_COUNT - done (mod 2**32), as two u16 halves (no big ints)."""
+        done = self.done
+        low = done & 0xFFFF
+        self.regs[4] = (0x10000 - low) & 0xFFFF
+        self.regs[5] = (0xC000 - (done >> 16) - (1 if low else 0)) & 0xFFFF

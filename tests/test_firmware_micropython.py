@@ -10,12 +10,14 @@ must compile both files. Where a tool cannot be installed the tests skip and say
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import shutil
 import subprocess
 import sys
 from pathlib import Path
 
+import firmware_standins as standins
 import pytest
 
 from gyrosoft.acquisition.protocol import FrameParser, SequenceTracker
@@ -24,6 +26,20 @@ ROOT = Path(__file__).resolve().parents[1]
 FIRMWARE = ROOT / "resources" / "firmware"
 TESTS = ROOT / "tests"
 FIRMWARE_FILES = ("gyrolink.py", "main.py", "timing.py")
+_spec = importlib.util.spec_from_file_location("gyrolink", FIRMWARE / "gyrolink.py")
+gyrolink = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(gyrolink)
+# The DMA path's scenarios (tests/firmware_scenarios.py): CONF period, channels, oversample
+DMA_SCENARIOS = {
+    "dma_stream_2000_2_4": (2000, 2, 4),
+    "dma_stream_fastest_1": (gyrolink.min_period_us(1, 1, True), 1, 1),
+    "dma_stream_fastest_3": (gyrolink.min_period_us(3, 1, True), 3, 1),
+    "dma_stream_fastest_3_64": (gyrolink.min_period_us(3, 64, True), 3, 64),
+    "dma_stream_odd_7000_3_5": (7000, 3, 5),
+    "dma_stream_slow_60000_1_1": (60000, 1, 1),
+    "dma_overrun": (200, 2, 1),
+    "dma_stalled_rp2_host": (2000, 2, 4),
+}
 
 
 def tool(name: str) -> str | None:
@@ -74,10 +90,13 @@ def test_micropython_writes_the_same_bytes_as_cpython_allocation_free_while_stre
 
 
 def test_every_scenario_gives_frames_the_host_accepts(cpython_streams):
-    assert cpython_streams["commands"].startswith(b"OK Gyrosoft,Pico-ADC,E6614104032B5C2D,")
-    assert cpython_streams["commands"].count(b"\n") == 24  # one answer per line, none to ""
+    for name in ("commands", "dma_commands"):
+        assert cpython_streams[name].startswith(b"OK Gyrosoft,Pico-ADC,E6614104032B5C2D,")
+        assert cpython_streams[name].count(b"\n") == 24  # one answer per line, none to ""
+    assert b"(90 us each + 1600 us per sample)" in cpython_streams["commands"]
+    assert b"(4 us each + 100 us per sample)" in cpython_streams["dma_commands"]
     for name, data in cpython_streams.items():
-        if name == "commands":
+        if name.endswith("commands"):
             continue
         assert data.startswith(b"OK\nOK\n"), name  # CONF, START
         assert data.endswith(b"OK\n"), name  # STOP
@@ -87,11 +106,22 @@ def test_every_scenario_gives_frames_the_host_accepts(cpython_streams):
         for frame in frames:
             tracker.place(frame)
         assert frames and parser.counters.crc_failures == 0, name
-        if name.startswith("stream_") or name == "partial_writes":
+        if name.startswith(("stream_", "dma_stream_")) or name == "partial_writes":
             assert parser.counters.samples_lost == 0 and parser.counters.bytes_discarded == 0, name
-        if name in ("overflow", "late_schedule", "stalled_rp2_host"):
+        if name in ("overflow", "late_schedule", "stalled_rp2_host", "dma_overrun", "dma_stalled_rp2_host"):
             assert parser.counters.samples_lost > 0, name
             assert any(frame.flags for frame in frames), name
+        if name in DMA_SCENARIOS:  # every sample is the mean of its own slot's conversions
+            period, channels, oversample = DMA_SCENARIOS[name]
+            _, stride, _ = gyrolink.dma_plan(period, channels * oversample)
+            for frame in frames:
+                for i, row in enumerate(frame.codes.tolist()):
+                    seq = frame.seq + i
+                    want = [
+                        standins.expected_dma_code(seq, c, channels, oversample, stride)
+                        for c in range(channels)
+                    ]
+                    assert row == want, (name, seq)
 
 
 @needs_micropython

@@ -5,6 +5,9 @@
 #
 #   crc16_update / crc16   CRC-16/CCITT-FALSE, table-driven, compiled by MicroPython's viper
 #                          emitter to machine code on the board (MicroPython has no crc_hqx)
+#   dma_plan               the ADC's clock divider and round count for a sample period (DMA path)
+#   dma_transfers          how many conversions the DMA has written (viper: reads its register)
+#   mean_codes             conversions from the DMA ring averaged into a frame (viper)
 #   encode_frame           one binary frame, version 1, little-endian (reference, tests)
 #   FrameRing              the bounded sample buffer: frames filled in place, sequence
 #                          numbers, loss accounting, header and CRC computed in steps
@@ -41,10 +44,13 @@ except ImportError:  # CPython: the same code, interpreted
 
     ptr16 = ptr8
 
+    def ptr32(buf):  # 32-bit words over any buffer (viper reads registers this way)
+        return memoryview(buf).cast("B").cast("I")
+
 
 VENDOR = "Gyrosoft"
 MODEL = "Pico-ADC"
-FW_VERSION = "1.0.0"
+FW_VERSION = "1.1.0"
 
 # --- the frame format (docs/protocol.md, "Binary frames", version 1) -----------------------
 SYNC = b"\xa5\x5a"
@@ -61,16 +67,24 @@ FRAME_TARGET_US = const(10000)  # a frame covers about 10 ms of samples
 MAX_CHANNELS = const(3)  # ADC0..ADC2 on GP26..GP28 (ADC3 is the Pico's VSYS/3 divider)
 MAX_OVERSAMPLE = const(64)
 # The shortest period is SAMPLE_OVERHEAD_US + channels x oversample x CONVERSION_BUDGET_US,
-# set above the fastest periods at which the firmware lost under 0.1 % of its sample slots in
-# the slowed-clock model of the board (benchmarks/bench_firmware_model.py, docs/benchmarks.md):
-# about 0.8-1.3 ms a sample at oversample 1 and 45-50 us more per conversion (the interpreted
-# read_u16 call and sum), with margin: at 50 and 60 us per conversion the model still lost
-# 0.17-0.19 % of the slots at 3 x 64. Modelled, not yet measured on a board: timing.py
-# measures a real one.
-CONVERSION_BUDGET_US = const(75)
-SAMPLE_OVERHEAD_US = const(1400)  # per sample: schedule, frame buffer, CRC, USB writes
+# set so that in the slowed-clock model of the board (benchmarks/bench_firmware_model.py,
+# docs/benchmarks.md) the worst of ten trials at that period lost at most 0.03 % of its sample
+# slots (the goal is 0.1 %) and answered STOP within 100 ms. Two sampling paths, two limits:
+# - the DMA path (rp2.DMA, MicroPython >= 1.22): the ADC's own divider times the conversions,
+#   Python only averages, frames and writes them; at least 2 us per conversion (the ADC's 96
+#   cycles at 48 MHz);
+# - the fallback (no rp2.DMA): Python calls read_u16 at each sample's time slot.
+# Modelled, not yet measured on a board: timing.py measures a real one.
+CONVERSION_BUDGET_US = const(90)
+SAMPLE_OVERHEAD_US = const(1600)  # per sample: schedule, frame buffer, CRC, USB writes
+DMA_CONVERSION_BUDGET_US = const(4)
+DMA_SAMPLE_OVERHEAD_US = const(100)
 MAX_PERIOD_US = const(60000000)  # 60 s; well inside ticks_diff's +-2**29 us
 
+# --- the DMA path: the RP2040's ADC free-running in round robin (datasheet section 4.9) ----
+ADC_CYCLES_PER_US = const(48)  # clk_adc: 48 MHz from the USB PLL
+ADC_MIN_CYCLES = const(96)  # one conversion
+ADC_MAX_CYCLES = const(65536)  # the divider's 16-bit integer part + 1
 DEFAULT_PERIOD_US = const(10000)
 DEFAULT_CHANNELS = const(2)  # the AT-1104's acceleration and temperature outputs
 DEFAULT_OVERSAMPLE = const(1)
@@ -129,9 +143,96 @@ def frame_size(channels, n):
     return FRAME_OVERHEAD + 2 * channels * n
 
 
-def min_period_us(channels, oversample):
+def conversion_budget_us(dma):
+    """What CONF counts per ADC conversion and per sample: (us each, us per sample)."""
+    if dma:
+        return DMA_CONVERSION_BUDGET_US, DMA_SAMPLE_OVERHEAD_US
+    return CONVERSION_BUDGET_US, SAMPLE_OVERHEAD_US
+
+
+def min_period_us(channels, oversample, dma=False):
     """Shortest period CONF accepts for channels x oversample conversions per sample."""
-    return SAMPLE_OVERHEAD_US + channels * oversample * CONVERSION_BUDGET_US
+    each, overhead = conversion_budget_us(dma)
+    return overhead + channels * oversample * each
+
+
+def dma_plan(period_us, conversions):
+    """The ADC divider and the conversions per sample slot for the DMA path.
+
+    The ADC converts every ``cycles / 256`` clk_adc cycles (its DIV register holds that minus
+    256: 1 + INT + FRAC/256), round robin over the channels; a sample slot of *period_us* is
+    ``stride`` conversions, of which the first *conversions* (channels x oversample) are the
+    sample and the rest (when the divider cannot count a whole slot for one round) are never
+    read. The round count is the one whose divider comes closest to the exact period (exact
+    whenever 12288 x period / (conversions x rounds) is whole). Returns (cycles, stride,
+    error): the divider in 1/256 cycles, conversions per slot, and the slot's error in 1/256
+    cycles (the actual slot is period + error / 12288 us); None if the ADC cannot convert that
+    fast (under 2 us a conversion).
+    """
+    total = ADC_CYCLES_PER_US * 256 * period_us
+    most = conversions * ADC_MAX_CYCLES * 256
+    rounds = (total + most - 1) // most
+    best = None
+    for k in range(rounds, rounds + 16):
+        n = conversions * k
+        cycles = (total + n // 2) // n
+        if cycles < ADC_MIN_CYCLES * 256:
+            break
+        error = cycles * n - total
+        if best is None or abs(error) < abs(best[2]):
+            best = (cycles, n, error)
+            if error == 0:
+                break
+    return best
+
+
+@micropython.viper
+def dma_transfers(regs) -> int:
+    """Conversions the DMA channel has written since it started, modulo 2**30.
+
+    *regs*: the channel's registers (rp2.DMA.registers). Its TRANS_COUNT (word 2) counts down
+    from main.DMA_START_COUNT, a multiple of 2**30, and is reloaded with it each time it runs out, so
+    the count of transfers modulo 2**30 is minus the register's value: a small integer, no
+    allocation, and continuous across the reloads.
+    """
+    r = ptr32(regs)
+    return (0 - int(r[2])) & 0x3FFFFFFF
+
+
+@micropython.viper
+def mean_codes(src, dst, params):
+    """Samples from the DMA ring *src* (u16 codes, round robin) averaged into *dst* (bytes).
+
+    params (array "i"): [ring position of the first conversion, ring length - 1 (a power of
+    two minus one), offset in dst, samples, channels, oversample, conversions per slot]. The
+    ring holds channel 0, 1, .., 0, 1, .. in conversion order, so channel c's oversample
+    conversions of a sample are at c, c + channels, ..; their mean, rounded half up, is
+    written as u16 little-endian, channel 0 first: what the fallback's read_u16 loop gives.
+    Viper: a Python loop would cost the board tens of us per conversion.
+    """
+    s = ptr16(src)
+    d = ptr8(dst)
+    p = ptr32(params)
+    pos = int(p[0])
+    mask = int(p[1])
+    off = int(p[2])
+    samples = int(p[3])
+    channels = int(p[4])
+    oversample = int(p[5])
+    stride = int(p[6])
+    half = oversample >> 1
+    for _ in range(samples):
+        for c in range(channels):
+            acc = 0
+            i = pos + c
+            for _ in range(oversample):
+                acc += s[i & mask] & 0xFFF
+                i += channels
+            code = (acc + half) // oversample
+            d[off] = code & 0xFF
+            d[off + 1] = code >> 8
+            off += 2
+        pos = (pos + stride) & mask
 
 
 def encode_frame(seq, rows, bits=BITS, flags=0):
@@ -243,6 +344,14 @@ class FrameRing:
         self.wpos += self.sample_bytes
         self.fill += 1
         self._advance(1)
+        if self.fill == self.n:
+            self._close()
+
+    def commit_many(self, k):
+        """*k* samples written at once from claim()'s offset on (k <= n - fill: the DMA path)."""
+        self.wpos += k * self.sample_bytes
+        self.fill += k
+        self._advance(k)
         if self.fill == self.n:
             self._close()
 
@@ -359,8 +468,11 @@ def _positive_int(text):
     return int(text)
 
 
-def check_conf(period, channels, oversample):
-    """None if CONF period/channels/oversample (ints) can be used, else the error message."""
+def check_conf(period, channels, oversample, dma=False):
+    """None if CONF period/channels/oversample (ints) can be used, else the error message.
+
+    *dma*: the board samples through the DMA path (its limits are lower).
+    """
     if not 1 <= channels <= MAX_CHANNELS:
         return "channels must be 1..%d (ADC0..ADC%d on GP26..GP%d), got %d" % (
             MAX_CHANNELS,
@@ -373,7 +485,8 @@ def check_conf(period, channels, oversample):
             MAX_OVERSAMPLE,
             oversample,
         )
-    low = min_period_us(channels, oversample)
+    low = min_period_us(channels, oversample, dma)
+    each, overhead = conversion_budget_us(dma)
     allowed = "allowed %d..%d us for %d channel(s) x %d oversample" % (
         low,
         MAX_PERIOD_US,
@@ -389,8 +502,8 @@ def check_conf(period, channels, oversample):
             period,
             channels,
             oversample,
-            CONVERSION_BUDGET_US,
-            SAMPLE_OVERHEAD_US,
+            each,
+            overhead,
             allowed,
         )
     return None
@@ -401,9 +514,11 @@ class CommandHandler:
 
     State: the configuration (CONF) and whether the device streams (START .. STOP).
     While streaming, only STOP is accepted; the caller stops the frames before sending its OK.
+    *dma*: the board samples through the DMA path, so CONF allows its shorter periods.
     """
 
-    def __init__(self, serial, vendor=VENDOR, model=MODEL, version=FW_VERSION):
+    def __init__(self, serial, vendor=VENDOR, model=MODEL, version=FW_VERSION, dma=False):
+        self.dma = dma
         self.idn = "OK %s,%s,%s,%s" % (vendor, model, serial, version)
         self.period_us = DEFAULT_PERIOD_US
         self.channels = DEFAULT_CHANNELS
@@ -454,7 +569,7 @@ class CommandHandler:
                     usage,
                 )
             values.append(value)
-        problem = check_conf(values[0], values[1], values[2])
+        problem = check_conf(values[0], values[1], values[2], self.dma)
         if problem:
             return "ERR " + problem
         self.period_us, self.channels, self.oversample = values

@@ -4,6 +4,15 @@
 # and the USB serial link (the board's USB CDC port, i.e. sys.stdin/sys.stdout).
 # Copy this file and gyrolink.py to the board; MicroPython runs main.py at power-up.
 #
+# Two sampling paths, chosen at power-up:
+# - DMA (rp2.DMA exists: MicroPython >= 1.22 on the RP2040): the ADC free-runs in round robin
+#   over the channels, its clock divider setting the time of every conversion, and a DMA
+#   channel drains its FIFO into a ring in RAM (AdcDma). The loop below only averages the
+#   conversions into frames (viper), computes the CRC and writes; if it falls so far behind
+#   that the DMA is about to overwrite conversions not yet read, those sample slots are
+#   skipped and flagged, counted exactly from the DMA's own transfer count.
+# - Fallback (no rp2.DMA): the loop itself calls read_u16 at each sample's time slot (1.).
+#
 # One cooperative loop, Firmware.step(), does everything in small pieces:
 #   1. a sample, when the schedule says one is due (ticks_us, no drift: due += period);
 #      if the loop fell a whole period or more behind, the missed sample slots are skipped
@@ -13,7 +22,9 @@
 #   3. a pending answer line;
 #   4. command bytes, read without blocking (select.poll);
 #   5. the next 16 bytes of the CRC of the oldest complete frame (viper code).
-# So sampling waits at most one small piece of other work. Command bytes are also read before
+# So sampling waits at most one small piece of other work. On the DMA path 1. is: the samples
+# the DMA has completed, averaged into the frame being filled (at most DRAIN_CONVERSIONS a
+# step), followed by one piece of 2.-5. in the same step, and the CRC goes 256 bytes a step. Command bytes are also read before
 # a due sample once every COMMAND_POLL_US, so that STOP is answered in bounded time even when
 # sampling alone would fill the loop.
 #
@@ -29,6 +40,7 @@
 import gc
 import sys
 import time
+from array import array
 
 import gyrolink
 
@@ -44,6 +56,10 @@ except ImportError:
 
 ADC_PINS = (26, 27, 28)  # ADC0, ADC1, ADC2
 CRC_CHUNK = 16  # CRC bytes computed per step
+CRC_CHUNK_DMA = 256  # on the DMA path: no sample slot waits for it
+DRAIN_CONVERSIONS = 2048  # DMA path: conversions averaged into frames per step, at most
+TICKS_MASK = 0x3FFFFFFF  # conversion counts are kept modulo 2**30, as ticks are
+TICKS_HALF = 0x20000000
 WRITE_CHUNK = 64  # bytes written per step: one full-speed USB packet
 READ_CHUNK = 8  # command bytes read per step
 COMMAND_POLL_US = 2000  # while streaming, command bytes are read at least this often
@@ -53,6 +69,96 @@ IDLE_WAIT_MS = 10  # not streaming and nothing to do: wait this long for a comma
 def serial_number(uid):
     """The board's unique id (machine.unique_id(), 8 bytes on the RP2040) as hex."""
     return "".join("%02X" % byte for byte in uid)
+
+
+# --- the DMA path on the board: RP2040 datasheet section 4.9 (ADC), 2.5 (DMA) --------------
+ADC_BASE = 0x4004C000
+ADC_CS = ADC_BASE  # EN 0, START_MANY 3, READY 8, AINSEL 14:12, RROBIN 20:16
+ADC_FCS = ADC_BASE + 0x08  # EN 0, DREQ_EN 3, EMPTY 8, UNDER 10, OVER 11 (write 1 clears), THRESH 27:24
+ADC_FIFO = ADC_BASE + 0x0C
+ADC_DIV = ADC_BASE + 0x10  # conversion every 1 + INT + FRAC/256 cycles: INT 23:8, FRAC 7:0
+DMA_CHAN_ABORT = 0x50000444
+DREQ_ADC = 36  # the ADC's transfer request (RP2040; RP2350's is 48)
+DMA_START_COUNT = 0xC0000000  # 3 * 2**30: modulo 2**30 the transfer count stays continuous
+DMA_RING_BYTES = 16384  # 8192 conversions: 16 ms at the ADC's fastest, more at any CONF rate
+DMA_RING_BITS = 14
+AL1_TRANS_COUNT_TRIG = 7  # register word that reloads the count and restarts the channel
+
+
+class AdcDma:
+    """The RP2040's ADC free-running in round robin, its FIFO drained by DMA into a ring.
+
+    Channel A moves each conversion (16 bits) from the ADC's FIFO into a ring of
+    DMA_RING_BYTES, the write address wrapping (the ring is aligned to its size); when its
+    count runs out (2**32 - 2**30 transfers: 3.4 days at 2 us a conversion) it chains to
+    channel B, which writes DMA_START_COUNT into A's count-and-trigger register, so A carries
+    on where it was: no CPU, no gap. Conversion j since start() is at ring[j % ring_len].
+    The interface Firmware uses (the tests' FakeAdcDma has the same): ring, ring_len,
+    start(channels, cycles), written(), stop().
+    """
+
+    def __init__(self, rp2, machine_module):
+        import uctypes
+
+        self.mem32 = machine_module.mem32
+        raw = bytearray(2 * DMA_RING_BYTES)  # an aligned window of half of it is the ring
+        offset = (-uctypes.addressof(raw)) & (DMA_RING_BYTES - 1)
+        self.raw = raw
+        self.ring = memoryview(raw)[offset : offset + DMA_RING_BYTES]
+        self.ring_len = DMA_RING_BYTES // 2
+        self.a = rp2.DMA()
+        self.b = rp2.DMA()
+        self.regs = self.a.registers
+        self.reload = array("I", [DMA_START_COUNT])
+        self.b.config(
+            read=self.reload,
+            write=self.a.registers[AL1_TRANS_COUNT_TRIG : AL1_TRANS_COUNT_TRIG + 1],
+            count=1,
+            ctrl=self.b.pack_ctrl(size=2, inc_read=False, inc_write=False),
+        )
+        self.ctrl = self.a.pack_ctrl(
+            size=1,
+            inc_read=False,
+            inc_write=True,
+            ring_size=DMA_RING_BITS,
+            ring_sel=True,
+            treq_sel=DREQ_ADC,
+            chain_to=self.b.channel,
+            high_pri=True,
+        )
+
+    def _idle_adc(self):
+        mem32 = self.mem32
+        mem32[ADC_CS] = 1  # enabled, one-shot: what machine.ADC.read_u16 expects
+        for _ in range(1000):
+            if mem32[ADC_CS] & 0x100:  # READY: the conversion in progress has finished
+                break
+        mem32[ADC_FCS] = 0xC00  # FIFO off, sticky flags cleared
+        for _ in range(8):
+            if mem32[ADC_FCS] & 0x100:  # EMPTY
+                break
+            mem32[ADC_FIFO]
+
+    def start(self, channels, cycles):
+        """Conversions every cycles/256 ADC cycles, round robin over ADC0..channels-1."""
+        self.stop()
+        mem32 = self.mem32
+        mem32[ADC_FCS] = 1 | 8 | (1 << 24) | 0xC00  # FIFO on, DREQ at 1 entry, flags cleared
+        mem32[ADC_DIV] = cycles - 256
+        self.a.config(read=ADC_FIFO, write=self.ring, count=DMA_START_COUNT, ctrl=self.ctrl, trigger=True)
+        mask = (1 << channels) - 1
+        mem32[ADC_CS] = 1 | 8 | (mask << 16)  # EN, START_MANY, RROBIN; AINSEL 0 comes first
+
+    def written(self):
+        return gyrolink.dma_transfers(self.regs)
+
+    def stop(self):
+        self._idle_adc()
+        self.mem32[DMA_CHAN_ABORT] = (1 << self.a.channel) | (1 << self.b.channel)
+        for _ in range(1000):
+            if not self.mem32[DMA_CHAN_ABORT]:
+                break
+        self.mem32[ADC_DIV] = 0
 
 
 class UsbIO:
@@ -90,15 +196,17 @@ class Firmware:
     clock: ticks_us(), ticks_diff(a, b), ticks_add(t, d) with MicroPython's semantics.
     serial: the serial number *IDN? reports. ring: a gyrolink.FrameRing (the sample buffer).
     led: an object with value(v), lit while streaming, or None. collect: gc.collect.
+    source: an AdcDma (the DMA path) or None (the fallback: adcs read at each time slot).
     """
 
-    def __init__(self, adcs, io, clock, serial, ring=None, led=None, collect=gc.collect):
+    def __init__(self, adcs, io, clock, serial, ring=None, led=None, collect=gc.collect, source=None):
         self.adcs = adcs
+        self.source = source
         self.io = io
         self._ticks_us = clock.ticks_us
         self._ticks_diff = clock.ticks_diff
         self._ticks_add = clock.ticks_add
-        self.handler = gyrolink.CommandHandler(serial)
+        self.handler = gyrolink.CommandHandler(serial, dma=source is not None)
         self.lines = gyrolink.LineReader()
         self.ring = ring if ring is not None else gyrolink.FrameRing()
         self.led = led
@@ -115,6 +223,14 @@ class Firmware:
         self.tx_frame = False  # the write in progress is a frame (release its slot after)
         self.answer = None  # answer line waiting to be written
         self.crc_busy = False  # ring.begin() done, CRC of the oldest frame in progress
+        self.crc_chunk = CRC_CHUNK_DMA if source is not None else CRC_CHUNK
+        # The DMA path: conversions read so far (mod 2**30), conversions per sample slot, and
+        # mean_codes' parameters, preallocated (the streaming path allocates nothing).
+        self.consumed = 0
+        self.stride = 1
+        self.conversions = 1
+        self.batch = 1
+        self.params = array("i", [0] * 7)
         if led is not None:
             led.value(0)
 
@@ -136,6 +252,11 @@ class Firmware:
                 self.poll_due = self._ticks_add(now, COMMAND_POLL_US)
                 if self._commands():
                     return True
+            if self.source is not None:
+                drained = self._drain()  # then one piece of the other work, in this step
+                if self._other_work():
+                    return True
+                return drained
             late = self._ticks_diff(now, self.due)
             if late >= 0:
                 period = self.period
@@ -150,6 +271,10 @@ class Firmware:
                     return True
                 # Behind: a sample would be due at every step, so one piece of the other work
                 # follows each one, or frames and answers would never go out (a livelock).
+        return self._other_work()
+
+    def _other_work(self):
+        """One piece of the work besides sampling: write, answer, read commands, or CRC."""
         if self.tx_len:
             return self._push()
         if self.answer is not None:
@@ -164,7 +289,7 @@ class Firmware:
             if not self.crc_busy:
                 ring.begin()
                 self.crc_busy = True
-            if ring.crc_step(CRC_CHUNK):
+            if ring.crc_step(self.crc_chunk):
                 self.crc_busy = False
                 self._send(ring.mem, ring.tx_offset, ring.tx_size, True)
             return True
@@ -195,6 +320,52 @@ class Firmware:
                 mem[off + 1] = code >> 8
                 off += 2
         ring.commit()
+
+    def _drain(self):
+        """DMA path: the sample slots the DMA has completed, averaged into the open frame.
+
+        A slot whose conversions the DMA is about to overwrite (more than 3/4 of the ring
+        behind) is skipped and flagged, as is a batch the DMA overtook while it was being read:
+        no sample goes out that might mix two laps of the ring. True if anything was done.
+        """
+        source = self.source
+        ring = self.ring
+        stride = self.stride
+        lag = ((source.written() - self.consumed + TICKS_HALF) & TICKS_MASK) - TICKS_HALF
+        limit = source.ring_len - (source.ring_len >> 2)
+        skipped = False
+        if lag > limit:  # overrun: these slots' conversions are being overwritten
+            k = (lag - limit + stride - 1) // stride
+            ring.skip(k)
+            self.consumed = (self.consumed + k * stride) & TICKS_MASK
+            lag -= k * stride
+            skipped = True
+        if lag < self.conversions:
+            return skipped
+        avail = (lag - self.conversions) // stride + 1
+        off = ring.claim()
+        if off < 0:  # the frame buffer is full (the host is not reading): these slots are lost
+            if avail > 1:
+                ring.skip(avail - 1)  # claim() has counted the first
+            self.consumed = (self.consumed + avail * stride) & TICKS_MASK
+            return True
+        m = ring.n - ring.fill
+        if m > avail:
+            m = avail
+        if m > self.batch:
+            m = self.batch
+        params = self.params
+        start = self.consumed
+        params[0] = start & (source.ring_len - 1)
+        params[2] = off
+        params[3] = m
+        gyrolink.mean_codes(source.ring, ring.mem, params)
+        self.consumed = (start + m * stride) & TICKS_MASK
+        if ((source.written() - start) & TICKS_MASK) > source.ring_len:
+            ring.skip(m)  # the DMA overtook the read: these samples may mix two laps
+        else:
+            ring.commit_many(m)
+        return True
 
     def _send(self, buf, off, n, frame):
         self.tx_buf = buf
@@ -252,9 +423,23 @@ class Firmware:
         self.ring.setup(handler.channels, gyrolink.frame_samples(self.period))
         self.reads = [adc.read_u16 for adc in self.adcs[: handler.channels]]
         self.crc_busy = False
+        source = self.source
+        if source is not None:
+            conversions = handler.channels * handler.oversample
+            cycles, self.stride, _ = gyrolink.dma_plan(self.period, conversions)
+            self.conversions = conversions
+            self.batch = DRAIN_CONVERSIONS // conversions or 1
+            params = self.params
+            params[1] = source.ring_len - 1
+            params[4] = handler.channels
+            params[5] = handler.oversample
+            params[6] = self.stride
+            self.consumed = 0
         self.collect()  # start with a clean heap; streaming itself allocates nothing
         if self.led is not None:
             self.led.value(1)
+        if source is not None:
+            source.start(handler.channels, cycles)
         self.due = self._ticks_us()
         self.poll_due = self._ticks_add(self.due, COMMAND_POLL_US)
         self.streaming = True
@@ -263,6 +448,8 @@ class Firmware:
         # The frame being written, if any, is finished before the OK (nothing is left half
         # sent); frames not yet sent are dropped (the host discards everything up to the OK).
         self.streaming = False
+        if self.source is not None:
+            self.source.stop()
         self.ring.reset()
         self.tx_frame = False  # a frame being written is finished from memory, its slot gone
         self.crc_busy = False
@@ -270,8 +457,24 @@ class Firmware:
             self.led.value(0)
 
 
-def make_firmware(io=None, clock=None, ring=None, collect=gc.collect):
-    """The firmware on the board's ADC pins (machine may be a stand-in, for tests)."""
+def dma_source():
+    """An AdcDma when this MicroPython has rp2.DMA (1.22 and later) and two free DMA channels,
+    else None: the fallback path."""
+    try:
+        import rp2
+
+        rp2.DMA  # noqa: B018 -- the test for the class itself
+    except (ImportError, AttributeError):
+        return None
+    try:
+        return AdcDma(rp2, machine)
+    except (OSError, ValueError, RuntimeError):  # no free DMA channel
+        return None
+
+
+def make_firmware(io=None, clock=None, ring=None, collect=gc.collect, source=None):
+    """The firmware on the board's ADC pins (machine may be a stand-in, for tests); the DMA
+    path when *source* is given or dma_source() finds rp2.DMA."""
     adcs = [machine.ADC(machine.Pin(pin)) for pin in ADC_PINS]
     try:
         led = machine.Pin("LED", machine.Pin.OUT)
@@ -285,6 +488,7 @@ def make_firmware(io=None, clock=None, ring=None, collect=gc.collect):
         ring=ring,
         led=led,
         collect=collect,
+        source=source if source is not None else dma_source(),
     )
 
 

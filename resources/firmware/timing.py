@@ -3,10 +3,12 @@
 #     mpremote connect /dev/ttyACM0 cp gyrolink.py main.py : + run timing.py
 #
 # It runs the firmware's own loop (main.Firmware) on the real ADC with a link that throws the
-# frames away (the USB writes' own cost is not in these figures), at shorter and shorter sample
-# periods, and prints for each channel count and oversampling the fastest period at which the
-# loop lost under 0.1 % of its sample slots and answered STOP within 100 ms, after checking the
-# shortest periods CONF accepts (check()). About 15 minutes.
+# frames away (the USB writes' own cost is not in these figures), on both sampling paths: the
+# DMA path (when this MicroPython has rp2.DMA) and the fallback. For each it first checks the
+# shortest periods CONF accepts (check(): ten trials each, the median and worst share of slots
+# lost, STOP's answer time), then prints for each channel count and oversampling the fastest
+# period at which the loop lost under 0.1 % of its sample slots and answered STOP within
+# 100 ms (report()). About 30 minutes.
 # Send the printed table to the Gyrosoft maintainers: it replaces the README's modelled figures.
 #
 # The project's benchmark (benchmarks/bench_firmware_model.py) runs the same code under
@@ -101,6 +103,34 @@ class SlowedClock:
         return self.now
 
 
+class ModelDma:
+    """The DMA path's hardware in the model: conversions every cycles/256 ADC cycles of board
+    time, whatever the interpreter does meanwhile (main.AdcDma's interface). The ring's
+    contents stay zero: what the model measures is the loop's time, not the codes. written()
+    reads the model clock's last reading rather than taking a new one (on the board it is one
+    register read in viper), so it sees the DMA's progress up to one step late, which makes the
+    model lose slots sooner, not later.
+    """
+
+    def __init__(self, clock, ring_len=8192):
+        self.clock = clock
+        self.ring_len = ring_len
+        self.ring = bytearray(2 * ring_len)
+        self.cycles = 256
+        self.t0 = 0
+
+    def start(self, channels, cycles):
+        self.cycles = cycles
+        self.t0 = self.clock.now
+
+    def written(self):
+        elapsed = self.clock.ticks_diff(self.clock.now, self.t0)
+        return (elapsed * 12288 // self.cycles) & 0x3FFFFFFF
+
+    def stop(self):
+        pass
+
+
 class ModelADC:
     """The ADC in the model: read_u16 is a C function taking no argument, as the board's bound
     C method is (gc.isenabled, whose True reads as code 0). The board's 2 us conversion is not
@@ -110,12 +140,14 @@ class ModelADC:
         self.read_u16 = gc.isenabled
 
 
-def trial(clock, adcs, period, channels, oversample, duration_us=TRIAL_US):
-    """Stream for *duration_us* at this setting: (slots, lost slots, STOP's answer time in us)."""
+def trial(clock, adcs, period, channels, oversample, duration_us=TRIAL_US, source=None):
+    """Stream for *duration_us* at this setting: (slots, lost slots, STOP's answer time in us).
+
+    *source*: the DMA path's hardware (main.AdcDma, or ModelDma), or None: the fallback."""
     link = NullLink()
     if hasattr(clock, "clamp"):  # the model: a step's legitimate cost grows with the conversions
-        clock.clamp = 10 + channels * oversample // 2
-    fw = firmware.Firmware(adcs, link, clock, "TIMING", collect=gc.collect)
+        clock.clamp = 20 if source is not None else 10 + channels * oversample // 2
+    fw = firmware.Firmware(adcs, link, clock, "TIMING", collect=gc.collect, source=source)
     handler = fw.handler
     handler.period_us, handler.channels, handler.oversample = period, channels, oversample
     link.push(b"START\n")
@@ -133,19 +165,21 @@ def trial(clock, adcs, period, channels, oversample, duration_us=TRIAL_US):
     return slots, lost, clock.ticks_diff(clock.ticks_us(), asked)
 
 
-def fastest(clock, adcs, channels, oversample, duration_us=TRIAL_US):
+def fastest(clock, adcs, channels, oversample, duration_us=TRIAL_US, source=None):
     """The shortest period losing under 0.1 % of slots with STOP answered within 100 ms.
 
     Steps of 25 % up to the first period that passes, then 3 % steps from the one below it.
     """
 
     def passes(period):
-        slots, lost, stop_us = trial(clock, adcs, period, channels, oversample, duration_us)
+        slots, lost, stop_us = trial(clock, adcs, period, channels, oversample, duration_us, source)
         if lost * 1000000 < LOSS_LIMIT_PPM * slots and stop_us < STOP_LIMIT_US:
             return period, slots, lost, stop_us
         return None
 
     period = 50 + 5 * channels * oversample
+    if source is not None:  # the ADC's own limit: 2 us a conversion
+        period = 10 + 2 * channels * oversample
     below = period
     while period < 100000 and passes(period) is None:
         below = period
@@ -159,40 +193,54 @@ def fastest(clock, adcs, channels, oversample, duration_us=TRIAL_US):
     return None
 
 
-def report(clock, adcs, configs=CONFIGS, duration_us=TRIAL_US):
-    print("channels oversample fastest_us slots lost stop_ms")
+def path_name(source):
+    return "fallback" if source is None else "dma"
+
+
+def report(clock, adcs, configs=CONFIGS, duration_us=TRIAL_US, source=None):
+    print("path channels oversample fastest_us slots lost stop_ms")
+    name = path_name(source)
     for channels, oversample in configs:
-        found = fastest(clock, adcs, channels, oversample, duration_us)
+        found = fastest(clock, adcs, channels, oversample, duration_us, source)
         if found is None:
-            print("%d %d none" % (channels, oversample))
+            print("%s %d %d none" % (name, channels, oversample))
         else:
             period, slots, lost, stop_us = found
-            print("%d %d %d %d %d %.1f" % (channels, oversample, period, slots, lost, stop_us / 1000))
+            row = (name, channels, oversample, period, slots, lost, stop_us / 1000)
+            print("%s %d %d %d %d %d %.1f" % row)
 
 
-def check(clock, adcs, configs=CONFIGS, duration_us=10 * TRIAL_US, repeat=3):
+def check(clock, adcs, configs=CONFIGS, duration_us=2 * TRIAL_US, source=None, repeat=10, limits=None):
     """At the shortest period CONF accepts, for each setting, *repeat* trials: the median and the
-    largest share of slots lost, and the longest time STOP took to be answered."""
-    print("channels oversample min_period_us slots lost_pct_median lost_pct_max stop_ms_max")
+    largest share of slots lost, and the longest time STOP took to be answered.
+
+    *limits*: (us per sample, us per conversion) to try instead of CONF's (the benchmark's
+    --limits, for choosing them)."""
+    print("path channels oversample min_period_us slots lost_pct_median lost_pct_max stop_ms_max")
+    name = path_name(source)
     for channels, oversample in configs:
-        period = gyrolink.min_period_us(channels, oversample)
+        if limits is None:
+            period = gyrolink.min_period_us(channels, oversample, source is not None)
+        else:
+            period = limits[0] + channels * oversample * limits[1]
         shares = []
         stop_max = 0
         for _ in range(repeat):
-            slots, lost, stop_us = trial(clock, adcs, period, channels, oversample, duration_us)
+            slots, lost, stop_us = trial(clock, adcs, period, channels, oversample, duration_us, source)
             shares.append(lost * 100.0 / slots)
             stop_max = max(stop_max, stop_us)
         shares.sort()
         median = shares[len(shares) // 2]
-        row = (channels, oversample, period, slots, median, shares[-1], stop_max / 1000)
-        print("%d %d %d %d %.3f %.3f %.1f" % row)
+        row = (name, channels, oversample, period, slots, median, shares[-1], stop_max / 1000)
+        print("%s %d %d %d %d %.3f %.3f %.1f" % row)
 
 
-def model(factor, configs=CONFIGS, duration_us=TRIAL_US, what=report):
+def model(factor, configs=CONFIGS, duration_us=TRIAL_US, what=report, dma=False, **options):
     """The slowed-clock model (MicroPython's Unix port): *what* (report or check) on a clock
-    *factor* times slower than this machine's."""
+    *factor* times slower than this machine's, on the DMA path (ModelDma) or the fallback."""
     clock = SlowedClock(factor)
-    what(clock, [ModelADC() for _ in range(3)], configs, duration_us)
+    source = ModelDma(clock) if dma else None
+    what(clock, [ModelADC() for _ in range(3)], configs, duration_us, source, **options)
     print("clamped %d" % clock.clamped)
 
 
@@ -201,6 +249,12 @@ def board():
 
     adcs = [machine.ADC(machine.Pin(pin)) for pin in firmware.ADC_PINS]
     print("Gyrosoft firmware %s, timing on %s" % (gyrolink.FW_VERSION, sys.platform))
+    source = firmware.dma_source()
+    if source is None:
+        print("no rp2.DMA in this MicroPython (1.22 or later has it): the fallback path only")
+    else:
+        check(time, adcs, source=source)
+        report(time, adcs, source=source)
     check(time, adcs)
     report(time, adcs)
 
