@@ -306,10 +306,10 @@ def conf_errors():
         ("CONF 1000 4 1", ["channels must be 1..3", "got 4"]),
         ("CONF 1000 2 0", ["oversample must be 1..64", "got 0"]),
         ("CONF 1000 2 65", ["oversample must be 1..64", "got 65"]),
-        ("CONF 0 1 1", ["too short", "allowed 1475..60000000 us for 1 channel(s) x 1 oversample"]),
-        ("CONF 1000 3 64", ["too short for 3 x 64 ADC conversions", "allowed 15800..60000000 us"]),
-        (f"CONF {lo31 - 1} 3 1", ["75 us each + 1400 us per sample", f"allowed {lo31}..60000000 us"]),
-        ("CONF 60000001 1 1", ["too long", "allowed 1475..60000000 us"]),
+        ("CONF 0 1 1", ["too short", "allowed 1690..60000000 us for 1 channel(s) x 1 oversample"]),
+        ("CONF 1000 3 64", ["too short for 3 x 64 ADC conversions", "allowed 18880..60000000 us"]),
+        (f"CONF {lo31 - 1} 3 1", ["90 us each + 1600 us per sample", f"allowed {lo31}..60000000 us"]),
+        ("CONF 60000001 1 1", ["too long", "allowed 1690..60000000 us"]),
     ]
 
 
@@ -338,11 +338,14 @@ def test_the_limits_are_the_modelled_ones_with_the_readmes_figures():
     for channels in (1, 2, 3):
         for oversample in range(1, 65):
             # per sample, then per conversion: above the slowed-clock model's fastest periods
-            assert gyrolink.min_period_us(channels, oversample) == 1400 + channels * oversample * 75
-    # the fastest configurations, as the README states them
-    assert [gyrolink.min_period_us(c, 1) for c in (1, 2, 3)] == [1475, 1550, 1625]
+            assert gyrolink.min_period_us(channels, oversample) == 1600 + channels * oversample * 90
+            assert gyrolink.min_period_us(channels, oversample, True) == 100 + channels * oversample * 4
+    # the fastest configurations, as the README states them: the fallback, then the DMA path
+    assert [gyrolink.min_period_us(c, 1) for c in (1, 2, 3)] == [1690, 1780, 1870]
     table = [[gyrolink.min_period_us(c, o) for o in (1, 4, 16, 64)] for c in (1, 2, 3)]
-    assert table == [[1475, 1700, 2600, 6200], [1550, 2000, 3800, 11000], [1625, 2300, 5000, 15800]]
+    assert table == [[1690, 1960, 3040, 7360], [1780, 2320, 4480, 13120], [1870, 2680, 5920, 18880]]
+    table = [[gyrolink.min_period_us(c, o, True) for o in (1, 4, 16, 64)] for c in (1, 2, 3)]
+    assert table == [[104, 116, 164, 356], [108, 132, 228, 612], [112, 148, 292, 868]]
 
 
 @pytest.mark.parametrize(
@@ -356,7 +359,7 @@ def test_a_frame_covers_about_10_ms(period, n):
 # --- streaming ----------------------------------------------------------------------------------
 @pytest.mark.parametrize(
     ("period", "channels", "oversample", "periods"),
-    [(1475, 1, 1, 60), (2000, 2, 4, 60), (15800, 3, 64, 20), (10000, 3, 1, 25), (1625, 3, 1, 60)],
+    [(1690, 1, 1, 60), (2320, 2, 4, 60), (18880, 3, 64, 20), (10000, 3, 1, 25), (1870, 3, 1, 60)],
 )
 def test_streamed_codes_equal_the_adc_readings_sample_for_sample(rig, period, channels, oversample, periods):
     assert rig.command(f"CONF {period} {channels} {oversample}") == b"OK\n"
@@ -426,16 +429,16 @@ def test_only_stop_is_accepted_while_streaming(rig):
 
 def test_partial_writes_keep_the_frames_whole(rig):
     rig.io.max_write = 5
-    assert rig.command("CONF 2000 3 2") == b"OK\n"
+    assert rig.command("CONF 2500 3 2") == b"OK\n"
     rig.start()
-    rig.run(200, 2000)
+    rig.run(200, 2500)
     rig.io.input += b"STOP\n"
     rig.settle()
     frame_bytes = split_stream(rig.io.take())
     counters, frames, placed = decode(frame_bytes)
     assert_exact_frames(frame_bytes, frames)
     assert counters.samples_lost == 0
-    assert assert_codes(rig, frames, placed, 2000, 3, 2) == 200 // 5 * 5
+    assert assert_codes(rig, frames, placed, 2500, 3, 2) == 200 // 4 * 4
 
 
 def test_buffer_overflow_is_an_exact_seq_gap_with_flags_bit_0(monkeypatch):

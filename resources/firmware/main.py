@@ -22,11 +22,11 @@
 #   3. a pending answer line;
 #   4. command bytes, read without blocking (select.poll);
 #   5. the next 16 bytes of the CRC of the oldest complete frame (viper code).
-# So sampling waits at most one small piece of other work. On the DMA path 1. is: the samples
-# the DMA has completed, averaged into the frame being filled (at most DRAIN_CONVERSIONS a
-# step), followed by one piece of 2.-5. in the same step, and the CRC goes 256 bytes a step. Command bytes are also read before
+# So sampling waits at most one small piece of other work. Command bytes are also read before
 # a due sample once every COMMAND_POLL_US, so that STOP is answered in bounded time even when
-# sampling alone would fill the loop.
+# sampling alone would fill the loop. On the DMA path 1. is: the samples the DMA has completed,
+# averaged into the frame being filled (at most DRAIN_CONVERSIONS a step), followed by one
+# piece of 2.-5. in the same step, and the CRC goes 256 bytes a step.
 #
 # Why not machine.Timer: on the rp2 port its callback is a scheduled (soft) callback, run
 # by the same interpreter loop, so it is no more punctual; and a callback that cannot be
