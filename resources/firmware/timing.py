@@ -62,6 +62,9 @@ class SlowedClock:
 
     ticks_diff and ticks_add are MicroPython's own (C, as on the board); ticks_us is Python
     here, so its own measured cost is taken off each reading (on the board it is a C call).
+    The model's ticks never wrap: on the Unix port ticks_diff and ticks_add work modulo 2**62,
+    not the board's 2**30, so a model clock wrapping at 2**30 (as it once did, every 18 minutes
+    of board time, across the trials of one run) would jump back by 2**30 us in their eyes.
     A gap between two readings longer than *clamp_us* real microseconds is the host's OS
     pre-empting the model (trial() sets it above what one step costs): it counts as long as
     the gap before it, and is counted in ``clamped``.
@@ -78,10 +81,13 @@ class SlowedClock:
         self.rest = 0  # ns carried between readings
         self.previous = 0  # the last gap that was not clamped, in real us
         self.last = time.ticks_us()
-        start = time.ticks_us()
-        for _ in range(10000):
-            self.ticks_us()
-        self.own = time.ticks_diff(time.ticks_us(), start) * 1000 // 10000  # ns per call
+        best = 1 << 30  # ns per call: the fastest of 20 batches, so that a pre-emption of
+        for _ in range(20):  # the calibration does not inflate it (that would make the model fast)
+            start = time.ticks_us()
+            for _ in range(500):
+                self.ticks_us()
+            best = min(best, time.ticks_diff(time.ticks_us(), start) * 1000 // 500)
+        self.own = best
         self.now = 0
         self.clamped = 0
         self.rest = 0
@@ -99,7 +105,7 @@ class SlowedClock:
             self.rest = rest
             return self.now
         self.rest = rest % 1000
-        self.now = (self.now + (rest // 1000) * self.factor) & 0x3FFFFFFF
+        self.now += (rest // 1000) * self.factor
         return self.now
 
 
@@ -124,7 +130,7 @@ class ModelDma:
         self.t0 = self.clock.now
 
     def written(self):
-        elapsed = self.clock.ticks_diff(self.clock.now, self.t0)
+        elapsed = self.clock.now - self.t0  # the model's ticks never wrap (SlowedClock)
         return (elapsed * 12288 // self.cycles) & 0x3FFFFFFF
 
     def stop(self):
@@ -241,7 +247,7 @@ def model(factor, configs=CONFIGS, duration_us=TRIAL_US, what=report, dma=False,
     clock = SlowedClock(factor)
     source = ModelDma(clock) if dma else None
     what(clock, [ModelADC() for _ in range(3)], configs, duration_us, source, **options)
-    print("clamped %d" % clock.clamped)
+    print("clamped %d, ticks_us's own cost %d ns" % (clock.clamped, clock.own))
 
 
 def board():
