@@ -226,12 +226,12 @@ def test_a_read_the_dma_overtook_is_dropped_not_sent(firmware_main):
     bench.command(b"CONF 200 2 1")
     bench.command(b"START")
     bench.run(100, 200)
-    source.calls = 1
+    source.calls = 0  # the next call (the count before the read) is 1, the check after it 2
     source.hold_up = True
     bench.clock.advance(2000)
     bench.fw.step()  # reads 10 slots; the DMA overtakes them meanwhile
     source.hold_up = False
-    assert bench.fw.ring.lost_total >= 10
+    assert source.calls == 2 and bench.fw.ring.lost_total == 10
     bench.run(100, 200)
     lost = bench.fw.ring.lost_total
     counters, frames, received = bench.stop_and_decode(2, 1, 200)  # every code checked

@@ -132,6 +132,29 @@ def test_the_heap_lock_catches_an_allocation():
     assert done.returncode == 1 and "heap is locked" in done.stdout + done.stderr
 
 
+@needs_micropython
+@pytest.mark.parametrize("dma", [True, False])
+def test_the_timing_script_runs_both_paths_in_the_slowed_clock_model(dma):
+    """timing.check, as benchmarks/bench_firmware_model.py and a board run it, on one setting:
+    a row per setting naming the path, at CONF's shortest period for that path."""
+    script = (
+        "import timing\n"
+        f"timing.model(163, configs=((2, 4),), duration_us=200000, what=timing.check, dma={dma}, repeat=2)\n"
+    )
+    env = {**os.environ, "MICROPYPATH": str(FIRMWARE)}
+    done = subprocess.run([MICROPYTHON, "-c", script], env=env, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert lines[0].split() == [
+        "path", "channels", "oversample", "min_period_us", "slots",
+        "lost_pct_median", "lost_pct_max", "stop_ms_max",
+    ]  # fmt: skip
+    row = lines[1].split()
+    assert row[:4] == ["dma" if dma else "fallback", "2", "4", str(gyrolink.min_period_us(2, 4, dma))]
+    assert int(row[4]) > 0  # slots streamed, in board time
+    assert lines[2].startswith("clamped ")
+
+
 @needs_mpy_cross
 @pytest.mark.parametrize("name", FIRMWARE_FILES)
 def test_mpy_cross_compiles_each_firmware_file_for_the_rp2040(tmp_path, name):

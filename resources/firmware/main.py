@@ -54,6 +54,11 @@ try:
 except ImportError:
     select = None
 
+try:
+    import uctypes  # the DMA ring's address, for its alignment
+except ImportError:
+    uctypes = None
+
 ADC_PINS = (26, 27, 28)  # ADC0, ADC1, ADC2
 CRC_CHUNK = 16  # CRC bytes computed per step
 CRC_CHUNK_DMA = 256  # on the DMA path: no sample slot waits for it
@@ -98,8 +103,6 @@ class AdcDma:
     """
 
     def __init__(self, rp2, machine_module):
-        import uctypes
-
         self.mem32 = machine_module.mem32
         raw = bytearray(2 * DMA_RING_BYTES)  # an aligned window of half of it is the ring
         offset = (-uctypes.addressof(raw)) & (DMA_RING_BYTES - 1)
