@@ -420,6 +420,7 @@ def test_with_rp2_dma_the_board_programs_the_adc_and_two_chained_channels(monkey
         fw.step()
     assert mem[0x4004C000] == 1 and mem[0x4004C010] == 0  # one-shot again, for read_u16
     assert mem[0x50000444] == (1 << a.channel) | (1 << b.channel)  # both channels aborted
+    assert a.ctrl == {**fw.source.ctrl, "chain_to": a.channel}  # unchained first: B stays still
 
 
 @pytest.mark.parametrize("rp2", [None, "no channel"])

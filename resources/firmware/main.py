@@ -95,7 +95,7 @@ class AdcDma:
 
     Channel A moves each conversion (16 bits) from the ADC's FIFO into a ring of
     DMA_RING_BYTES, the write address wrapping (the ring is aligned to its size); when its
-    count runs out (2**32 - 2**30 transfers: 3.4 days at 2 us a conversion) it chains to
+    count runs out (3 * 2**30 transfers: 1.8 hours at 2 us a conversion) it chains to
     channel B, which writes DMA_START_COUNT into A's count-and-trigger register, so A carries
     on where it was: no CPU, no gap. Conversion j since start() is at ring[j % ring_len].
     The interface Firmware uses (the tests' FakeAdcDma has the same): ring, ring_len,
@@ -129,6 +129,18 @@ class AdcDma:
             chain_to=self.b.channel,
             high_pri=True,
         )
+        # The same, chained to nothing: set before an abort, so that aborting A cannot set off
+        # B, which would restart A (the RP2040's errata warn of an abort triggering the chain).
+        self.unchained = self.a.pack_ctrl(
+            size=1,
+            inc_read=False,
+            inc_write=True,
+            ring_size=DMA_RING_BITS,
+            ring_sel=True,
+            treq_sel=DREQ_ADC,
+            chain_to=self.a.channel,
+            high_pri=True,
+        )
 
     def _idle_adc(self):
         mem32 = self.mem32
@@ -157,6 +169,7 @@ class AdcDma:
 
     def stop(self):
         self._idle_adc()
+        self.a.ctrl = self.unchained
         self.mem32[DMA_CHAN_ABORT] = (1 << self.a.channel) | (1 << self.b.channel)
         for _ in range(1000):
             if not self.mem32[DMA_CHAN_ABORT]:

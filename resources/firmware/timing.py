@@ -114,8 +114,9 @@ class ModelDma:
     time, whatever the interpreter does meanwhile (main.AdcDma's interface). The ring's
     contents stay zero: what the model measures is the loop's time, not the codes. written()
     reads the model clock's last reading rather than taking a new one (on the board it is one
-    register read in viper), so it sees the DMA's progress up to one step late, which makes the
-    model lose slots sooner, not later.
+    register read in viper, cheaper than a Python clock reading here), so it sees the DMA's
+    progress up to one step late: tens of us of board time, against the 3/4 of a ring (12 ms at
+    the ADC's fastest) a slot may fall behind before it is lost.
     """
 
     def __init__(self, clock, ring_len=8192):
