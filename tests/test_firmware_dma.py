@@ -382,6 +382,7 @@ def test_with_rp2_dma_the_board_programs_the_adc_and_two_chained_channels(monkey
     rp2 = fake_rp2()
     machine = board_modules(monkeypatch, rp2)
     main = load("main")
+    main.CHIP = "Raspberry Pi Pico with RP2040"
     fw = main.make_firmware(io=standins.FakeIO(), clock=standins.FakeClock(), collect=lambda: None)
     assert isinstance(fw.source, main.AdcDma) and fw.handler.dma
     a, b = rp2.channels
@@ -423,9 +424,17 @@ def test_with_rp2_dma_the_board_programs_the_adc_and_two_chained_channels(monkey
     assert a.ctrl == {**fw.source.ctrl, "chain_to": a.channel}  # unchained first: B stays still
 
 
-@pytest.mark.parametrize("rp2", [None, "no channel"])
-def test_without_rp2_dma_the_firmware_takes_the_fallback_path(monkeypatch, rp2):
-    board_modules(monkeypatch, fake_rp2(fail=True) if rp2 else None)
+@pytest.mark.parametrize(
+    ("rp2", "chip"),
+    [
+        (None, "Raspberry Pi Pico with RP2040"),  # a MicroPython before 1.22
+        ("no channel", "Raspberry Pi Pico with RP2040"),  # both DMA channels taken
+        ("ok", "Raspberry Pi Pico 2 with RP2350"),  # rp2.DMA, but not the RP2040's registers
+    ],
+)
+def test_without_rp2_dma_on_an_rp2040_the_firmware_takes_the_fallback_path(monkeypatch, rp2, chip):
+    board_modules(monkeypatch, {None: None, "no channel": fake_rp2(fail=True), "ok": fake_rp2()}[rp2])
     main = load("main")
+    main.CHIP = chip
     fw = main.make_firmware(io=standins.FakeIO(), clock=standins.FakeClock(), collect=lambda: None)
     assert fw.source is None and not fw.handler.dma

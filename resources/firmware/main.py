@@ -473,9 +473,16 @@ class Firmware:
             self.led.value(0)
 
 
+# The board MicroPython runs on, e.g. "Raspberry Pi Pico with RP2040": the DMA path's register
+# addresses and DREQ number are the RP2040's (an RP2350's differ), so only an RP2040 takes it.
+CHIP = getattr(sys.implementation, "_machine", "")
+
+
 def dma_source():
-    """An AdcDma when this MicroPython has rp2.DMA (1.22 and later) and two free DMA channels,
-    else None: the fallback path."""
+    """An AdcDma when this is an RP2040 whose MicroPython has rp2.DMA (1.22 and later) and two
+    free DMA channels, else None: the fallback path."""
+    if "RP2040" not in CHIP:
+        return None
     try:
         import rp2
 

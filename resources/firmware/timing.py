@@ -258,7 +258,8 @@ def board():
     print("Gyrosoft firmware %s, timing on %s" % (gyrolink.FW_VERSION, sys.platform))
     source = firmware.dma_source()
     if source is None:
-        print("no rp2.DMA in this MicroPython (1.22 or later has it): the fallback path only")
+        print("the fallback path only: no rp2.DMA in this MicroPython (1.22 and later have it), no free")
+        print("DMA channel, or not an RP2040 (%s)" % firmware.CHIP)
     else:
         check(time, adcs, source=source)
         report(time, adcs, source=source)
