@@ -216,7 +216,8 @@ def test_a_task_recording_whose_device_fails_says_so_and_gives_the_settings_back
     operator = window.settings
     tab = window.noise_tab
     qtbot.mouseClick(tab.form.task_record, Qt.MouseButton.LeftButton)
-    qtbot.waitUntil(lambda: "failed" in tab.form.status.text(), timeout=5000)
+    # A generous wait: on a machine loaded by other work the worker's stop took over 5 s once.
+    qtbot.waitUntil(lambda: "failed" in tab.form.status.text(), timeout=20_000)
     assert "/dev/ttyACM0 was closed" in tab.form.status.text() and tab.result is None
     assert window.settings == operator and tab.form.task_record.isEnabled()
     window.findChild(QMessageBox, "warning_box").accept()
