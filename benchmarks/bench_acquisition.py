@@ -48,6 +48,7 @@ os.environ["GYROSOFT_DATA_DIR"] = CONFIG_DIR  # its scratch session too
 import numpy as np
 import pyqtgraph
 import PySide6
+from latency import LatencyProbe, percentiles_ms
 from PySide6.QtCore import Qt, QTimer, qVersion
 
 from gyrosoft.settings import AcquisitionSettings, SettingsFile
@@ -90,32 +91,20 @@ def main() -> None:
     window.resize(1280, 800)
     window.show()
 
-    lateness: list[float] = []  # seconds each probe timeout came after it was due
-    probe = QTimer(timerType=Qt.TimerType.PreciseTimer, singleShot=True, interval=PROBE_MS)
-    due = [0.0]
-
-    def on_probe() -> None:
-        now = time.perf_counter()
-        lateness.append(now - due[0])
-        due[0] = now + PROBE_MS / 1000
-        probe.start()
-
-    probe.timeout.connect(on_probe)
+    probe = LatencyProbe(PROBE_MS)
     t: dict[str, float] = {}  # wall and CPU seconds, frames drawn, whether the engine ended
 
     idle: list[float] = []
 
     def begin_idle() -> None:
         t["idle_wall"], t["idle_cpu"] = time.perf_counter(), time.process_time()
-        due[0] = time.perf_counter() + PROBE_MS / 1000
         probe.start()
         QTimer.singleShot(round(IDLE_S * 1000), begin)
 
     def begin() -> None:
         t["idle_wall"] = time.perf_counter() - t["idle_wall"]
         t["idle_cpu"] = time.process_time() - t["idle_cpu"]
-        idle.extend(lateness)
-        lateness.clear()
+        idle.extend(probe.take())
         stopper.start()
         t["wall"], t["cpu"], t["gui_cpu"] = time.perf_counter(), time.process_time(), time.thread_time()
         window.action_start.trigger()
@@ -163,9 +152,10 @@ def main() -> None:
         for a in range(0, n, 1_000_000)
     )
     lost = max(status.samples_lost, rec.samples_lost)
-    p50, p99, pmax = (round(float(np.percentile(lateness, q)) * 1000, 2) for q in (50, 99, 100))
+    lateness = probe.take()
+    p50, p99, pmax = percentiles_ms(lateness).values()
     fps = round(t["frames"] / t["wall"], 2)
-    i50, i99 = (round(float(np.percentile(idle, q)) * 1000, 2) for q in (50, 99))
+    i50, i99 = percentiles_ms(idle, (50, 99)).values()
     idle_cpu = round(100 * t["idle_cpu"] / t["idle_wall"], 1)
     goals = {
         "no_loss": lost == 0 and contiguous and n == released == status.samples_recorded,

@@ -35,7 +35,8 @@ os.environ["GYROSOFT_DATA_DIR"] = CONFIG_DIR  # its scratch session too
 
 import numpy as np
 import PySide6
-from PySide6.QtCore import Qt, QTimer, qVersion
+from latency import LatencyProbe, percentiles_ms
+from PySide6.QtCore import QTimer, qVersion
 
 from gyrosoft.acquisition.engine import State
 from gyrosoft.settings import AcquisitionSettings, SettingsFile
@@ -45,10 +46,6 @@ from gyrosoft.ui.main_window import MainWindow
 RATE_HZ = 100.0
 PROBE_MS = 10
 IDLE_S = 3.0
-
-
-def percentiles(lateness: list[float]) -> dict[str, float]:
-    return {f"p{q}": round(float(np.percentile(lateness, q)) * 1000, 2) for q in (50, 99, 100)}
 
 
 def main() -> None:
@@ -69,17 +66,7 @@ def main() -> None:
     tab = window.noise_tab
     tab.form.taus.setCurrentIndex(tab.form.taus.findData(args.taus))
 
-    lateness: list[float] = []
-    probe = QTimer(timerType=Qt.TimerType.PreciseTimer, singleShot=True, interval=PROBE_MS)
-    due = [0.0]
-
-    def on_probe() -> None:
-        now = time.perf_counter()
-        lateness.append(now - due[0])
-        due[0] = now + PROBE_MS / 1000
-        probe.start()
-
-    probe.timeout.connect(on_probe)
+    probe = LatencyProbe(PROBE_MS)
     t: dict[str, float] = {}
     idle: list[float] = []
     done = {"result": False, "simulation": False}
@@ -92,14 +79,12 @@ def main() -> None:
 
     def begin_idle() -> None:
         t["idle_wall"] = time.perf_counter()
-        due[0] = time.perf_counter() + PROBE_MS / 1000
         probe.start()
         QTimer.singleShot(round(IDLE_S * 1000), begin)
 
     def begin() -> None:
         t["idle_wall"] = time.perf_counter() - t["idle_wall"]
-        idle.extend(lateness)
-        lateness.clear()
+        idle.extend(probe.take())
         t["analysis_start"] = time.perf_counter()
         window.workspace.set_span(None)  # the whole recording
         tab.analyse()
@@ -121,7 +106,8 @@ def main() -> None:
     app.exec()
 
     r = tab.result
-    busy, base = percentiles(lateness), percentiles(idle)
+    lateness = probe.take()
+    busy, base = percentiles_ms(lateness), percentiles_ms(idle)
     goal = busy["p99"] <= 50
     out = {
         "samples": r.data.samples_in_span,
