@@ -11,12 +11,14 @@ from fakes import ScriptedDevice, ramp
 
 from gyrosoft.acquisition.device import Block, EndOfStream
 from gyrosoft.acquisition.engine import Engine
-from gyrosoft.files.names import MAX_PATH_CHARS, name_problem
+from gyrosoft.files.names import MAX_PATH, MAX_PATH_CHARS, name_problem
 from gyrosoft.settings import AcquisitionSettings
 from gyrosoft.storage import places
 from gyrosoft.storage.output_check import OutputError, check_output
 from gyrosoft.storage.places import DRIVE_REMOTE, posix_remote, sqlite_uri, windows_remote
-from gyrosoft.storage.session import Session
+from gyrosoft.storage.atomic import partial_name
+from gyrosoft.storage.session import Session, creating_name
+from gyrosoft.storage.session_writer import lock_path
 
 DRIVE_FIXED = 3
 
@@ -218,6 +220,24 @@ def test_a_path_too_long_for_windows_is_refused_with_its_length():
     fits = PureWindowsPath("C:\\" + "x" * (MAX_PATH_CHARS - 9)) / "a.csv"
     assert len(str(fits)) == MAX_PATH_CHARS and name_problem(fits, on_windows=True) is None
     assert name_problem(fits.with_name("ab.csv"), on_windows=True) is not None
+
+
+@pytest.mark.parametrize("name", ["s.gyro", "session", "run.xlsx"])
+def test_every_working_file_beside_a_target_that_fits_fits_too(name):
+    """A target the check lets through must not fail later because a file made beside it is
+    too long: Save As's copy and its journal, a new session's and its journal, the locks."""
+    target = PureWindowsPath("C:\\" + "x" * (MAX_PATH_CHARS - 4 - len(name))) / name
+    assert len(str(target)) == MAX_PATH_CHARS and name_problem(target, on_windows=True) is None
+    working = [
+        partial_name(target),
+        f"{partial_name(target)}-journal",
+        f"{creating_name(target)}-journal",
+        f"{creating_name(target)}-wal",
+        lock_path(target, 10**6),
+        f"{target}-journal",
+        f"{target}-wal",
+    ]
+    assert max(len(str(path)) for path in working) <= MAX_PATH - 1
 
 
 def test_check_output_refuses_windows_names_before_any_work(tmp_path, monkeypatch):

@@ -22,8 +22,10 @@ RESERVED = frozenset(
 )
 INVALID = '<>:"|?*'
 MAX_PATH = 260  # Windows' limit, the terminating NUL included: at most 259 characters
-# Room kept for the working files beside the target (".NAME.1a2b3c4d.partial", "-journal").
-WORKING_ROOM = 19
+# Room kept for the working files beside the target, whose paths Windows limits too: the longest
+# are the rollback journals of a session being made (".NAME.1a2b3c4d.creating-journal", 27 more
+# than a NAME without extension) and of Save As's copy (".NAME.1a2b3c4d.partial.EXT-journal", 26).
+WORKING_ROOM = 27
 MAX_PATH_CHARS = MAX_PATH - 1 - WORKING_ROOM
 
 

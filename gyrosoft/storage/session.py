@@ -45,7 +45,7 @@ from gyrosoft.files import in_use
 from gyrosoft.files.in_use import FileInUseError
 from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 from gyrosoft.settings import AcquisitionSettings
-from gyrosoft.storage.atomic import partial_name
+from gyrosoft.storage.atomic import STEM_KEPT, partial_name
 from gyrosoft.storage.filelock import FileLock, process_alive
 from gyrosoft.storage.output_check import OutputError, check_output, reason
 from gyrosoft.storage.places import journal_mode
@@ -577,7 +577,7 @@ def _create_atomically(path: Path) -> None:
         raise SessionError(QT_TRANSLATE_NOOP("Session", "{reason}"), reason=exc.message or str(exc)) from None
     if path.exists():
         return
-    tmp = path.with_name(f".{path.stem[:64]}.{secrets.token_hex(4)}.creating")
+    tmp = creating_name(path)
     try:
         _build_empty(tmp)
         _place_new(tmp, path)
@@ -589,6 +589,11 @@ def _create_atomically(path: Path) -> None:
         ) from None
     finally:
         tmp.unlink(missing_ok=True)
+
+
+def creating_name(path: Path) -> Path:
+    """The hidden name a new session is built under, beside *path*."""
+    return path.with_name(f".{path.stem[:STEM_KEPT]}.{secrets.token_hex(4)}.creating")
 
 
 def _build_empty(tmp: Path) -> None:
