@@ -14,9 +14,9 @@ from gyrosoft.acquisition.engine import Engine
 from gyrosoft.files.names import MAX_PATH, MAX_PATH_CHARS, name_problem
 from gyrosoft.settings import AcquisitionSettings
 from gyrosoft.storage import places
+from gyrosoft.storage.atomic import partial_name
 from gyrosoft.storage.output_check import OutputError, check_output
 from gyrosoft.storage.places import DRIVE_REMOTE, posix_remote, sqlite_uri, windows_remote
-from gyrosoft.storage.atomic import partial_name
 from gyrosoft.storage.session import Session, creating_name
 from gyrosoft.storage.session_writer import lock_path
 
