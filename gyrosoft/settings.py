@@ -22,6 +22,7 @@ from typing import Any
 from gyrosoft.files import in_use
 from gyrosoft.files.folders import documents_folder
 from gyrosoft.files.in_use import FileInUseError
+from gyrosoft.files.names import name_problem
 from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 
 CONTEXT = "Settings"
@@ -315,6 +316,13 @@ class SettingsFile:
     def write(self, sections: dict[str, Any]) -> Message | None:
         """Store *sections*; None, or why they could not be stored (the file is left as it was,
         and no temporary file is left beside it)."""
+        problem = self._name_problem()
+        if problem is not None:
+            return Message(
+                CONTEXT,
+                QT_TRANSLATE_NOOP("Settings", "Settings not saved to {path}: {reason}."),
+                {"path": self.path, "reason": problem},
+            )
         tmp = self.path.with_name(f".{self.path.name}.{secrets.token_hex(4)}.tmp")
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -330,6 +338,13 @@ class SettingsFile:
         finally:
             in_use.remove(tmp)
         return None
+
+    def _name_problem(self) -> Message | None:
+        """What Windows would refuse in the file's path or in a folder still to be made for it
+        (a reserved name, a path too long): said before any folder is made."""
+        path = Path(os.path.abspath(self.path))
+        to_make = [path, *(folder for folder in path.parents if not folder.exists())]
+        return next((p for p in map(name_problem, to_make) if p is not None), None)
 
     def load_acquisition(self) -> tuple[AcquisitionSettings, Message | None]:
         """The stored acquisition settings, or the defaults with a warning if they are unusable."""

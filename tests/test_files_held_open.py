@@ -216,6 +216,20 @@ def test_settings_that_cannot_be_written_say_so_and_change_nothing(tmp_path, hel
     assert json.loads(settings.path.read_text())["ui"] == {"language": "ru"}
 
 
+def test_settings_windows_would_refuse_are_not_written_and_no_folder_is_made(tmp_path, monkeypatch):
+    monkeypatch.setattr("gyrosoft.files.names.sys.platform", "win32")
+    deep = SettingsFile(
+        tmp_path / ("Gyrosoft settings " * 12).strip() / "settings.json"
+    )  # %APPDATA% deep down
+    warning = deep.write({"ui": {}})
+    assert warning.english.startswith(f"Settings not saved to {deep.path}: settings.json: the path is ")
+    assert "on Windows it can be at most 232" in warning.english
+    reserved = SettingsFile(tmp_path / "config" / "CON" / "settings.json")  # GYROSOFT_CONFIG_DIR=…\CON
+    warning = reserved.write({"ui": {}})
+    assert "CON is a device name Windows reserves" in warning.english
+    assert listing(tmp_path) == []
+
+
 def test_a_damaged_settings_file_held_open_is_used_as_defaults_without_an_error(tmp_path, held_open):
     settings = SettingsFile(tmp_path / "settings.json")
     settings.path.write_text("{not json")
