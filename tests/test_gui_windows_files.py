@@ -133,6 +133,74 @@ def test_an_export_the_file_is_taken_during_says_so_translatably(qtbot, window, 
     assert sorted(p.name for p in tmp_path.iterdir() if "partial" in p.name) == []
 
 
+# --- the window's other writers: pictures, tables, the lab report ---------------------------------
+def warning_text(window) -> str:
+    box = window.findChild(QDialog, "warning_box")
+    assert box is not None, "no warning shown"
+    return box.text()
+
+
+def test_a_picture_over_a_file_a_viewer_holds_is_refused_in_the_windows_language(
+    qtbot, window, tmp_path, held_open, english_after, monkeypatch
+):
+    monkeypatch.setattr("gyrosoft.files.in_use.time.sleep", lambda s: None)
+    TRANSLATIONS.install("uk")
+    folder = tmp_path / "pictures"
+    folder.mkdir()
+    target = folder / "plots.png"
+    target.write_bytes(b"shown in Photos")
+    held_open.hold_as_excel(target)
+    window.save_picture(target)
+    text = warning_text(window)
+    assert "іншою програмою" in text and str(target) in text and "in use" not in text
+    assert text.count(str(target)) == 1  # said once, not "path: path is …"
+    assert [p.name for p in folder.iterdir()] == ["plots.png"] and target.read_bytes() == b"shown in Photos"
+
+
+def test_a_picture_under_a_name_windows_refuses_is_refused(qtbot, window, tmp_path, monkeypatch):
+    monkeypatch.setattr("gyrosoft.files.names.sys.platform", "win32")
+    folder = tmp_path / "pictures"
+    folder.mkdir()
+    window.save_picture(folder / "CON.png")
+    assert warning_text(window).startswith("CON.png: CON is a device name Windows reserves")
+    assert list(folder.iterdir()) == []
+
+
+def test_a_noise_table_over_a_csv_excel_holds_says_so_in_the_windows_language(
+    qtbot, tmp_path, held_open, english_after, monkeypatch
+):
+    from gyrosoft.ui.tabs.noise.figure import ExportPlace
+    from gyrosoft.ui.tabs.noise.tables import TablePanel
+
+    monkeypatch.setattr("gyrosoft.files.in_use.time.sleep", lambda s: None)
+    TRANSLATIONS.install("ru")
+    target = tmp_path / "gyrosoft-stats.csv"
+    target.write_text("open in Excel")
+    held_open.hold_as_excel(target)
+    place = ExportPlace(tmp_path)
+    monkeypatch.setattr(place, "ask", lambda *args: (target, ""))  # the file dialog's answer
+    table = TablePanel("stats", "Statistics", place)
+    qtbot.addWidget(table)
+    table.export_dialog()
+    assert "другой программой" in table.title.toolTip() and str(target) in table.title.toolTip()
+    assert target.read_text() == "open in Excel"
+
+
+def test_the_lab_report_over_a_pdf_a_reader_holds_is_refused_before_its_work(
+    qtbot, window, tmp_path, held_open, monkeypatch
+):
+    from test_gui import acquire
+
+    monkeypatch.setattr("gyrosoft.files.in_use.time.sleep", lambda s: None)
+    acquire(qtbot, window, 30)
+    target = tmp_path / "report.pdf"
+    target.write_bytes(b"%PDF open in a reader")
+    held_open.hold_as_excel(target)
+    assert window.write_report(target) is None and window.report_job is None  # nothing was built
+    assert warning_text(window) == f"{target} {IN_USE}"
+    assert target.read_bytes() == b"%PDF open in a reader"
+
+
 # --- a session on a network drive ------------------------------------------------------------------
 def test_the_window_says_a_session_is_on_a_network_drive(qtbot, tmp_path, config_dir, monkeypatch):
     from gyrosoft.ui.main_window import MainWindow

@@ -10,6 +10,8 @@ here: what really fails there is found by :func:`gyrosoft.storage.output_check.c
 
 from __future__ import annotations
 
+import errno
+import os
 import sys
 from pathlib import PurePath
 
@@ -80,3 +82,21 @@ def name_problem(path: PurePath | str, on_windows: bool | None = None) -> Messag
             {"name": name, "length": length, "limit": MAX_PATH_CHARS},
         )
     return None
+
+
+class NameRefusedError(OSError):
+    """Windows would refuse *path*'s name or length; :attr:`message` says why, translatably."""
+
+    def __init__(self, path: PurePath | str, message: Message) -> None:
+        self.message = message
+        super().__init__(errno.EINVAL, message.english, str(path))
+
+    def __str__(self) -> str:
+        return self.message.english
+
+
+def check_name(path: PurePath | str) -> None:
+    """Raise :class:`NameRefusedError` if Windows would refuse *path* (see :func:`name_problem`)."""
+    problem = name_problem(os.path.abspath(path))
+    if problem is not None:
+        raise NameRefusedError(path, problem)

@@ -5,7 +5,8 @@ killed outright (SIGKILL, a power cut) leaves one behind; the next export into t
 removes such leftovers, and only those nobody is writing: on POSIX a writer holds an advisory
 lock on its partial file while it works, on Windows an open file cannot be deleted.
 
-A target another program holds open (Excel, after "open when done") is refused before the
+A name Windows refuses (or a path too long for it) is refused before the work too, and a
+target another program holds open (Excel, after "open when done") is refused before the
 work, the final replace is retried while a scanner holds it briefly, and the partial file is
 removed on every way out (see :mod:`gyrosoft.files.in_use`).
 """
@@ -20,6 +21,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 from gyrosoft.files import in_use
+from gyrosoft.files.names import check_name
 from gyrosoft.storage.filelock import FileLock
 
 STEM_KEPT = 64  # characters of the name kept in the partial file's name (a long name must still fit)
@@ -40,6 +42,7 @@ def atomic_output(path: Path) -> Iterator[Path]:
     with the user's usual permissions, before the writer opens it.
     """
     path = Path(path)
+    check_name(path)
     in_use.check_not_in_use(path)
     remove_stale_partials(path.parent)
     tmp = partial_name(path)

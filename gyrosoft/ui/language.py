@@ -113,6 +113,13 @@ def fill(template: str, *args: Any, **kwargs: Any) -> str:
     return _FORMATTER.format(template, *args, **kwargs)
 
 
+def write_failure_text(exc: BaseException, otherwise: str) -> str:
+    """The sentence a failure to write a file carries, translated (a file another program holds
+    open, a name Windows refuses: it names the file itself), or else *otherwise*."""
+    message = getattr(exc, "message", None)
+    return translated(message) if isinstance(message, Message) else otherwise
+
+
 def translated(message: Message) -> str:
     """A message of the non-Qt code in the interface's language (a parameter that is itself a
     message is translated first)."""

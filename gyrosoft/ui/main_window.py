@@ -33,6 +33,7 @@ from gyrosoft.devices import DeviceSpecError, open_device
 from gyrosoft.i18n import Message
 from gyrosoft.settings import AcquisitionSettings, SettingsFile
 from gyrosoft.storage.atomic import atomic_output
+from gyrosoft.storage.output_check import OutputError, check_output
 from gyrosoft.storage.spans import rows_between
 from gyrosoft.storage.svg_figure import figure_svg
 from gyrosoft.ui import report_flow
@@ -44,7 +45,14 @@ from gyrosoft.ui.export_flow import ExportDialog, ExportRequest, export_work
 from gyrosoft.ui.head_panel import HeadPanel, PositionDialog, next_position
 from gyrosoft.ui.icons import standard
 from gyrosoft.ui.jobs import JobRunner, plain_message
-from gyrosoft.ui.language import LANGUAGES, TRANSLATIONS, chosen_language, fill, translated
+from gyrosoft.ui.language import (
+    LANGUAGES,
+    TRANSLATIONS,
+    chosen_language,
+    fill,
+    translated,
+    write_failure_text,
+)
 from gyrosoft.ui.plots import AxesConfig
 from gyrosoft.ui.recording_browser import RecordingBrowser
 from gyrosoft.ui.retranslate import switch
@@ -745,7 +753,7 @@ class MainWindow(QMainWindow):
                     exporter.parameters()["width"] = max(800, 2 * int(self.plots.width()))
                     exporter.export(str(tmp))
         except OSError as exc:
-            self._warn(self.tr("Save picture"), f"{path}: {exc.strerror or exc}")
+            self._warn(self.tr("Save picture"), write_failure_text(exc, f"{path}: {exc.strerror or exc}"))
             return
         self.statusBar().showMessage(fill(self.tr("Saved the picture as {0}"), path), 10000)
 
@@ -860,6 +868,11 @@ class MainWindow(QMainWindow):
         """Build the open session's report in the background and write it to *path*."""
         session = self.sessions.session
         assert session is not None
+        try:  # before the work, as ``gyrosoft-cli report`` does: a PDF open in a reader, CON.pdf
+            check_output(Path(path))
+        except OutputError as exc:
+            self._warn(self.tr("Lab report"), translated(exc.message) if exc.message else str(exc))
+            return None
         self.report_job = self.jobs.run(
             report_flow.report_work(session.path, Path(path)),
             lambda report, error, cancelled: self._on_report_done(Path(path), report, error, cancelled),
@@ -876,7 +889,7 @@ class MainWindow(QMainWindow):
             try:
                 report_flow.finish(report, path)
             except OSError as exc:
-                error = f"{path}: {exc.strerror or exc}"
+                error = write_failure_text(exc, f"{path}: {exc.strerror or exc}")
             else:
                 self.statusBar().showMessage(self.tr("Wrote the lab report to {0}").format(path), 15000)
                 return

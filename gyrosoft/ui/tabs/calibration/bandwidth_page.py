@@ -35,7 +35,7 @@ from gyrosoft.studies.bandwidth import BandwidthRun, inputs_from_csv, inputs_fro
 from gyrosoft.studies.store import BANDWIDTH, restore_bandwidth, save_bandwidth
 from gyrosoft.ui.acquisition import Acquisition
 from gyrosoft.ui.jobs import JobRunner
-from gyrosoft.ui.language import fill
+from gyrosoft.ui.language import fill, write_failure_text
 from gyrosoft.ui.tabs.calibration import tables
 from gyrosoft.ui.tabs.calibration.host import Host
 from gyrosoft.ui.tabs.calibration.prompt import PromptPanel
@@ -475,7 +475,9 @@ class BandwidthPage(QWidget):
         try:
             self.figure.save(path, self.verdict.text())
         except OSError as exc:
-            tables.warn(self, self.tr("Save picture"), f"{path}: {exc.strerror or exc}")
+            tables.warn(
+                self, self.tr("Save picture"), write_failure_text(exc, f"{path}: {exc.strerror or exc}")
+            )
 
     def _export(self) -> None:
         path = tables.ask_csv(self, "frequency-check.csv")
@@ -484,4 +486,6 @@ class BandwidthPage(QWidget):
         try:
             tables.write_csv(path, *tables.contents(self.points))
         except OSError as exc:
-            tables.warn(self, self.tr("Export the table"), f"{path}: {exc.strerror or exc}")
+            tables.warn(
+                self, self.tr("Export the table"), write_failure_text(exc, f"{path}: {exc.strerror or exc}")
+            )

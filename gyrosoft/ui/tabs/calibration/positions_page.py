@@ -50,7 +50,7 @@ from gyrosoft.studies.still_spans import head_spans, still_spans
 from gyrosoft.studies.store import StoredCalibration, save_calibration, stored_calibrations
 from gyrosoft.ui.acquisition import Acquisition
 from gyrosoft.ui.jobs import JobRunner
-from gyrosoft.ui.language import fill
+from gyrosoft.ui.language import fill, write_failure_text
 from gyrosoft.ui.tabs.calibration import tables
 from gyrosoft.ui.tabs.calibration.host import Host
 from gyrosoft.ui.tabs.calibration.method_box import MethodBox
@@ -719,4 +719,6 @@ class PositionsPage(QWidget):
         try:
             tables.write_csv(path, *self.model.table())
         except OSError as exc:
-            tables.warn(self, self.tr("Export the table"), f"{path}: {exc.strerror or exc}")
+            tables.warn(
+                self, self.tr("Export the table"), write_failure_text(exc, f"{path}: {exc.strerror or exc}")
+            )

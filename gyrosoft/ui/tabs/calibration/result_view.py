@@ -16,6 +16,7 @@ from PySide6.QtWidgets import (
 )
 
 from gyrosoft.studies.calibration import CalibrationRun
+from gyrosoft.ui.language import write_failure_text
 from gyrosoft.ui.tabs.calibration import tables
 from gyrosoft.ui.tabs.calibration.result_content import ResultText
 from gyrosoft.ui.tabs.calibration.result_plots import CalibrationFigure
@@ -123,7 +124,9 @@ class ResultView(QWidget):
         try:
             self.figure.save(path, self.summary.text())
         except OSError as exc:
-            tables.warn(self, self.tr("Save picture"), f"{path}: {exc.strerror or exc}")
+            tables.warn(
+                self, self.tr("Save picture"), write_failure_text(exc, f"{path}: {exc.strerror or exc}")
+            )
 
     def _export(self, table, suggested: str) -> None:
         path = tables.ask_csv(self, f"{suggested}.csv")
@@ -132,4 +135,6 @@ class ResultView(QWidget):
         try:
             tables.write_csv(path, *tables.contents(table))
         except OSError as exc:
-            tables.warn(self, self.tr("Export the table"), f"{path}: {exc.strerror or exc}")
+            tables.warn(
+                self, self.tr("Export the table"), write_failure_text(exc, f"{path}: {exc.strerror or exc}")
+            )

@@ -19,7 +19,7 @@ from PySide6.QtWidgets import QFileDialog, QHBoxLayout, QLabel, QToolButton, QVB
 
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.storage.svg_figure import Axis, Curve, Panel, figure_svg
-from gyrosoft.ui.language import fill, localized
+from gyrosoft.ui.language import fill, localized, write_failure_text
 from gyrosoft.ui.plots import LocalizedAxis
 from gyrosoft.ui.text_scale import scaled_px
 
@@ -233,7 +233,9 @@ class PlotPanel(QWidget):
         try:
             self.save(path)
         except OSError as exc:
-            self.caption.setText(fill(self.tr("Could not save {0}: {1}"), path, exc.strerror or exc))
+            self.caption.setText(
+                write_failure_text(exc, fill(self.tr("Could not save {0}: {1}"), path, exc.strerror or exc))
+            )
 
     def save(self, path: Path) -> None:
         """The plot as PNG (twice the size shown) or SVG, chosen by the extension."""

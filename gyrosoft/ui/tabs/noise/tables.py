@@ -26,7 +26,7 @@ from PySide6.QtWidgets import (
 )
 
 from gyrosoft.storage.atomic import atomic_output
-from gyrosoft.ui.language import fill
+from gyrosoft.ui.language import fill, write_failure_text
 from gyrosoft.ui.tabs.noise.figure import ExportPlace
 from gyrosoft.ui.tabs.noise.text import fmt
 
@@ -115,7 +115,9 @@ class TablePanel(QWidget):
         try:
             self.export(path)
         except OSError as exc:
-            self.title.setToolTip(fill(self.tr("Could not write {0}: {1}"), path, exc.strerror or exc))
+            self.title.setToolTip(
+                write_failure_text(exc, fill(self.tr("Could not write {0}: {1}"), path, exc.strerror or exc))
+            )
 
     def export(self, path: Path) -> None:
         """The table as CSV (UTF-8 with a BOM, so that spreadsheet programs read the units)."""
