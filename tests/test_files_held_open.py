@@ -189,6 +189,22 @@ def test_save_as_over_a_session_open_in_excels_way_is_refused_before_the_copy(tm
     assert target.read_bytes() == b"held" and not [name for name in listing(tmp_path) if "partial" in name]
 
 
+def test_save_as_is_refused_while_the_old_sessions_log_is_held_so_no_old_page_reaches_the_copy(
+    tmp_path, held_open
+):
+    old = recorded_session(tmp_path / "old.gyro", 10)
+    old.close()
+    before = (tmp_path / "old.gyro").read_bytes()
+    wal = tmp_path / "old.gyro-wal"
+    wal.write_bytes(b"pages of the old session")  # its write-ahead log, held by a backup program
+    held_open.hold(wal)
+    session = recorded_session(tmp_path / "new.gyro")
+    with pytest.raises(SessionError, match=r"old\.gyro is in use by another program"):
+        session.save_as(tmp_path / "old.gyro")
+    assert (tmp_path / "old.gyro").read_bytes() == before and wal.read_bytes() == b"pages of the old session"
+    assert not [name for name in listing(tmp_path) if "partial" in name]
+
+
 def test_save_as_waits_out_a_scanner(tmp_path, held_open, no_waiting):
     session = recorded_session(tmp_path / "new.gyro")
     target = tmp_path / "copy.gyro"
