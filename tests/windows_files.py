@@ -21,6 +21,8 @@ from pathlib import Path
 
 import pytest
 
+from gyrosoft.files import in_use
+
 SHARING_VIOLATION = 32
 IN_USE_TEXT = "The process cannot access the file because it is being used by another process"
 WRITE_FLAGS = os.O_WRONLY | os.O_RDWR | os.O_APPEND | os.O_TRUNC
@@ -88,6 +90,7 @@ def held_open_fixture(monkeypatch) -> HeldOpen:
 def install(monkeypatch: pytest.MonkeyPatch) -> HeldOpen:
     """Patch the file calls through *monkeypatch* (a fixture's, or one a child process makes)."""
     state = HeldOpen()
+    monkeypatch.setattr(in_use, "PROBE", True)  # the check before the work, as on Windows
     os_replace, os_rename, os_unlink, os_open = os.replace, os.rename, os.unlink, os.open
     real_open = builtins.open
 

@@ -6,7 +6,10 @@ antivirus scanner holds a new file for a moment after it is closed. ``os.replace
 violation) or 5 (access denied). This module checks a target before the work, retries the final
 replace for about a second (long enough for a scanner, short enough for the user), removes
 temporaries with the same patience, and says "in use by another program" in one sentence.
-On Linux and macOS nothing is refused this way; the same code runs and costs nothing.
+On Linux and macOS nothing is refused this way, and the check before the work is not made
+there: closing any descriptor of a file drops every POSIX lock this process holds on it, SQLite's
+too, so opening a session this process has open (to check it) would let another program delete
+its write-ahead log under it. The retries cost nothing where nothing is refused.
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ LOCK_VIOLATION = 33
 ACCESS_DENIED = 5
 TRIES = 6  # the final replace (and a temporary's removal) is tried this many times …
 WAIT_S = 0.2  # … this far apart: about a second in all
+PROBE = os.name == "nt"  # whether check_not_in_use opens the file (Windows' locks are per handle)
 
 
 def in_use_message(path: Path | str) -> Message:
@@ -60,7 +64,9 @@ def check_not_in_use(path: Path, tries: int = TRIES) -> None:
     after; it is tried again for about a second, as long as a scanner may hold a file. Windows'
     C runtime says only "permission denied" then, without the WinError: a file that is not
     read-only yet refuses writing is taken as held open. Other refusals (a read-only file) are
-    left to the writing, which names them."""
+    left to the writing, which names them. Windows only (:data:`PROBE`)."""
+    if not PROBE:
+        return
     flags = os.O_WRONLY | os.O_APPEND | getattr(os, "O_BINARY", 0) | getattr(os, "O_NONBLOCK", 0)
     for attempt in range(tries):
         try:

@@ -15,6 +15,7 @@ On a network drive a session uses a rollback journal, not WAL (:mod:`gyrosoft.st
 
 from __future__ import annotations
 
+import errno
 import itertools
 import json
 import os
@@ -56,7 +57,6 @@ from gyrosoft.storage.session_schema import (
     OVERVIEW_BIN,
     SCHEMA,
     SCHEMA_VERSION,
-    SQLITE_MAGIC,
     connect,
     connect_read_only,
     migrate,
@@ -543,21 +543,31 @@ class Session:
 
 def _check_is_session(path: Path) -> None:
     """Refuse, without writing anything or leaving any file, what is not a Gyrosoft session: an
-    empty file, a file that is no SQLite database, or another program's database."""
-    with open(path, "rb") as fh:
-        head = fh.read(len(SQLITE_MAGIC))
-    if not head:
+    empty file, a file that is no SQLite database, or another program's database.
+
+    The file is never opened but by SQLite: closing a descriptor of it (after reading its header)
+    would drop every POSIX lock this process holds on it, and the window reads its own session
+    so (the lab report) while it records into it: another program closing the session then
+    takes itself for its last user and deletes the write-ahead log the recording is written to."""
+    if os.stat(path).st_size == 0:
         raise SessionError(
             QT_TRANSLATE_NOOP("Session", "{path}: an empty file, not a Gyrosoft session file"), path=path
         )
-    if head != SQLITE_MAGIC:
-        raise SessionError(QT_TRANSLATE_NOOP("Session", "{path}: not a Gyrosoft session file"), path=path)
-    con = connect_read_only(path)
+    if not os.access(path, os.R_OK):
+        raise PermissionError(errno.EACCES, os.strerror(errno.EACCES), str(path))
     try:
-        tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type='table'")}
-        facts = dict(con.execute("SELECT key, value FROM session")) if "session" in tables else {}
-    finally:
-        con.close()
+        con = connect_read_only(path)
+        try:
+            tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+            facts = dict(con.execute("SELECT key, value FROM session")) if "session" in tables else {}
+        finally:
+            con.close()
+    except sqlite3.DatabaseError as exc:
+        if "not a database" not in str(exc):
+            raise
+        raise SessionError(
+            QT_TRANSLATE_NOOP("Session", "{path}: not a Gyrosoft session file"), path=path
+        ) from None
     if facts.get("format") != FORMAT:
         if tables:
             raise SessionError(
