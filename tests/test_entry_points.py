@@ -7,6 +7,7 @@ from __future__ import annotations
 import importlib.metadata
 import io
 import os
+import re
 import subprocess
 import sys
 import sysconfig
@@ -175,3 +176,14 @@ def test_a_gui_process_has_no_output(monkeypatch):
     no_output = not console.has_output()
     monkeypatch.undo()
     assert no_output
+
+
+def test_the_windows_pages_type_the_commands_as_on_windows():
+    """docs/windows-files.md is read on a lab PC: a command typed there as ``gyrosoft export`` would
+    only be told to use gyrosoft-cli. docs/windows.md names ``gyrosoft record`` once, to say so."""
+    commands = "|".join(sorted(cli.build_parser().commands))
+    typed = re.compile(rf"`gyrosoft (?:{commands})\b")
+    assert typed.findall((ROOT / "docs" / "windows-files.md").read_text(encoding="utf-8")) == []
+    windows = (ROOT / "docs" / "windows.md").read_text(encoding="utf-8")
+    assert typed.findall(windows) == ["`gyrosoft record"]
+    assert "so `gyrosoft record …` in the other docs works as written" in windows
