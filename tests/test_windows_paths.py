@@ -9,6 +9,7 @@ from pathlib import Path, PurePosixPath, PureWindowsPath
 import pytest
 from fakes import ScriptedDevice, ramp
 
+from gyrosoft import cli
 from gyrosoft.acquisition.device import Block, EndOfStream
 from gyrosoft.acquisition.engine import Engine
 from gyrosoft.files.names import MAX_PATH, MAX_PATH_CHARS, name_problem
@@ -323,3 +324,42 @@ def test_info_says_a_local_session_is_not_on_a_network_drive(tmp_path, capsys):
     Session.create(tmp_path / "local.gyro").close()
     assert main(["info", str(tmp_path / "local.gyro")]) == 0
     assert json.loads(capsys.readouterr().out)["network_drive"] is False
+
+
+# --- every command that writes refuses such a name before its work --------------------------------
+@pytest.fixture
+def recorded(tmp_path, capsys):
+    path = tmp_path / "lab.gyro"
+    assert cli.main(["record", "--device", "sim:seed=1,pace=fast", "--seconds", "2", "--out", str(path)]) == 0
+    capsys.readouterr()
+    return path
+
+
+RECORD = ["record", "--device", "sim:seed=2,pace=fast", "--seconds", "30", "--out"]
+
+
+@pytest.mark.parametrize(
+    ("command", "name"),
+    [
+        (lambda session, out: [*RECORD, out], "CON.txt"),
+        (lambda session, out: [*RECORD, out], "AUX.gyro"),
+        (lambda session, out: ["export", session, out], "NUL.csv"),
+        (lambda session, out: ["export", session, out], "a:b.xlsx"),
+        (lambda session, out: ["report", session, "--out", out], "lpt1.pdf"),
+        (lambda session, out: ["report", session, "--out", out], "x" * 240 + ".html"),
+    ],
+    ids=["record CON.txt", "record AUX.gyro", "export NUL.csv", "export a:b", "report lpt1", "report long"],
+)
+def test_every_command_that_writes_refuses_a_name_windows_refuses_first(
+    recorded, tmp_path, monkeypatch, capsys, command, name
+):
+    monkeypatch.setattr("gyrosoft.files.names.sys.platform", "win32")
+    folder = tmp_path / "out"
+    folder.mkdir()
+    status = cli.main(command(str(recorded), str(folder / name)))
+    err = capsys.readouterr().err.strip().splitlines()
+    assert status == 1 and len(err) == 1, err
+    assert any(
+        words in err[0] for words in ("Windows reserves", "does not allow", "trailing dot", "characters long")
+    )
+    assert list(folder.iterdir()) == []
