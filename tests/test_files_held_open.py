@@ -233,7 +233,7 @@ def test_settings_that_cannot_be_written_say_so_and_change_nothing(tmp_path, hel
 
 
 def test_settings_windows_would_refuse_are_not_written_and_no_folder_is_made(tmp_path, monkeypatch):
-    monkeypatch.setattr("gyrosoft.files.names.sys.platform", "win32")
+    monkeypatch.setattr("gyrosoft.files.names.windows", lambda: True)
     deep = SettingsFile(
         tmp_path / ("Gyrosoft settings " * 12).strip() / "settings.json"
     )  # %APPDATA% deep down

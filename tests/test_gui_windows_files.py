@@ -69,7 +69,7 @@ def test_the_export_dialog_says_it_in_ukrainian(qtbot, tmp_path, held_open, engl
 
 
 def test_the_export_dialog_refuses_a_name_windows_refuses(qtbot, tmp_path, monkeypatch):
-    monkeypatch.setattr("gyrosoft.files.names.sys.platform", "win32")
+    monkeypatch.setattr("gyrosoft.files.names.windows", lambda: True)
     dialog = dialog_for(qtbot, tmp_path / "CON.csv")
     press_export(dialog)
     assert dialog.result() != QDialog.DialogCode.Accepted
@@ -158,7 +158,7 @@ def test_a_picture_over_a_file_a_viewer_holds_is_refused_in_the_windows_language
 
 
 def test_a_picture_under_a_name_windows_refuses_is_refused(qtbot, window, tmp_path, monkeypatch):
-    monkeypatch.setattr("gyrosoft.files.names.sys.platform", "win32")
+    monkeypatch.setattr("gyrosoft.files.names.windows", lambda: True)
     folder = tmp_path / "pictures"
     folder.mkdir()
     window.save_picture(folder / "CON.png")

@@ -242,7 +242,7 @@ def test_every_working_file_beside_a_target_that_fits_fits_too(name):
 
 
 def test_check_output_refuses_windows_names_before_any_work(tmp_path, monkeypatch):
-    monkeypatch.setattr("gyrosoft.files.names.sys.platform", "win32")
+    monkeypatch.setattr("gyrosoft.files.names.windows", lambda: True)
     for name in ("CON.xlsx", "run.", "a:b.csv"):
         with pytest.raises(OutputError) as caught:
             check_output(tmp_path / name)
@@ -336,6 +336,12 @@ def recorded(tmp_path, capsys):
 
 
 RECORD = ["record", "--device", "sim:seed=2,pace=fast", "--seconds", "30", "--out"]
+# What each command's work begins with: it must not be reached.
+WORK = {
+    "record": "gyrosoft.commands.record.Engine",
+    "export": "gyrosoft.commands.files.load_input",
+    "report": "gyrosoft.commands.report.Session.open",
+}
 
 
 @pytest.mark.parametrize(
@@ -353,10 +359,16 @@ RECORD = ["record", "--device", "sim:seed=2,pace=fast", "--seconds", "30", "--ou
 def test_every_command_that_writes_refuses_a_name_windows_refuses_first(
     recorded, tmp_path, monkeypatch, capsys, command, name
 ):
-    monkeypatch.setattr("gyrosoft.files.names.sys.platform", "win32")
+    monkeypatch.setattr("gyrosoft.files.names.windows", lambda: True)
+    argv = command(str(recorded), str(tmp_path / "out" / name))
+
+    def work(*args, **kwargs):
+        raise AssertionError(f"{argv[0]} began its work")
+
+    monkeypatch.setattr(WORK[argv[0]], work)
     folder = tmp_path / "out"
     folder.mkdir()
-    status = cli.main(command(str(recorded), str(folder / name)))
+    status = cli.main(argv)
     err = capsys.readouterr().err.strip().splitlines()
     assert status == 1 and len(err) == 1, err
     assert any(
