@@ -201,3 +201,48 @@ def test_the_dialog_lists_com10_with_its_board_and_ids(qtbot, monkeypatch):
         "COM11",
     ]
     assert dialog.device_spec() == "serial:COM10"
+
+
+class HeldPortDevice:
+    """A serial device whose port another program holds (as SerialDevice meets it on Windows)."""
+
+    def __init__(self, windows) -> None:
+        self.windows = windows
+
+    def open(self):
+        open_port, _ = self.windows
+        WindowsPort.held["COM4"] = ACCESS_DENIED["en"]
+        return SerialDevice(SerialOptions("COM4"), open_port=open_port).open()
+
+    def close(self) -> None:
+        pass
+
+
+@pytest.mark.parametrize(
+    ("language", "words"),
+    [("uk", "COM4 зайнятий іншою програмою (закрийте Arduino IDE"), ("ru", "COM4 занят другой программой")],
+)
+def test_the_window_says_a_port_another_program_holds_in_its_language(
+    qtbot, config_dir, windows, monkeypatch, language, words
+):
+    from PySide6.QtWidgets import QMessageBox
+
+    from gyrosoft.settings import SettingsFile
+    from gyrosoft.ui import main_window as main_window_module
+    from gyrosoft.ui.language import TRANSLATIONS
+
+    monkeypatch.setenv("GYROSOFT_LANGUAGE", language)
+    monkeypatch.setattr(main_window_module, "open_device", lambda spec: HeldPortDevice(windows))
+    window = main_window_module.MainWindow(
+        device_spec="serial:COM4", settings_file=SettingsFile(config_dir / "settings.json")
+    )
+    qtbot.addWidget(window)
+    try:
+        assert TRANSLATIONS.language == language
+        window.start()
+        qtbot.waitUntil(lambda: window.findChild(QMessageBox, "warning_box") is not None, timeout=10_000)
+        text = window.findChild(QMessageBox, "warning_box").text()
+        assert text.startswith(words) and "in use" not in text, text
+    finally:
+        window.close()
+        TRANSLATIONS.install("en")
