@@ -13,17 +13,11 @@ from typing import Any, Protocol, runtime_checkable
 import numpy as np
 
 from gyrosoft.acquisition.adc import Conversion
-from gyrosoft.i18n import Message
 from gyrosoft.settings import AcquisitionSettings
 
 
 class DeviceError(Exception):
-    """A device problem the user must see (port gone, device refused the settings…); a sentence
-    made translatable comes with its :attr:`message`, for the window."""
-
-    def __init__(self, text: str, message: Message | None = None) -> None:
-        super().__init__(text)
-        self.message = message
+    """A device problem the user must see (port gone, device refused the settings…)."""
 
 
 class EndOfStream(Exception):

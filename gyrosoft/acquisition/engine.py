@@ -35,7 +35,7 @@ from gyrosoft.acquisition.recording import (
     RecordingWriteError,
 )
 from gyrosoft.acquisition.ring import RingBuffer
-from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
+from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.settings import AcquisitionSettings
 
 log = logging.getLogger(__name__)
@@ -114,8 +114,6 @@ class Engine:
         self._thread: threading.Thread | None = None
         self._state = State.IDLE
         self._message = ""
-        #: The device's failure as a translatable sentence, when it is one (for the window).
-        self.failure: Message | None = None
         self._recorded = 0
         self._lost = 0
         self._next = 0  # recording index expected next
@@ -236,7 +234,6 @@ class Engine:
         except DeviceError as exc:
             reason = f"device error: {exc}"
             self._message = str(exc)
-            self.failure = exc.message
         except RecordingWriteError as exc:
             reason = self._message = WRITE_FAILED.format(exc)
         except Exception as exc:  # a bug must not leave the run hanging: report and end

@@ -26,7 +26,6 @@ from gyrosoft.acquisition.adc import Conversion
 from gyrosoft.acquisition.ascii_lines import AsciiLineParser
 from gyrosoft.acquisition.device import Block, DeviceError, DeviceInfo, StreamFormat
 from gyrosoft.acquisition.protocol import FrameParser, LinkCounters, SequenceTracker
-from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
 from gyrosoft.settings import AcquisitionSettings
 
 IDN_TIMEOUT_S = 0.5  # the contract: no answer within 0.5 s means a listen-only source
@@ -41,6 +40,7 @@ RX_BUFFER_BYTES = 1 << 20
 # None, 5)" — the middle text is in the system's language, the numbers are not.
 WINDOWS_ACCESS_DENIED = re.compile(r"PermissionError\(13,.*,\s*5\)")
 PLATFORM = sys.platform  # read when a port fails to open (tests set it)
+PORT_HOLDERS = "the Arduino IDE, Thonny, PuTTY, a serial monitor or another Gyrosoft"
 
 
 @dataclass(frozen=True)
@@ -139,23 +139,14 @@ def _board_name(port: object, vid: object, pid: object) -> str:
     return description
 
 
-def open_failure(url: str, exc: BaseException) -> DeviceError:
+def open_failure(url: str, exc: BaseException) -> str:
     """One sentence saying why *url* did not open: on Windows "in use by another program" for
     the access refusal that means so (a port there is open to one program at a time; on Linux
     the same errno means a missing permission, and pyserial's words say so)."""
     in_use = isinstance(exc, PermissionError) or WINDOWS_ACCESS_DENIED.search(str(exc))
     if PLATFORM == "win32" and in_use:
-        message = Message(
-            "Device",
-            QT_TRANSLATE_NOOP(
-                "Device",
-                "{port} is in use by another program (close the Arduino IDE, Thonny, PuTTY, a serial "
-                "monitor or another Gyrosoft that has it open).",
-            ),
-            {"port": url},
-        )
-        return DeviceError(message.english, message)
-    return DeviceError(f"Cannot open {url}: {exc}")
+        return f"{url} is in use by another program (close {PORT_HOLDERS} that has it open)."
+    return f"Cannot open {url}: {exc}"
 
 
 class SerialDevice:
@@ -304,7 +295,7 @@ class SerialDevice:
             port.rts = o.rts
             port.open()
         except (serial.SerialException, OSError, ValueError) as exc:
-            raise open_failure(o.url, exc) from exc
+            raise DeviceError(open_failure(o.url, exc)) from exc
         set_buffer_size = getattr(port, "set_buffer_size", None)
         if set_buffer_size is not None:
             with contextlib.suppress(serial.SerialException, OSError, ValueError):

@@ -550,8 +550,6 @@ class MainWindow(QMainWindow):
                 self.browser.refresh(select=rid)
                 self.show_recording(rid)
             shown = QCoreApplication.translate("Engine", message)  # the engine's reasons are marked
-            if state is State.FAILED and engine.failure is not None:
-                shown = translated(engine.failure)  # a device's sentence made translatable
             if state is State.FAILED or message == MEMORY_FULL:
                 self._next_after_stop = False
                 self.statusBar().showMessage(fill(self.tr("Stopped: {0}"), shown))

@@ -1268,13 +1268,6 @@
     </message>
 </context>
 <context>
-    <name>Device</name>
-    <message>
-        <source>{port} is in use by another program (close the Arduino IDE, Thonny, PuTTY, a serial monitor or another Gyrosoft that has it open).</source>
-        <translation>{port} занят другой программой (закройте Arduino IDE, Thonny, PuTTY, монитор последовательного порта или другой Gyrosoft, который его открыл).</translation>
-    </message>
-</context>
-<context>
     <name>Files</name>
     <message>
         <source>{path} is in use by another program (close it in Excel and try again)</source>

@@ -1268,13 +1268,6 @@
     </message>
 </context>
 <context>
-    <name>Device</name>
-    <message>
-        <source>{port} is in use by another program (close the Arduino IDE, Thonny, PuTTY, a serial monitor or another Gyrosoft that has it open).</source>
-        <translation>{port} зайнятий іншою програмою (закрийте Arduino IDE, Thonny, PuTTY, монітор послідовного порту або інший Gyrosoft, що його відкрив).</translation>
-    </message>
-</context>
-<context>
     <name>Files</name>
     <message>
         <source>{path} is in use by another program (close it in Excel and try again)</source>
