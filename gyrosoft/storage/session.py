@@ -44,11 +44,11 @@ from gyrosoft.acquisition.recording import (
 from gyrosoft.analysis.envelope import Run, bin_size_for, coarsen_envelope, minmax_envelope
 from gyrosoft.files import in_use
 from gyrosoft.files.in_use import FileInUseError
-from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message, MessageError
 from gyrosoft.settings import AcquisitionSettings
 from gyrosoft.storage.atomic import STEM_KEPT, partial_name
 from gyrosoft.storage.filelock import FileLock, process_alive
-from gyrosoft.storage.output_check import OutputError, check_output, reason
+from gyrosoft.storage.output_check import OutputError, check_output, reason_message
 from gyrosoft.storage.places import journal_mode
 from gyrosoft.storage.session_schema import (
     CHUNK_ROWS,
@@ -74,13 +74,11 @@ RECOVERY_WAIT_S = 0.2  # … this far apart
 _pause = time.sleep
 
 
-class SessionError(Exception):
+class SessionError(MessageError):
     """A session file that cannot be used: :attr:`message` names the file and the reason,
     translatably (the window translates it; ``str()`` is the English the CLI prints)."""
 
-    def __init__(self, text: str, /, **params: Any) -> None:
-        self.message = Message("Session", text, params)
-        super().__init__(self.message.english)
+    CONTEXT = "Session"
 
 
 @dataclass(frozen=True)
@@ -144,7 +142,7 @@ class Session:
                 raise SessionError(
                     QT_TRANSLATE_NOOP("Session", "{path}: cannot be opened: {reason}"),
                     path=self.path,
-                    reason=reason(exc),
+                    reason=reason_message(exc),
                 ) from None
             raise
 
@@ -504,9 +502,7 @@ class Session:
         try:
             check_output(target)
         except OutputError as exc:
-            raise SessionError(
-                QT_TRANSLATE_NOOP("Session", "{reason}"), reason=exc.message or str(exc)
-            ) from None
+            raise SessionError(exc.message) from None
         if target.exists() and _recording_into(target):
             raise SessionError(
                 QT_TRANSLATE_NOOP(
@@ -529,7 +525,7 @@ class Session:
                     raise FileInUseError(target)  # another program has the old session open
             in_use.replace(tmp, target)
         except FileInUseError as exc:
-            raise SessionError(QT_TRANSLATE_NOOP("Session", "{reason}"), reason=exc.message) from None
+            raise SessionError(exc.message) from None
         except sqlite3.Error as exc:
             raise SessionError(
                 QT_TRANSLATE_NOOP("Session", "{path}: cannot be written: {reason}"),
@@ -584,7 +580,7 @@ def _create_atomically(path: Path) -> None:
     try:
         check_output(path)
     except OutputError as exc:
-        raise SessionError(QT_TRANSLATE_NOOP("Session", "{reason}"), reason=exc.message or str(exc)) from None
+        raise SessionError(exc.message) from None
     if path.exists():
         return
     tmp = creating_name(path)

@@ -236,9 +236,7 @@ def export_work(
         except ExportCancelled:
             raise JobCancelled() from None
         except ExportError as exc:
-            error = JobError(str(exc))
-            error.message = getattr(exc, "message", None)  # translated in the window when it is a Message
-            raise error from None
+            raise JobError(exc.message) from None
         return str(request.path)
 
     return work

@@ -998,6 +998,185 @@
     </message>
 </context>
 <context>
+    <name>Device</name>
+    <message>
+        <source>{port} is in use by another program (close the Arduino IDE, Thonny, PuTTY, a serial monitor or another Gyrosoft that has it open).</source>
+        <translation>{port} зайнятий іншою програмою (закрийте Arduino IDE, Thonny, PuTTY, монітор порту або інший Gyrosoft, що його відкрив).</translation>
+    </message>
+    <message>
+        <source>Connection to {port} lost; reconnecting</source>
+        <translation>З&apos;єднання з {port} втрачено; перепідключення</translation>
+    </message>
+    <message>
+        <source>no port given</source>
+        <translation>порт не вказано</translation>
+    </message>
+    <message>
+        <source>format must be binary or ascii (got {value!r})</source>
+        <translation>format має бути binary або ascii (отримано {value!r})</translation>
+    </message>
+    <message>
+        <source>values must be codes or volts (got {value!r})</source>
+        <translation>values має бути codes або volts (отримано {value!r})</translation>
+    </message>
+    <message>
+        <source>bits must be 1…16 (got {value})</source>
+        <translation>bits має бути 1…16 (отримано {value})</translation>
+    </message>
+    <message>
+        <source>baud must be 50…100000000 (got {value})</source>
+        <translation>baud має бути 50…100000000 (отримано {value})</translation>
+    </message>
+    <message>
+        <source>oversample must be 1…1024 (got {value})</source>
+        <translation>oversample має бути 1…1024 (отримано {value})</translation>
+    </message>
+    <message>
+        <source>silence_s must be positive (got {value})</source>
+        <translation>silence_s має бути додатним (отримано {value})</translation>
+    </message>
+    <message>
+        <source>{port}: {reason}</source>
+        <translation>{port}: {reason}</translation>
+    </message>
+    <message>
+        <source>{port}: bytes arrive but no valid frame in {s:g} s ({n:,} bytes): wrong baud rate or format? (baud {baud}, {format} format)</source>
+        <translation>{port}: байти надходять, але жодного правильного кадру за {s:g} с ({n:,} байтів): хибна швидкість чи формат? (швидкість {baud} бод, формат {format})</translation>
+    </message>
+    <message>
+        <source>No data from {port} for {s:g} s: is the device connected and sending? (baud {baud}, {format} format)</source>
+        <translation>Немає даних від {port} протягом {s:g} с: чи під&apos;єднано пристрій і чи він надсилає дані? (швидкість {baud} бод, формат {format})</translation>
+    </message>
+    <message>
+        <source>Cannot open {port}: {reason}</source>
+        <translation>Не вдається відкрити {port}: {reason}</translation>
+    </message>
+    <message>
+        <source>{port} takes the sample period in whole microseconds; Step/Points gives {us:.4f} µs. Choose Step and Points whose ratio is a whole number of µs.</source>
+        <translation>{port} приймає період дискретизації в цілих мікросекундах; Крок/Точки дає {us:.4f} мкс. Виберіть Крок і Точки, відношення яких — ціле число мкс.</translation>
+    </message>
+    <message>
+        <source>{port} kept sending ({n:,} bytes) but did not answer {command} within {s:g} s: the board is too busy streaming to read commands; choose a longer sample period or less oversampling</source>
+        <translation>{port} надсилав дані ({n:,} байтів), але не відповів на {command} за {s:g} с: плата надто зайнята передаванням, щоб читати команди; виберіть довший період дискретизації або менше передискретизації</translation>
+    </message>
+    <message>
+        <source>{port} did not answer {command} within {s:g} s and sent nothing: is the board connected, running its firmware, and is this its port?</source>
+        <translation>{port} не відповів на {command} за {s:g} с і нічого не надіслав: чи під&apos;єднано плату, чи працює її прошивка і чи це її порт?</translation>
+    </message>
+    <message>
+        <source>{port} refused {command!r}: no reason given</source>
+        <translation>{port} відхилив {command!r}: причину не вказано</translation>
+    </message>
+    <message>
+        <source>{port} refused {command!r}: {reason}</source>
+        <translation>{port} відхилив {command!r}: {reason}</translation>
+    </message>
+    <message>
+        <source>{port} answered {command} with {answer!r}, not OK or ERR</source>
+        <translation>{port} відповів на {command} рядком {answer!r}, а не OK чи ERR</translation>
+    </message>
+    <message>
+        <source>{port} sends {channels} channels of {bits}-bit codes; the settings say {set_channels} channels of {set_bits} bits</source>
+        <translation>{port} надсилає {channels} каналів {bits}-бітових кодів; у налаштуваннях {set_channels} каналів по {set_bits} біт</translation>
+    </message>
+    <message>
+        <source>Lost the connection to {port}: {reason}</source>
+        <translation>Втрачено з&apos;єднання з {port}: {reason}</translation>
+    </message>
+    <message>
+        <source>Connection to {port} lost; reconnecting…</source>
+        <translation>З&apos;єднання з {port} втрачено; перепідключення…</translation>
+    </message>
+    <message>
+        <source>the board did not answer yet</source>
+        <translation>плата ще не відповіла</translation>
+    </message>
+    <message>
+        <source>Simulator: {problems}</source>
+        <translation>Симулятор: {problems}</translation>
+    </message>
+    <message>
+        <source>Simulator: configure() must come before start()</source>
+        <translation>Симулятор: configure() має передувати start()</translation>
+    </message>
+    <message>
+        <source>Simulator: read_block() before start()</source>
+        <translation>Симулятор: read_block() до start()</translation>
+    </message>
+    <message>
+        <source>Cannot replay {file}: {reason}</source>
+        <translation>Не вдається відтворити {file}: {reason}</translation>
+    </message>
+    <message>
+        <source>{name} must be positive (got {value})</source>
+        <translation>{name} має бути додатним (отримано {value})</translation>
+    </message>
+    <message>
+        <source>pace must be &apos;realtime&apos; or &apos;fast&apos; (got {value!r})</source>
+        <translation>pace має бути &apos;realtime&apos; або &apos;fast&apos; (отримано {value!r})</translation>
+    </message>
+    <message>
+        <source>seed must be 0 or more (got {value})</source>
+        <translation>seed має бути 0 або більше (отримано {value})</translation>
+    </message>
+    <message>
+        <source>h_deg must be 0…90 (got {value:g})</source>
+        <translation>h_deg має бути 0…90 (отримано {value:g})</translation>
+    </message>
+    <message>
+        <source>delta_deg must be 0 or more and below 360 (got {value:g})</source>
+        <translation>delta_deg має бути не менше 0 і менше 360 (отримано {value:g})</translation>
+    </message>
+    <message>
+        <source>latitude_deg must be −90…90 (got {value})</source>
+        <translation>latitude_deg має бути −90…90 (отримано {value})</translation>
+    </message>
+    <message>
+        <source>{name} must be 0 or more (got {value})</source>
+        <translation>{name} має бути 0 або більше (отримано {value})</translation>
+    </message>
+    <message>
+        <source>{name} must be a finite number (got {value})</source>
+        <translation>{name} має бути скінченним числом (отримано {value})</translation>
+    </message>
+    <message>
+        <source>{name} must be from {low:g} to {high:g} (got {value:g})</source>
+        <translation>{name} має бути від {low:g} до {high:g} (отримано {value:g})</translation>
+    </message>
+    <message>
+        <source>device spec {spec!r}: {detail}</source>
+        <translation>опис пристрою {spec!r}: {detail}</translation>
+    </message>
+    <message>
+        <source>expected name=value, got {part!r}</source>
+        <translation>очікувалося ім&apos;я=значення, отримано {part!r}</translation>
+    </message>
+    <message>
+        <source>{name}={raw!r} is not a yes/no value (1/0)</source>
+        <translation>{name}={raw!r} не є значенням так/ні (1/0)</translation>
+    </message>
+    <message>
+        <source>{name}={raw!r} is not a whole number</source>
+        <translation>{name}={raw!r} не є цілим числом</translation>
+    </message>
+    <message>
+        <source>{name}={raw!r} is not a number</source>
+        <translation>{name}={raw!r} не є числом</translation>
+    </message>
+    <message>
+        <source>unknown simulator parameter {name!r} (known: {known})</source>
+        <translation>невідомий параметр симулятора {name!r} (відомі: {known})</translation>
+    </message>
+    <message>
+        <source>name the file to replay, e.g. replay:run.txt</source>
+        <translation>вкажіть файл для відтворення, напр. replay:run.txt</translation>
+    </message>
+    <message>
+        <source>unknown device kind {kind!r} (known: {known})</source>
+        <translation>невідомий вид пристрою {kind!r} (відомі: {known})</translation>
+    </message>
+</context>
+<context>
     <name>DevicePanel</name>
     <message>
         <source>Simulator of the bench</source>
@@ -1156,16 +1335,127 @@
         <translation>запис заповнив виділену для нього пам&apos;ять: експортуйте його, потім почніть знову</translation>
     </message>
     <message>
-        <source>write error: {0}</source>
-        <translation>помилка запису: {0}</translation>
+        <source>write error: {reason}</source>
+        <translation>помилка запису: {reason}</translation>
     </message>
     <message>
-        <source>device error: {0}: not back by the end of the recording length ({1:g} s)</source>
-        <translation>помилка пристрою: {0}: не відновився до кінця тривалості запису ({1:g} с)</translation>
+        <source>device error: {reason}</source>
+        <translation>помилка пристрою: {reason}</translation>
     </message>
     <message>
-        <source>device error: the device sent nothing in the last {0:g} s of the recording length</source>
-        <translation>помилка пристрою: пристрій нічого не надсилав в останні {0:g} с тривалості запису</translation>
+        <source>internal error: {reason}</source>
+        <translation>внутрішня помилка: {reason}</translation>
+    </message>
+    <message>
+        <source>Internal error in acquisition: {reason}</source>
+        <translation>Внутрішня помилка збору даних: {reason}</translation>
+    </message>
+    <message>
+        <source>Could not finish writing the recording: {reason}</source>
+        <translation>Не вдалося завершити запис: {reason}</translation>
+    </message>
+    <message>
+        <source>device error: {note}: not back by the end of the recording length ({s:g} s)</source>
+        <translation>помилка пристрою: {note}: не відновився до кінця тривалості запису ({s:g} с)</translation>
+    </message>
+    <message>
+        <source>device error: the device sent nothing in the last {s:g} s of the recording length</source>
+        <translation>помилка пристрою: пристрій нічого не надсилав в останні {s:g} с тривалості запису</translation>
+    </message>
+</context>
+<context>
+    <name>Export</name>
+    <message>
+        <source>{file}: a byte order mark is offered for .csv only</source>
+        <translation>{file}: позначка порядку байтів (BOM) можлива лише для .csv</translation>
+    </message>
+    <message>
+        <source>{file}: unknown export format {suffix!r}; use one of {known}</source>
+        <translation>{file}: невідомий формат експорту {suffix!r}; використайте один із {known}</translation>
+    </message>
+    <message>
+        <source>{file}: the recording holds no samples yet</source>
+        <translation>{file}: запис ще не містить відліків</translation>
+    </message>
+    <message>
+        <source>{file}: the old program&apos;s layout is offered for .xlsx only</source>
+        <translation>{file}: компонування старої програми доступне лише для .xlsx</translation>
+    </message>
+    <message>
+        <source>{file}: the span chosen holds no samples</source>
+        <translation>{file}: вибраний проміжок не містить відліків</translation>
+    </message>
+    <message>
+        <source>{file}: {n:,} samples × {channels} channels are too many for a MATLAB format 5 file (4 GiB a variable); export a time span, or use .csv</source>
+        <translation>{file}: {n:,} відліків × {channels} каналів — забагато для файлу MATLAB формату 5 (4 ГіБ на змінну); експортуйте проміжок часу або використайте .csv</translation>
+    </message>
+    <message>
+        <source>{file}: a .mat export of {n:,} samples needs about {need:.1f} GiB of memory, more than the {budget:.1f} GiB allowed (half of this machine&apos;s); export a time span, or use .csv, which streams</source>
+        <translation>{file}: експорт .mat з {n:,} відліків потребує близько {need:.1f} ГіБ пам&apos;яті, більше за дозволені {budget:.1f} ГіБ (половину пам&apos;яті цього комп&apos;ютера); експортуйте проміжок часу або використайте .csv, який пишеться потоком</translation>
+    </message>
+    <message>
+        <source>{file}: cannot be written: {reason}</source>
+        <translation>{file}: не вдається записати: {reason}</translation>
+    </message>
+    <message>
+        <source>the disk is full</source>
+        <translation>диск заповнено</translation>
+    </message>
+    <message>
+        <source>the disk is full (or the file grew past the largest the system allows)</source>
+        <translation>диск заповнено (або файл перевищив найбільший розмір, який дозволяє система)</translation>
+    </message>
+    <message>
+        <source>the folder is on a read-only medium</source>
+        <translation>тека на носії лише для читання</translation>
+    </message>
+    <message>
+        <source>no permission to write in that folder</source>
+        <translation>немає дозволу на запис у цю теку</translation>
+    </message>
+    <message>
+        <source>the file name is too long</source>
+        <translation>ім&apos;я файлу задовге</translation>
+    </message>
+    <message>
+        <source>that is a folder, not a file</source>
+        <translation>це тека, а не файл</translation>
+    </message>
+    <message>
+        <source>the folder does not exist</source>
+        <translation>теки не існує</translation>
+    </message>
+    <message>
+        <source>the disk quota is used up</source>
+        <translation>дискову квоту вичерпано</translation>
+    </message>
+    <message>
+        <source>{file}: the folder {folder} does not exist</source>
+        <translation>{file}: теки {folder} не існує</translation>
+    </message>
+    <message>
+        <source>{file}…: the file name is too long ({size} characters; at most {limit})</source>
+        <translation>{file}…: ім&apos;я файлу задовге ({size} символів; щонайбільше {limit})</translation>
+    </message>
+    <message>
+        <source>{file}: that is a folder, not a file</source>
+        <translation>{file}: це тека, а не файл</translation>
+    </message>
+    <message>
+        <source>{file}: the session holds no recordings</source>
+        <translation>{file}: сеанс не містить записів</translation>
+    </message>
+    <message>
+        <source>{file}: no recording of the session holds samples</source>
+        <translation>{file}: жоден запис сеансу не містить відліків</translation>
+    </message>
+    <message>
+        <source>{file}: {reason}</source>
+        <translation>{file}: {reason}</translation>
+    </message>
+    <message>
+        <source>{file}: the old program&apos;s layout holds at most {most:,} samples per channel (Excel&apos;s limit is {columns:,} columns); this recording has {n:,}. Use the standard layout, which has no such limit.</source>
+        <translation>{file}: компонування старої програми вміщує щонайбільше {most:,} відліків на канал (межа Excel — {columns:,} стовпців); у цьому записі їх {n:,}. Використайте стандартне компонування, яке такої межі не має.</translation>
     </message>
 </context>
 <context>
@@ -1320,6 +1610,405 @@
     <message>
         <source>Turn the dividing head by hand, then enter the angles it was set to: they are recorded with the data (nothing is moved).</source>
         <translation>Поверніть ділильну головку вручну, потім введіть кути, на які її встановлено: вони записуються разом із даними (нічого не рухається).</translation>
+    </message>
+</context>
+<context>
+    <name>Import</name>
+    <message>
+        <source>{file}: not a file</source>
+        <translation>{file}: не файл</translation>
+    </message>
+    <message>
+        <source>{file}: cannot be read ({reason})</source>
+        <translation>{file}: не вдається прочитати ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: empty file</source>
+        <translation>{file}: порожній файл</translation>
+    </message>
+    <message>
+        <source>{file}: refused: {size:,} bytes is more than the {limit:,} bytes ({mib} MiB) a file to import may have</source>
+        <translation>{file}: відхилено: {size:,} байтів — більше за {limit:,} байтів ({mib} МіБ), дозволених для імпортованого файлу</translation>
+    </message>
+    <message>
+        <source>not a zip archive, as an xlsx is</source>
+        <translation>не zip-архів, яким є xlsx</translation>
+    </message>
+    <message>
+        <source>not an Excel 97-2003 (BIFF) file</source>
+        <translation>не файл Excel 97-2003 (BIFF)</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable {kind} workbook: {what}; nor a text table ({reason})</source>
+        <translation>{file}: не читана книга {kind}: {what}; і не текстова таблиця ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: refused: more than {limit:,} bytes</source>
+        <translation>{file}: відхилено: понад {limit:,} байтів</translation>
+    </message>
+    <message>
+        <source>{file}: an old Gyrosoft table holds no sample rate: it must be given (samples/s per channel, e.g. --sample-rate HZ)</source>
+        <translation>{file}: таблиця старого Gyrosoft не містить частоти дискретизації: її треба вказати (відліків/с на канал, напр. --sample-rate HZ)</translation>
+    </message>
+    <message>
+        <source>{file}: the file&apos;s own sample rate is {own:g} Hz, not the {given:g} Hz given</source>
+        <translation>{file}: власна частота дискретизації файлу — {own:g} Гц, а не вказані {given:g} Гц</translation>
+    </message>
+    <message>
+        <source>{value!r} is not a number</source>
+        <translation>{value!r} не є числом</translation>
+    </message>
+    <message>
+        <source>{file}: sheet {sheet} is empty</source>
+        <translation>{file}: аркуш {sheet} порожній</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xls workbook ({kind}: {reason})</source>
+        <translation>{file}: не читана книга xls ({kind}: {reason})</translation>
+    </message>
+    <message>
+        <source>line {line}</source>
+        <translation>рядок {line}</translation>
+    </message>
+    <message>
+        <source>sheet {sheet}, row {row}</source>
+        <translation>аркуш {sheet}, рядок {row}</translation>
+    </message>
+    <message>
+        <source>line {line}, column {column}</source>
+        <translation>рядок {line}, стовпець {column}</translation>
+    </message>
+    <message>
+        <source>sheet {sheet}, cell {cell}</source>
+        <translation>аркуш {sheet}, комірка {cell}</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: {problem}</source>
+        <translation>{file}: {place}: {problem}</translation>
+    </message>
+    <message>
+        <source>{value!r} is not a finite number</source>
+        <translation>{value!r} не є скінченним числом</translation>
+    </message>
+    <message>
+        <source>an empty cell where a number belongs</source>
+        <translation>порожня комірка там, де має бути число</translation>
+    </message>
+    <message>
+        <source>{value!r} has {mark!r} as its decimal mark, {first} has {had!r}</source>
+        <translation>{value!r} має десятковий знак {mark!r}, а {first} — {had!r}</translation>
+    </message>
+    <message>
+        <source>{value!r} is too large a number</source>
+        <translation>{value!r} — надто велике число</translation>
+    </message>
+    <message>
+        <source>a new table begins before any &apos;Канал&apos; row of the one above</source>
+        <translation>нова таблиця починається раніше за будь-який рядок &apos;Канал&apos; попередньої</translation>
+    </message>
+    <message>
+        <source>expected the title {title!r} first</source>
+        <translation>спочатку очікувався заголовок {title!r}</translation>
+    </message>
+    <message>
+        <source>a second row of sample indices, with no &apos;Канал&apos; row after the first</source>
+        <translation>другий рядок номерів відліків без рядка &apos;Канал&apos; після першого</translation>
+    </message>
+    <message>
+        <source>{label!r} before any row of sample indices</source>
+        <translation>{label!r} раніше за будь-який рядок номерів відліків</translation>
+    </message>
+    <message>
+        <source>{label!r} a second time in the table of {place}</source>
+        <translation>{label!r} удруге в таблиці ({place})</translation>
+    </message>
+    <message>
+        <source>{label} has {k} values, fewer than the {n} sample indices of {place}</source>
+        <translation>{label} має {k} значень, менше за {n} номерів відліків ({place})</translation>
+    </message>
+    <message>
+        <source>{label} has {k} values, more than the {n} sample indices of {place}</source>
+        <translation>{label} має {k} значень, більше за {n} номерів відліків ({place})</translation>
+    </message>
+    <message>
+        <source>{label!r}: expected &apos;Канал N&apos;, a row of sample indices or {title!r}</source>
+        <translation>{label!r}: очікувався &apos;Канал N&apos;, рядок номерів відліків або {title!r}</translation>
+    </message>
+    <message>
+        <source>{file}: an old Gyrosoft table with no row of sample indices</source>
+        <translation>{file}: таблиця старого Gyrosoft без рядка номерів відліків</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: sample indices with no &apos;Канал&apos; row after them</source>
+        <translation>{file}: {place}: номери відліків без рядка &apos;Канал&apos; після них</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: this table has the channels {these}, the first one {first}</source>
+        <translation>{file}: {place}: у цій таблиці канали {these}, у першій — {first}</translation>
+    </message>
+    <message>
+        <source>sample index {index} after {before}: the indices must increase (tables in order, none repeated)</source>
+        <translation>номер відліку {index} після {before}: номери мають зростати (таблиці по порядку, без повторів)</translation>
+    </message>
+    <message>
+        <source>{value!r} is not a whole sample index</source>
+        <translation>{value!r} не є цілим номером відліку</translation>
+    </message>
+    <message>
+        <source>a row of sample indices with none in it</source>
+        <translation>рядок номерів відліків без жодного номера</translation>
+    </message>
+    <message>
+        <source>{file}: not valid UTF-16 text (byte {byte})</source>
+        <translation>{file}: неправильний текст UTF-16 (байт {byte})</translation>
+    </message>
+    <message>
+        <source>{file}: not a text table: a binary file (it holds NUL bytes)</source>
+        <translation>{file}: не текстова таблиця: двійковий файл (містить байти NUL)</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: neither UTF-8 nor cp1251 (Russian Windows) text</source>
+        <translation>{file}: рядок {line}: текст ні в UTF-8, ні в cp1251 (російська Windows)</translation>
+    </message>
+    <message>
+        <source>{file}: no table in it (only blank or comment lines)</source>
+        <translation>{file}: таблиці немає (лише порожні рядки або коментарі)</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: an old Gyrosoft table, but not tab- or ;-separated</source>
+        <translation>{file}: рядок {line}: таблиця старого Gyrosoft, але не розділена табуляціями чи ;</translation>
+    </message>
+    <message>
+        <source>{file}: no rows of data after the header (line {line})</source>
+        <translation>{file}: після заголовка (рядок {line}) немає рядків даних</translation>
+    </message>
+    <message>
+        <source>line {line}: {n} cells, the header (line {header}) has {k}</source>
+        <translation>рядок {line}: комірок {n}, а в заголовку (рядок {header}) — {k}</translation>
+    </message>
+    <message>
+        <source>{file}: {place}</source>
+        <translation>{file}: {place}</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: not a table Gyrosoft knows: expected the old Gyrosoft layout ({title!r} first), a Gyrosoft export, or a header row, then rows of a time in seconds and one value per channel, separated by commas, semicolons or tabs</source>
+        <translation>{file}: рядок {line}: таблиця, невідома Gyrosoft: очікувалося компонування старого Gyrosoft ({title!r} спочатку), експорт Gyrosoft або рядок заголовка, а далі рядки з часом у секундах і значенням на кожен канал, розділені комами, крапками з комою чи табуляціями</translation>
+    </message>
+    <message>
+        <source>the header (line {line})</source>
+        <translation>заголовок (рядок {line})</translation>
+    </message>
+    <message>
+        <source>{cell!r} is not a number</source>
+        <translation>{cell!r} не є числом</translation>
+    </message>
+    <message>
+        <source>{cell!r} has {other!r} as its decimal mark, {at} has {mark!r}</source>
+        <translation>{cell!r} має десятковий знак {other!r}, а {at} — {mark!r}</translation>
+    </message>
+    <message>
+        <source>{file}: {reason}</source>
+        <translation>{file}: {reason}</translation>
+    </message>
+    <message>
+        <source>{file}: no rows of data after {place}</source>
+        <translation>{file}: немає рядків даних після: {place}</translation>
+    </message>
+    <message>
+        <source>{file}: {n} columns, {place} has {k}</source>
+        <translation>{file}: стовпців {n}, а {place} має {k}</translation>
+    </message>
+    <message>
+        <source>{file}: a time column and at least one channel are needed</source>
+        <translation>{file}: потрібні стовпець часу й принаймні один канал</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: a number too large for a float</source>
+        <translation>{file}: рядок {line}: число, надто велике для числа з рухомою комою</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: {n} cells, {place} has {k}</source>
+        <translation>{file}: рядок {line}: комірок {n}, а {place} має {k}</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: an empty cell</source>
+        <translation>{file}: {place}: порожня комірка</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: the time {t!r} s does not come after {before!r} s</source>
+        <translation>{file}: рядок {line}: час {t!r} с не йде після {before!r} с</translation>
+    </message>
+    <message>
+        <source>{file}: one row: its sample rate cannot be told from its time; give it</source>
+        <translation>{file}: один рядок: частоту дискретизації не визначити за його часом; вкажіть її</translation>
+    </message>
+    <message>
+        <source>{file}: line {line}: the time {t!r} s is not on the {rate:g} Hz sample clock of the other rows (times must be uniform to {tolerance:g} of a period; missing rows may only skip whole periods)</source>
+        <translation>{file}: рядок {line}: час {t!r} с не лежить на сітці дискретизації {rate:g} Гц інших рядків (час має бути рівномірним з точністю до {tolerance:g} періоду; пропущені рядки можуть пропускати лише цілі періоди)</translation>
+    </message>
+    <message>
+        <source>{error} (sheet {sheet}, row {row})</source>
+        <translation>{error} (аркуш {sheet}, рядок {row})</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: {value!r}: neither the old Gyrosoft layout ({title!r} in the first row) nor a Gyrosoft export (sheets Data and Metadata)</source>
+        <translation>{file}: {place}: {value!r}: ні компонування старого Gyrosoft ({title!r} у першому рядку), ні експорт Gyrosoft (аркуші Data і Metadata)</translation>
+    </message>
+    <message>
+        <source>{file}: unusable rate or conversion in the metadata ({reason})</source>
+        <translation>{file}: непридатна частота або перетворення в метаданих ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: {label}, sample {index}: not a value of the ADC the metadata describes (edited by hand?)</source>
+        <translation>{file}: {label}, відлік {index}: не значення АЦП, описаного в метаданих (редаговано вручну?)</translation>
+    </message>
+    <message>
+        <source>{file}: a workbook without sheets</source>
+        <translation>{file}: книга без аркушів</translation>
+    </message>
+    <message>
+        <source>{file}: {place}: {value!r}: not the old Gyrosoft layout ({title!r} in the first row)</source>
+        <translation>{file}: {place}: {value!r}: не компонування старого Gyrosoft ({title!r} у першому рядку)</translation>
+    </message>
+    <message>
+        <source>{file}: no such file</source>
+        <translation>{file}: такого файлу немає</translation>
+    </message>
+    <message>
+        <source>{file}: {channels} channels; Gyrosoft handles at most {most}</source>
+        <translation>{file}: {channels} каналів; Gyrosoft обробляє щонайбільше {most}</translation>
+    </message>
+    <message>
+        <source>{file}: holds volts as recorded (an imported table), not ADC codes: it cannot be read back as a device&apos;s codes</source>
+        <translation>{file}: містить вольти, як їх записано (імпортована таблиця), а не коди АЦП: його не можна прочитати як коди пристрою</translation>
+    </message>
+    <message>
+        <source>{file}: not a Gyrosoft recording (.txt, .tsv, .csv or .xlsx)</source>
+        <translation>{file}: не запис Gyrosoft (.txt, .tsv, .csv або .xlsx)</translation>
+    </message>
+    <message>
+        <source>{file}: no column header after the metadata</source>
+        <translation>{file}: після метаданих немає заголовка стовпців</translation>
+    </message>
+    <message>
+        <source>{file}: not a text file in UTF-8</source>
+        <translation>{file}: не текстовий файл у UTF-8</translation>
+    </message>
+    <message>
+        <source>line {line}: {text}</source>
+        <translation>рядок {line}: {text}</translation>
+    </message>
+    <message>
+        <source>{file}: reading xlsx needs the defusedxml package (protection against XML entity attacks); install it</source>
+        <translation>{file}: для читання xlsx потрібен пакет defusedxml (захист від атак через сутності XML); установіть його</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook: not a zip archive, as an xlsx is</source>
+        <translation>{file}: не читана книга xlsx: не zip-архів, яким є xlsx</translation>
+    </message>
+    <message>
+        <source>{file}: refused: the zip holds {n:,} files, more than the {most:,} an xlsx may have</source>
+        <translation>{file}: відхилено: zip містить {n:,} файлів, більше за {most:,}, які може мати xlsx</translation>
+    </message>
+    <message>
+        <source>{file}: refused: it would unpack to {total:,} bytes, more than the limit of {limit:,} bytes ({mib} MiB) for an xlsx (a zip bomb?)</source>
+        <translation>{file}: відхилено: розпакувався б у {total:,} байтів, більше за межу {limit:,} байтів ({mib} МіБ) для xlsx (zip-бомба?)</translation>
+    </message>
+    <message>
+        <source>{file}: refused: {member} would unpack {ratio:,.0f} times its packed size, more than the limit of {limit} (a zip bomb?)</source>
+        <translation>{file}: відхилено: {member} розпакувався б у {ratio:,.0f} разів більше за стиснений розмір, понад межу {limit} (zip-бомба?)</translation>
+    </message>
+    <message>
+        <source>{file}: refused: {member} declares a document type or entities, which no xlsx needs (an XML entity attack?)</source>
+        <translation>{file}: відхилено: {member} оголошує тип документа або сутності, які жодному xlsx не потрібні (атака через сутності XML?)</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook: truncated or damaged ({reason})</source>
+        <translation>{file}: не читана книга xlsx: обрізана або пошкоджена ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook: refused: its XML declares entities or a document type, which no xlsx needs (an XML entity attack?) ({kind})</source>
+        <translation>{file}: не читана книга xlsx: відхилено: її XML оголошує сутності або тип документа, які жодному xlsx не потрібні (атака через сутності XML?) ({kind})</translation>
+    </message>
+    <message>
+        <source>{file}: not a readable xlsx workbook ({kind}: {reason})</source>
+        <translation>{file}: не читана книга xlsx ({kind}: {reason})</translation>
+    </message>
+    <message>
+        <source>{file}: no Data and Metadata sheets: not a Gyrosoft export</source>
+        <translation>{file}: немає аркушів Data і Metadata: не експорт Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{file}: unusable sample_rate_hz in the metadata ({reason})</source>
+        <translation>{file}: непридатне sample_rate_hz у метаданих ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: row {row}: the time is not on the sample clock the metadata describes (edited by hand?)</source>
+        <translation>{file}: рядок {row}: час не лежить на сітці дискретизації, описаній у метаданих (редаговано вручну?)</translation>
+    </message>
+    <message>
+        <source>{file}: the metadata says {claim} (edited by hand?)</source>
+        <translation>{file}: у метаданих зазначено {claim} (редаговано вручну?)</translation>
+    </message>
+    <message>
+        <source>{claimed!r} channels; the table has {n}</source>
+        <translation>каналів: {claimed!r}; у таблиці їх {n}</translation>
+    </message>
+    <message>
+        <source>{claimed!r} samples per channel; the table has {n}</source>
+        <translation>відліків на канал: {claimed!r}; у таблиці їх {n}</translation>
+    </message>
+    <message>
+        <source>gaps: {text!r}, not a list of {{index, count}}</source>
+        <translation>пропуски: {text!r}, а не список {{index, count}}</translation>
+    </message>
+    <message>
+        <source>events: {text!r}, not a list of {{index, kind, …}}</source>
+        <translation>події: {text!r}, а не список {{index, kind, …}}</translation>
+    </message>
+    <message>
+        <source>no gap of {n} samples at sample {index}, where the rows have one</source>
+        <translation>немає пропуску в {n} відліків на відліку {index}, де він є в рядках</translation>
+    </message>
+    <message>
+        <source>{lost!r} samples lost; its gaps add up to {n}</source>
+        <translation>втрачено відліків: {lost!r}; її пропуски в сумі дають {n}</translation>
+    </message>
+    <message>
+        <source>{file}: the metadata lacks {key!r}: not a Gyrosoft export</source>
+        <translation>{file}: у метаданих немає {key!r}: не експорт Gyrosoft</translation>
+    </message>
+    <message>
+        <source>{file}: the old program&apos;s layout (channels in rows) holds no sample rate or ADC description: not a Gyrosoft export that can be read back</source>
+        <translation>{file}: компонування старої програми (канали в рядках) не містить частоти дискретизації чи опису АЦП: це не експорт Gyrosoft, який можна прочитати назад</translation>
+    </message>
+    <message>
+        <source>{file}: sheet {sheet}, row {row}: not a row of numbers</source>
+        <translation>{file}: аркуш {sheet}, рядок {row}: не рядок чисел</translation>
+    </message>
+    <message>
+        <source>{file}: unusable conversion in the metadata ({reason})</source>
+        <translation>{file}: непридатне перетворення в метаданих ({reason})</translation>
+    </message>
+    <message>
+        <source>{file}: row {row}: values are not those of the ADC and sample clock the metadata describes (edited by hand?)</source>
+        <translation>{file}: рядок {row}: значення не відповідають АЦП і сітці дискретизації, описаним у метаданих (редаговано вручну?)</translation>
+    </message>
+    <message>
+        <source>{file}: sample_rate_hz must be from {low:g} to {high:g} (got {rate!r})</source>
+        <translation>{file}: sample_rate_hz має бути від {low:g} до {high:g} (отримано {rate!r})</translation>
+    </message>
+    <message>
+        <source>{file}: no samples</source>
+        <translation>{file}: немає відліків</translation>
+    </message>
+    <message>
+        <source>{file}: expected a time column and one column per channel</source>
+        <translation>{file}: очікувався стовпець часу й по стовпцю на канал</translation>
+    </message>
+    <message>
+        <source>{file}: row {row}: a value that is not a number</source>
+        <translation>{file}: рядок {row}: значення, яке не є числом</translation>
     </message>
 </context>
 <context>
@@ -1538,10 +2227,6 @@
     <message>
         <source>Acquisition stopped</source>
         <translation>Збирання даних зупинено</translation>
-    </message>
-    <message>
-        <source>write error</source>
-        <translation>помилка запису</translation>
     </message>
     <message>
         <source>{0}
@@ -1786,12 +2471,36 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
         <translation>замало зсувів ({lags}), щоб апроксимувати {params} параметрів</translation>
     </message>
     <message>
+        <source>{equation};  plus white noise of intensity {a} V²/Hz (one-sided level {level})</source>
+        <translation>{equation};  плюс білий шум інтенсивності {a} В²/Гц (однобічний рівень {level})</translation>
+    </message>
+    <message>
+        <source>ε(t) = {A}·cos(2π·{f0}·t + φ), φ uniform on [0, 2π): a sine, no noise filter</source>
+        <translation>ε(t) = {A}·cos(2π·{f0}·t + φ), φ рівномірна на [0, 2π): синусоїда, без фільтра шуму</translation>
+    </message>
+    <message>
+        <source>ε(t) = {k}·w(t)</source>
+        <translation>ε(t) = {k}·w(t)</translation>
+    </message>
+    <message>
+        <source>ε = w(t) through an ideal low-pass at B = {B} Hz, level a = {a} V²/Hz: no finite-order filter</source>
+        <translation>ε = w(t) через ідеальний фільтр нижніх частот із B = {B} Гц, рівень a = {a} В²/Гц: немає фільтра скінченного порядку</translation>
+    </message>
+    <message>
         <source>no shaping filter: σ and μ must be positive (σ = {sigma}, μ = {mu})</source>
         <translation>немає формувального фільтра: σ і μ мають бути додатними (σ = {sigma}, μ = {mu})</translation>
     </message>
     <message>
+        <source>ε̇ + {mu}·ε = {gain}·w(t)   (μ = {mu} 1/s, σ√(2μ) = {gain})</source>
+        <translation>ε̇ + {mu}·ε = {gain}·w(t)   (μ = {mu} 1/с, σ√(2μ) = {gain})</translation>
+    </message>
+    <message>
         <source>not a valid correlation function: |c|·ω0 = {cw0:.4g} exceeds b·μ = {bmu:.4g} (its spectral density would be negative), so no shaping filter exists</source>
         <translation>недопустима кореляційна функція: |c|·ω0 = {cw0:.4g} перевищує b·μ = {bmu:.4g} (її спектральна густина була б від&apos;ємною), тож формувального фільтра не існує</translation>
+    </message>
+    <message>
+        <source>ε̈ + {two_mu}·ε̇ + {d2}·ε = {rhs}   (d² = μ² + ω0² = {d2} 1/s², β1 = σ√(2(bμ − cω0)) = {beta1}, β0 = dσ√(2(bμ + cω0)) = {beta0})</source>
+        <translation>ε̈ + {two_mu}·ε̇ + {d2}·ε = {rhs}   (d² = μ² + ω0² = {d2} 1/с², β1 = σ√(2(bμ − cω0)) = {beta1}, β0 = dσ√(2(bμ + cω0)) = {beta0})</translation>
     </message>
     <message>
         <source>unknown window {window!r}</source>
@@ -2610,6 +3319,25 @@ h = {0:g}°,  δ = {1:g}°</translation>
     </message>
 </context>
 <context>
+    <name>Recording</name>
+    <message>
+        <source>{file}: cannot start a recording: {reason}</source>
+        <translation>{file}: не вдається почати запис: {reason}</translation>
+    </message>
+    <message>
+        <source>{file}: recording {id} is locked by another program</source>
+        <translation>{file}: запис {id} заблоковано іншою програмою</translation>
+    </message>
+    <message>
+        <source>{file}: up to {n:,} samples could not be written ({reason}); the rest is in the file</source>
+        <translation>{file}: до {n:,} відліків не вдалося записати ({reason}); решта є у файлі</translation>
+    </message>
+    <message>
+        <source>{file}: {reason}; the recording stopped: the {n:,} samples per channel ({s:.1f} s) committed before are kept in the file</source>
+        <translation>{file}: {reason}; запис зупинено: {n:,} відліків на канал ({s:.1f} с), збережених раніше, залишаються у файлі</translation>
+    </message>
+</context>
+<context>
     <name>RecordingBrowser</name>
     <message>
         <source>Name</source>
@@ -3235,6 +3963,55 @@ h = {0:g}°,  δ = {1:g}°</translation>
         <source>A verdict is “pass” only when the value is inside the limit by more than two standard uncertainties, “fail” when outside by as much.</source>
         <translation>Висновок «відповідає» дається лише тоді, коли значення лежить усередині межі із запасом понад дві стандартні невизначеності, «не відповідає» — коли воно настільки ж поза межею.</translation>
     </message>
+    <message>
+        <source>V</source>
+        <extracomment>The symbols units are made of (SI symbols, and the manual&apos;s mg); g, °C and % are the same in every language the report speaks.</extracomment>
+        <translation>В</translation>
+    </message>
+    <message>
+        <source>mV</source>
+        <translation>мВ</translation>
+    </message>
+    <message>
+        <source>µV</source>
+        <translation>мкВ</translation>
+    </message>
+    <message>
+        <source>A</source>
+        <translation>А</translation>
+    </message>
+    <message>
+        <source>mA</source>
+        <translation>мА</translation>
+    </message>
+    <message>
+        <source>Hz</source>
+        <translation>Гц</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>с</translation>
+    </message>
+    <message>
+        <source>ms</source>
+        <translation>мс</translation>
+    </message>
+    <message>
+        <source>m</source>
+        <translation>м</translation>
+    </message>
+    <message>
+        <source>mg</source>
+        <translation>мg</translation>
+    </message>
+    <message>
+        <source>dB</source>
+        <translation>дБ</translation>
+    </message>
+    <message>
+        <source>rad</source>
+        <translation>рад</translation>
+    </message>
 </context>
 <context>
     <name>ResultText</name>
@@ -3515,10 +4292,6 @@ h = {0:g}°,  δ = {1:g}°</translation>
         <translation>{path}: файл SQLite, але не сеанс Gyrosoft</translation>
     </message>
     <message>
-        <source>{reason}</source>
-        <translation>{reason}</translation>
-    </message>
-    <message>
         <source>{path}: cannot be created: {reason}</source>
         <translation>{path}: не вдається створити: {reason}</translation>
     </message>
@@ -3529,6 +4302,19 @@ h = {0:g}°,  δ = {1:g}°</translation>
     <message>
         <source>{file}: the result could not be stored ({reason})</source>
         <translation>{file}: результат не вдалося зберегти ({reason})</translation>
+    </message>
+    <message>
+        <source>the disk is full ({text})</source>
+        <extracomment>From version N to N + 1: the statements to run.</extracomment>
+        <translation>диск заповнено ({text})</translation>
+    </message>
+    <message>
+        <source>the file can no longer be written ({text})</source>
+        <translation>у файл більше не можна записувати ({text})</translation>
+    </message>
+    <message>
+        <source>the disk could not be written: full or failing ({text})</source>
+        <translation>не вдалося записати на диск: він заповнений або несправний ({text})</translation>
     </message>
 </context>
 <context>
@@ -3591,8 +4377,12 @@ Samples per second per channel:</source>
 <context>
     <name>Settings</name>
     <message>
-        <source>Step must be from 1 to {max:g} ms (got {value}).</source>
+        <source>{field}: expected a number, got {raw!r}</source>
         <extracomment>ADC input ranges offered in the settings dialog (volts at the ADC input, before the gain).</extracomment>
+        <translation>{field}: очікувалося число, отримано {raw!r}</translation>
+    </message>
+    <message>
+        <source>Step must be from 1 to {max:g} ms (got {value}).</source>
         <translation>Крок має бути від 1 до {max:g} мс (отримано {value}).</translation>
     </message>
     <message>
