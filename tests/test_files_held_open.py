@@ -189,6 +189,22 @@ def test_save_as_over_a_session_open_in_excels_way_is_refused_before_the_copy(tm
     assert target.read_bytes() == b"held" and not [name for name in listing(tmp_path) if "partial" in name]
 
 
+def test_save_as_is_refused_while_the_old_sessions_log_is_held_so_no_old_page_reaches_the_copy(
+    tmp_path, held_open
+):
+    old = recorded_session(tmp_path / "old.gyro", 10)
+    old.close()
+    before = (tmp_path / "old.gyro").read_bytes()
+    wal = tmp_path / "old.gyro-wal"
+    wal.write_bytes(b"pages of the old session")  # its write-ahead log, held by a backup program
+    held_open.hold(wal)
+    session = recorded_session(tmp_path / "new.gyro")
+    with pytest.raises(SessionError, match=r"old\.gyro is in use by another program"):
+        session.save_as(tmp_path / "old.gyro")
+    assert (tmp_path / "old.gyro").read_bytes() == before and wal.read_bytes() == b"pages of the old session"
+    assert not [name for name in listing(tmp_path) if "partial" in name]
+
+
 def test_save_as_waits_out_a_scanner(tmp_path, held_open, no_waiting):
     session = recorded_session(tmp_path / "new.gyro")
     target = tmp_path / "copy.gyro"
@@ -214,6 +230,20 @@ def test_settings_that_cannot_be_written_say_so_and_change_nothing(tmp_path, hel
     held_open.release(settings.path)
     assert settings.update("ui", {"language": "ru"}) is None
     assert json.loads(settings.path.read_text())["ui"] == {"language": "ru"}
+
+
+def test_settings_windows_would_refuse_are_not_written_and_no_folder_is_made(tmp_path, monkeypatch):
+    monkeypatch.setattr("gyrosoft.files.names.windows", lambda: True)
+    deep = SettingsFile(
+        tmp_path / ("Gyrosoft settings " * 12).strip() / "settings.json"
+    )  # %APPDATA% deep down
+    warning = deep.write({"ui": {}})
+    assert warning.english.startswith(f"Settings not saved to {deep.path}: settings.json: the path is ")
+    assert "on Windows it can be at most 232" in warning.english
+    reserved = SettingsFile(tmp_path / "config" / "CON" / "settings.json")  # GYROSOFT_CONFIG_DIR=…\CON
+    warning = reserved.write({"ui": {}})
+    assert "CON is a device name Windows reserves" in warning.english
+    assert listing(tmp_path) == []
 
 
 def test_a_damaged_settings_file_held_open_is_used_as_defaults_without_an_error(tmp_path, held_open):

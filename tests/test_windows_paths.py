@@ -9,14 +9,17 @@ from pathlib import Path, PurePosixPath, PureWindowsPath
 import pytest
 from fakes import ScriptedDevice, ramp
 
+from gyrosoft import cli
 from gyrosoft.acquisition.device import Block, EndOfStream
 from gyrosoft.acquisition.engine import Engine
-from gyrosoft.files.names import MAX_PATH_CHARS, name_problem
+from gyrosoft.files.names import MAX_PATH, MAX_PATH_CHARS, name_problem
 from gyrosoft.settings import AcquisitionSettings
 from gyrosoft.storage import places
+from gyrosoft.storage.atomic import partial_name
 from gyrosoft.storage.output_check import OutputError, check_output
 from gyrosoft.storage.places import DRIVE_REMOTE, posix_remote, sqlite_uri, windows_remote
-from gyrosoft.storage.session import Session
+from gyrosoft.storage.session import Session, creating_name
+from gyrosoft.storage.session_writer import lock_path
 
 DRIVE_FIXED = 3
 
@@ -220,8 +223,26 @@ def test_a_path_too_long_for_windows_is_refused_with_its_length():
     assert name_problem(fits.with_name("ab.csv"), on_windows=True) is not None
 
 
+@pytest.mark.parametrize("name", ["s.gyro", "session", "run.xlsx"])
+def test_every_working_file_beside_a_target_that_fits_fits_too(name):
+    """A target the check lets through must not fail later because a file made beside it is
+    too long: Save As's copy and its journal, a new session's and its journal, the locks."""
+    target = PureWindowsPath("C:\\" + "x" * (MAX_PATH_CHARS - 4 - len(name))) / name
+    assert len(str(target)) == MAX_PATH_CHARS and name_problem(target, on_windows=True) is None
+    working = [
+        partial_name(target),
+        f"{partial_name(target)}-journal",
+        f"{creating_name(target)}-journal",
+        f"{creating_name(target)}-wal",
+        lock_path(target, 10**6),
+        f"{target}-journal",
+        f"{target}-wal",
+    ]
+    assert max(len(str(path)) for path in working) <= MAX_PATH - 1
+
+
 def test_check_output_refuses_windows_names_before_any_work(tmp_path, monkeypatch):
-    monkeypatch.setattr("gyrosoft.files.names.sys.platform", "win32")
+    monkeypatch.setattr("gyrosoft.files.names.windows", lambda: True)
     for name in ("CON.xlsx", "run.", "a:b.csv"):
         with pytest.raises(OutputError) as caught:
             check_output(tmp_path / name)
@@ -303,3 +324,54 @@ def test_info_says_a_local_session_is_not_on_a_network_drive(tmp_path, capsys):
     Session.create(tmp_path / "local.gyro").close()
     assert main(["info", str(tmp_path / "local.gyro")]) == 0
     assert json.loads(capsys.readouterr().out)["network_drive"] is False
+
+
+# --- every command that writes refuses such a name before its work --------------------------------
+@pytest.fixture
+def recorded(tmp_path, capsys):
+    path = tmp_path / "lab.gyro"
+    assert cli.main(["record", "--device", "sim:seed=1,pace=fast", "--seconds", "2", "--out", str(path)]) == 0
+    capsys.readouterr()
+    return path
+
+
+RECORD = ["record", "--device", "sim:seed=2,pace=fast", "--seconds", "30", "--out"]
+# What each command's work begins with: it must not be reached.
+WORK = {
+    "record": "gyrosoft.commands.record.Engine",
+    "export": "gyrosoft.commands.files.load_input",
+    "report": "gyrosoft.commands.report.Session.open",
+}
+
+
+@pytest.mark.parametrize(
+    ("command", "name"),
+    [
+        (lambda session, out: [*RECORD, out], "CON.txt"),
+        (lambda session, out: [*RECORD, out], "AUX.gyro"),
+        (lambda session, out: ["export", session, out], "NUL.csv"),
+        (lambda session, out: ["export", session, out], "a:b.xlsx"),
+        (lambda session, out: ["report", session, "--out", out], "lpt1.pdf"),
+        (lambda session, out: ["report", session, "--out", out], "x" * 240 + ".html"),
+    ],
+    ids=["record CON.txt", "record AUX.gyro", "export NUL.csv", "export a:b", "report lpt1", "report long"],
+)
+def test_every_command_that_writes_refuses_a_name_windows_refuses_first(
+    recorded, tmp_path, monkeypatch, capsys, command, name
+):
+    monkeypatch.setattr("gyrosoft.files.names.windows", lambda: True)
+    argv = command(str(recorded), str(tmp_path / "out" / name))
+
+    def work(*args, **kwargs):
+        raise AssertionError(f"{argv[0]} began its work")
+
+    monkeypatch.setattr(WORK[argv[0]], work)
+    folder = tmp_path / "out"
+    folder.mkdir()
+    status = cli.main(argv)
+    err = capsys.readouterr().err.strip().splitlines()
+    assert status == 1 and len(err) == 1, err
+    assert any(
+        words in err[0] for words in ("Windows reserves", "does not allow", "trailing dot", "characters long")
+    )
+    assert list(folder.iterdir()) == []
