@@ -149,6 +149,28 @@ def test_next_position_names_recordings_from_their_angles(qtbot, window):
         assert table.columnWidth(0) >= table.fontMetrics().horizontalAdvance(text), text
 
 
+def test_next_position_goes_on_from_where_the_head_stands_not_from_a_recording_shown(qtbot, window):
+    """A recording with head turns shown from Recordings puts its first angle in the panel; Next
+    position must still go on from the last angle set (the head did not move back)."""
+    window.apply_settings(AcquisitionSettings(step_ms=100, points=50, channels=1))
+    window.head_panel.set_angles(0.0, 0.0)
+    window.start()
+    qtbot.waitUntil(lambda: window.running and window.recording.n_samples > 50, timeout=5000)
+    window.head_panel.set_angles(0.0, 90.0)  # a turn within the recording: the head now at δ = 90°
+    qtbot.waitUntil(lambda: window.recording.n_samples > 120, timeout=5000)
+    window.stop()
+    qtbot.waitUntil(lambda: not window.running and window.action_start.isEnabled(), timeout=3000)
+    first = window.sessions.session.recordings()[0].id
+    window.show_recording(first)
+    assert window.head_panel.angles() == (0.0, 0.0)  # the boxes show where that recording started
+    assert window.head_panel.standing() == (0.0, 90.0)
+    window.action_next_position.trigger()
+    qtbot.waitUntil(lambda: window.running and window.recording.recording_id != first, timeout=5000)
+    window.stop()
+    qtbot.waitUntil(lambda: not window.running, timeout=3000)
+    assert window.recording.name == "h 0°, δ 270°"  # after position 3 (δ 90°), not 2 (δ 180°)
+
+
 def test_next_position_on_a_real_head_asks_the_operator(qtbot, window, monkeypatch):
     """A device without a simulated head: the operator turns the head and confirms the angles."""
     from fakes import ScriptedDevice, ramp

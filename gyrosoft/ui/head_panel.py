@@ -48,6 +48,9 @@ class HeadPanel(QWidget):
         self.set_button.clicked.connect(self._emit)
         self.note = QLabel(objectName="head_note")
         self.controllable = True  # the head turns itself (a simulator); the window says which
+        # Where the head stands: the angles last set (or recorded by hand), which showing a stored
+        # recording's angles in the boxes does not change.
+        self._standing = (h_deg, delta_deg % 360.0)
         self.note.setWordWrap(True)
 
         form = QFormLayout()
@@ -74,8 +77,12 @@ class HeadPanel(QWidget):
     def angles(self) -> tuple[float, float]:
         return self.h.value(), self.delta.value() % 360.0
 
+    def standing(self) -> tuple[float, float]:
+        """(h, δ) where the head stands: the angles last set, not those of a recording shown."""
+        return self._standing
+
     def show_angles(self, h_deg: float, delta_deg: float) -> None:
-        """Show a stored recording's angles without setting anything."""
+        """Show a stored recording's angles without setting anything (the head stays where it is)."""
         for box, value in ((self.h, h_deg), (self.delta, delta_deg % 360.0)):
             box.blockSignals(True)
             box.setValue(value)
@@ -95,7 +102,8 @@ class HeadPanel(QWidget):
         )
 
     def _emit(self) -> None:
-        self.head_changed.emit(*self.angles())
+        self._standing = self.angles()
+        self.head_changed.emit(*self._standing)
 
 
 def angle_boxes(h_deg: float, delta_deg: float) -> tuple[QDoubleSpinBox, QDoubleSpinBox]:

@@ -500,7 +500,7 @@ class MainWindow(QMainWindow):
             self._next_after_stop = True
             self.stop()
             return
-        h, delta = next_position(*self.head_panel.angles())
+        h, delta = next_position(*self.head_panel.standing())  # from where the head is, not a shown recording
         if self._head_controllable():
             self.head_panel.set_angles(h, delta)
             self.start()
