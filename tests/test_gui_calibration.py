@@ -345,3 +345,31 @@ def test_positions_from_a_csv_and_from_still_segments(qtbot, make_window, tmp_pa
     assert result.k1_v_per_g.value == pytest.approx(1.0, abs=2e-3)
     assert result.bias_g.value == pytest.approx(0.004, abs=1e-3)
     assert all(len(p.measurements) >= 4 for p in page.positions)  # whole Steps of the still part
+
+
+@pytest.mark.parametrize("docks_open", [False, True])
+def test_no_text_of_the_results_table_is_elided_at_1280x800(qtbot, make_window, docks_open):
+    """The verdicts with their limits ("pass (1 mA/g ± 15 %)") are the longest texts: each column
+    is as wide as its contents (the table scrolls sideways when the window is too narrow)."""
+    window = make_window()
+    window.resize(1280, 800)
+    if not docks_open:  # as the guide advises for the calibration tab
+        for dock in (window.head_dock, window.browser_dock):
+            dock.toggleViewAction().trigger()
+    page = page_of(window)
+    page.plan_box.set_kind("factory")
+    page.plan_box.measurements.setValue(2)
+    page.method_box.use_resistance.setChecked(True)
+    page.start_plan()
+    qtbot.waitUntil(lambda: idle(page) and page.stored_box.count() == 1, timeout=20_000)
+    qtbot.wait(50)  # a layout pass
+    table = page.result.parameters
+    metrics = table.fontMetrics()
+    header = table.horizontalHeader()
+    headers, rows = tables.contents(table)
+    assert any("(1 mA/g ± 15 %)" in text for row in rows for text in row)
+    for c, title in enumerate(headers):
+        need = max(
+            [header.fontMetrics().horizontalAdvance(title)] + [metrics.horizontalAdvance(r[c]) for r in rows]
+        )
+        assert header.sectionSize(c) >= need + 6, (title, [r[c] for r in rows])

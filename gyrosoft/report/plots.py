@@ -29,6 +29,8 @@ class Series:
     y: Sequence[float] | np.ndarray
     line: bool = True
     markers: bool = False
+    colour: str | None = None  # None: the next of COLOURS
+    dash: bool = False  # a model's line over the data (the Allan deviation's noise terms)
 
 
 def _nice_step(span: float, target: int = 6) -> float:
@@ -73,8 +75,10 @@ def plot(
     y_label: str,
     x_log: bool = False,
     y_log: bool = False,
+    legend_at: str = "top right",
 ) -> Figure:
-    """A figure of *series* (each a curve, its label in the legend), axes fitted to the data."""
+    """A figure of *series* (each a curve, its label in the legend), axes fitted to the data;
+    the legend at the panel's "top right" or "bottom left" (where a falling curve leaves room)."""
     xs = [np.asarray(s.x, float) for s in series]
     ys = [np.asarray(s.y, float) for s in series]
     all_x = np.concatenate([_finite(x, x_log) for x in xs])
@@ -84,32 +88,36 @@ def plot(
         lo, hi = (float(values.min()), float(values.max())) if values.size else (1.0, 10.0)
         axes.append(_logarithmic(lo, hi, label) if log else _linear(lo, hi, label))
     curves = []
-    for i, (s, x, y) in enumerate(zip(series, xs, ys, strict=True)):
+    colours = [s.colour or COLOURS[i % len(COLOURS)] for i, s in enumerate(series)]
+    for s, x, y, colour in zip(series, xs, ys, colours, strict=True):
         with np.errstate(divide="ignore", invalid="ignore"):
             px = np.where(x > 0, np.log10(np.where(x > 0, x, 1.0)), np.nan) if x_log else x
             py = np.where(y > 0, np.log10(np.where(y > 0, y, 1.0)), np.nan) if y_log else y
-        curves.append(Curve(px, py, COLOURS[i % len(COLOURS)], s.line, s.markers))
+        curves.append(Curve(px, py, colour, s.line, s.markers, s.dash))
     panel = Panel(LEFT, TOP, WIDTH - LEFT - RIGHT, HEIGHT - TOP - BOTTOM, axes[0], axes[1], curves)
     svg = figure_svg(WIDTH, HEIGHT, [panel], caption)
-    labels = [s.label for s in series]
-    if any(labels):
-        svg = svg.replace("</svg>\n", _legend(labels) + "</svg>\n")
+    entries = [(s.label, colour, s.dash) for s, colour in zip(series, colours, strict=True) if s.label]
+    if entries:
+        svg = svg.replace("</svg>\n", _legend(entries, legend_at) + "</svg>\n")
     return Figure(caption, svg, WIDTH, HEIGHT)
 
 
-def _legend(labels: Sequence[str]) -> str:
-    """The curves' names at the panel's top right, each after a stroke of its colour."""
-    width = 14 + 7 * max(len(t) for t in labels)
-    x0 = WIDTH - RIGHT - width - 8
+def _legend(entries: Sequence[tuple[str, str, bool]], where: str) -> str:
+    """The curves' names (label, colour, dashed) in a corner of the panel, each after a stroke of
+    its colour (dashed for a dashed curve)."""
+    width = 14 + 7 * max(len(t) for t, _, _ in entries)
+    height = 16 * len(entries) + 6
+    if where == "bottom left":
+        x0, top = LEFT + 14, HEIGHT - BOTTOM - 4 - height
+    else:
+        x0, top = WIDTH - RIGHT - width - 8, TOP + 4
     parts = [
-        f'<rect x="{x0 - 6}" y="{TOP + 4}" width="{width + 10}" height="{16 * len(labels) + 6}" '
+        f'<rect x="{x0 - 6}" y="{top}" width="{width + 10}" height="{height}" '
         'fill="white" fill-opacity="0.85" stroke="#ccc"/>'
     ]
-    for i, text in enumerate(labels):
-        y = TOP + 18 + 16 * i
-        colour = COLOURS[i % len(COLOURS)]
-        parts.append(
-            f'<line x1="{x0}" y1="{y - 4}" x2="{x0 + 10}" y2="{y - 4}" stroke="{colour}" stroke-width="2"/>'
-        )
+    for i, (text, colour, dashed) in enumerate(entries):
+        y = top + 14 + 16 * i
+        stroke = f'stroke="{colour}" stroke-width="2"' + (' stroke-dasharray="4 2"' if dashed else "")
+        parts.append(f'<line x1="{x0}" y1="{y - 4}" x2="{x0 + 10}" y2="{y - 4}" {stroke}/>')
         parts.append(f'<text x="{x0 + 14}" y="{y}" fill="{TEXT_COLOUR}" {FONT}>{escape(text)}</text>')
     return "\n".join(parts) + "\n"

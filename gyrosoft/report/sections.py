@@ -11,6 +11,7 @@ from typing import Any
 
 import numpy as np
 
+from gyrosoft.analysis.noise.allan import NoiseTerm, term_line
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
 from gyrosoft.report.document import Paragraph, Section, Table, Translate
 from gyrosoft.report.plots import Series, plot
@@ -32,6 +33,43 @@ NOISE_TERMS = {  # the Allan deviation's noise terms by key: their JSON "name" i
     "bias_instability": QT_TRANSLATE_NOOP("Report", "bias instability"),
     "acceleration_random_walk": QT_TRANSLATE_NOOP("Report", "acceleration random walk"),
 }
+
+
+#: The noise terms' lines over the Allan deviation, in the noise tab's colours.
+TERM_COLOURS = {
+    "quantisation": "#9467bd",
+    "vrw": "#d62728",
+    "bias_instability": "#2ca02c",
+    "acceleration_random_walk": "#ff7f0e",
+}
+
+
+def in_g(j: Json) -> tuple[float, float] | None:
+    """(scale factor V/g, local g m/s²) the noise result converted with — the channel's unit in g,
+    from the channel table or an applied calibration, as the noise tab had it — or None (volts)."""
+    units = j.get("units") or j.get("allan_units")
+    if not isinstance(units, dict):
+        return None
+    k, g = units.get("scale_v_per_g"), units.get("local_g_m_s2")
+    if num(k) == "—" or k == 0 or num(g) == "—":
+        return None
+    return float(k), float(g)
+
+
+def conversion_note(tr: Translate, j: Json) -> Paragraph | None:
+    """The sentence that says how the noise sections' figures in g were obtained."""
+    units = in_g(j)
+    if units is None:
+        return None
+    return Paragraph(
+        tr(
+            QT_TRANSLATE_NOOP(
+                "Report",
+                "The figures are also given in g, the channel's unit: the volts divided by K = {0} V/g "
+                "(local g = {1} m/s², no bias removed); the plots are in volts.",
+            )
+        ).format(num(units[0], 6), num(units[1], 6))
+    )
 
 
 def term_name(tr: Translate, term: Json) -> str:
@@ -193,20 +231,32 @@ def statistics(tr: Translate, task: TaskResult) -> Section:
         tr(QT_TRANSLATE_NOOP("Report", "Value")),
         tr(QT_TRANSLATE_NOOP("Report", "Unit")),
     )
+    units = in_g(j)
+
+    def volts(key: str, digits: int) -> tuple[str, ...]:
+        row = (num(j.get(key), digits), unit(tr, "V"))
+        if units is None:
+            return row
+        value = j.get(key)
+        return (*row, num(value / units[0], digits) if num(value) != "—" else "—")
+
     rows = [
         (tr(QT_TRANSLATE_NOOP("Report", "samples")), str(j.get("samples", "")), ""),
         (tr(QT_TRANSLATE_NOOP("Report", "sample rate")), num(j.get("fs_Hz")), unit(tr, "Hz")),
-        (tr(QT_TRANSLATE_NOOP("Report", "mean")), num(j.get("mean"), 7), unit(tr, "V")),
-        (tr(QT_TRANSLATE_NOOP("Report", "standard deviation")), num(j.get("std")), unit(tr, "V")),
-        (tr(QT_TRANSLATE_NOOP("Report", "RMS instability")), num(j.get("rms_instability")), unit(tr, "V")),
-        (tr(QT_TRANSLATE_NOOP("Report", "minimum")), num(j.get("min"), 7), unit(tr, "V")),
-        (tr(QT_TRANSLATE_NOOP("Report", "maximum")), num(j.get("max"), 7), unit(tr, "V")),
+        (tr(QT_TRANSLATE_NOOP("Report", "mean")), *volts("mean", 7)),
+        (tr(QT_TRANSLATE_NOOP("Report", "standard deviation")), *volts("std", 5)),
+        (tr(QT_TRANSLATE_NOOP("Report", "RMS instability")), *volts("rms_instability", 5)),
+        (tr(QT_TRANSLATE_NOOP("Report", "minimum")), *volts("min", 7)),
+        (tr(QT_TRANSLATE_NOOP("Report", "maximum")), *volts("max", 7)),
     ]
     normality = j.get("normality")
     if normality:
         rows.append(
             (tr(QT_TRANSLATE_NOOP("Report", "normality test p-value")), num(normality["p_value"], 3), "")
         )
+    if units is not None:
+        head = (*head, tr(QT_TRANSLATE_NOOP("Report", "In g")))
+        rows = [r if len(r) == len(head) else (*r, "") for r in rows]
     text = tr(
         QT_TRANSLATE_NOOP(
             "Report", "Recording “{0}”, channel {1}: {2} samples at {3} Hz, {4} lost, {5} segment(s)."
@@ -216,10 +266,15 @@ def statistics(tr: Translate, task: TaskResult) -> Section:
     )
     return Section(
         tr(QT_TRANSLATE_NOOP("Report", "Statistics")),
-        (
-            _origin(tr, task),
-            Paragraph(text),
-            Table(tr(QT_TRANSLATE_NOOP("Report", "Statistics of the signal")), head, tuple(rows)),
+        tuple(
+            b
+            for b in (
+                _origin(tr, task),
+                Paragraph(text),
+                conversion_note(tr, j),
+                Table(tr(QT_TRANSLATE_NOOP("Report", "Statistics of the signal")), head, tuple(rows)),
+            )
+            if b is not None
         ),
     )
 
@@ -387,6 +442,24 @@ def shaping(tr: Translate, j: Json, data: ReportData) -> Section | None:
     return Section(tr(QT_TRANSLATE_NOOP("Report", "Shaping filter and simulated noise")), tuple(blocks))
 
 
+def _term_lines(tr: Translate, j: Json, tau: np.ndarray) -> list[Series]:
+    """The found noise terms' lines (slope −1, −1/2, 0, +1/2) as the noise tab draws them, each
+    named in the legend with its value."""
+    out = []
+    for t in j.get("noise_terms", []):
+        try:
+            term = NoiseTerm.from_json(t)
+        except (KeyError, TypeError, ValueError):  # a term this report cannot read: not drawn
+            continue
+        line = term_line(term, tau)
+        if line is None:
+            continue
+        relation = "≤" if term.upper_bound else "="
+        label = f"{term_name(tr, t)} {relation} {num(term.value, 4)} {unit(tr, term.unit)}"
+        out.append(Series(label, *line, colour=TERM_COLOURS.get(term.key), dash=True))
+    return out
+
+
 def allan(tr: Translate, j: Json) -> Section | None:
     if not j.get("tau_s"):
         return None
@@ -395,36 +468,55 @@ def allan(tr: Translate, j: Json) -> Section | None:
         tr(QT_TRANSLATE_NOOP("Report", "Overlapping Allan deviation with its confidence interval")),
         [
             Series(tr(QT_TRANSLATE_NOOP("Report", "Allan deviation")), tau, j["adev"], markers=True),
-            Series(tr(QT_TRANSLATE_NOOP("Report", "interval, low")), tau, j["adev_low"]),
-            Series(tr(QT_TRANSLATE_NOOP("Report", "interval, high")), tau, j["adev_high"]),
+            Series(tr(QT_TRANSLATE_NOOP("Report", "interval, low")), tau, j["adev_low"], colour="#9ecae1"),
+            Series(tr(QT_TRANSLATE_NOOP("Report", "interval, high")), tau, j["adev_high"], colour="#9ecae1"),
+            *_term_lines(tr, j, np.asarray(tau, float)),
         ],
         tr(QT_TRANSLATE_NOOP("Report", "τ, s")),
         tr(QT_TRANSLATE_NOOP("Report", "σ(τ), V")),
         x_log=True,
         y_log=True,
+        legend_at="bottom left",
     )
+    units = in_g(j)
     head = (
         tr(QT_TRANSLATE_NOOP("Report", "Noise term")),
         tr(QT_TRANSLATE_NOOP("Report", "Value")),
         tr(QT_TRANSLATE_NOOP("Report", "Unit")),
+        *((tr(QT_TRANSLATE_NOOP("Report", "In g")),) if units else ()),
         tr(QT_TRANSLATE_NOOP("Report", "read at τ, s")),
     )
-    rows = tuple(
-        (
+
+    def row(t: Json) -> tuple[str, ...]:
+        found = num(t.get("value")) != "—"
+        in_unit = ()
+        if units is not None:
+            in_unit = (
+                (quantity(tr, num(t["value"] / units[0], 4), t["unit"].replace("V", "g", 1)),)
+                if found
+                else ("—",)
+            )
+        return (
             term_name(tr, t)
             + (" (" + tr(QT_TRANSLATE_NOOP("Report", "upper bound")) + ")" if t.get("upper_bound") else ""),
             num(t.get("value"), 4),
             unit(tr, t["unit"]),
-            num(t.get("read_at_tau_s"), 3),
+            *in_unit,
+            # a term not found was read nowhere (a result stored before said its nominal τ)
+            num(t.get("read_at_tau_s"), 3) if found else "—",
         )
-        for t in j.get("noise_terms", [])
-    )
-    return Section(
-        tr(QT_TRANSLATE_NOOP("Report", "Allan deviation")),
-        (
-            figure,
-            Table(tr(QT_TRANSLATE_NOOP("Report", "Noise terms read from the Allan deviation")), head, rows),
+
+    blocks = [
+        figure,
+        conversion_note(tr, j),
+        Table(
+            tr(QT_TRANSLATE_NOOP("Report", "Noise terms read from the Allan deviation")),
+            head,
+            tuple(row(t) for t in j.get("noise_terms", [])),
         ),
+    ]
+    return Section(
+        tr(QT_TRANSLATE_NOOP("Report", "Allan deviation")), tuple(b for b in blocks if b is not None)
     )
 
 

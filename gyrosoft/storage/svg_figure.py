@@ -35,6 +35,7 @@ class Curve:
     colour: str
     line: bool = True  # joined by a line
     markers: bool = False  # a dot at every point (measured points, as against a fitted curve)
+    dash: bool = False  # a dashed line: a model's line drawn over the data (Allan noise terms)
 
 
 @dataclass(frozen=True)
@@ -104,7 +105,8 @@ def _panel(number: int, p: Panel) -> list[str]:
         for run in _finite_runs(curve.x, curve.y):
             if curve.line:
                 points = " ".join(f"{px(x):.2f},{py(y):.2f}" for x, y in run)
-                out.append(f'<polyline points="{points}" stroke="{curve.colour}"/>')
+                dash = ' stroke-dasharray="6 4" stroke-width="1.5"' if curve.dash else ""
+                out.append(f'<polyline points="{points}" stroke="{curve.colour}"{dash}/>')
             if curve.markers:
                 out.extend(
                     f'<circle cx="{px(x):.2f}" cy="{py(y):.2f}" r="3" fill="{curve.colour}" stroke="none"/>'

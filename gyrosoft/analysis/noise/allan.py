@@ -198,6 +198,32 @@ class NoiseTerm:
         )
 
 
+LINE_REACH = 4.0  # a term's line is drawn this factor beyond the points it was read from
+
+
+def term_line(term: NoiseTerm, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """σ(τ) of the term's line over the τ it was read from (widened by LINE_REACH, within *tau*),
+    for drawing over the curve (the window's noise tab and the lab report); None if not found."""
+    tau = np.asarray(tau, float)
+    if not math.isfinite(term.value) or tau.size == 0:
+        return None
+    lo, hi = term.tau_range_s
+    if term.key == "bias_instability":
+        lo, hi = term.read_at_tau_s, term.read_at_tau_s
+    lo = max(float(tau.min()), lo / LINE_REACH)
+    hi = min(float(tau.max()), hi * LINE_REACH)
+    t = np.geomspace(lo, hi, 32) if hi > lo else np.array([lo])
+    if term.key == "quantisation":
+        s = math.sqrt(3) * term.value / t
+    elif term.key == "vrw":
+        s = term.value / np.sqrt(t)
+    elif term.key == "acceleration_random_walk":
+        s = term.value * np.sqrt(t / 3)
+    else:
+        s = np.full_like(t, BI_FACTOR * term.value)
+    return t, s
+
+
 def local_slopes(tau: np.ndarray, adev: np.ndarray) -> np.ndarray:
     """d log σ / d log τ at each point, fitted over the points within a factor 2 either side."""
     lt, ls = np.log(tau), np.log(adev)
@@ -229,7 +255,7 @@ MIN_TERM_EDF = 10.0
 def noise_terms(tau: np.ndarray, adev: np.ndarray, edf: np.ndarray) -> tuple[NoiseTerm, ...]:
     """The IEEE 952 terms: each line of slope −1, −1/2, +1/2 fitted (EDF-weighted, in log σ)
     through the points whose local slope is within ±0.15 of it; bias instability from the flat
-    minimum. A term whose slope the curve never shows is NaN."""
+    minimum. A term whose slope the curve never shows is NaN, and so is the τ it is read at."""
     good = np.isfinite(adev) & (adev > 0) & np.isfinite(edf) & (edf >= MIN_TERM_EDF)
     slopes = local_slopes(tau, adev)
     terms = []
@@ -239,8 +265,8 @@ def noise_terms(tau: np.ndarray, adev: np.ndarray, edf: np.ndarray) -> tuple[Noi
             logs = np.log(value(adev[pick], tau[pick]))
             v = float(np.exp(np.average(logs, weights=edf[pick])))
             span = (float(tau[pick].min()), float(tau[pick].max()))
-        else:
-            v, span = math.nan, (math.nan, math.nan)
+        else:  # not found: no value, and no τ it was read at
+            v, span, read_at = math.nan, (math.nan, math.nan), None
         terms.append(NoiseTerm(key, name, v, unit, slope, read_at or math.nan, span, int(pick.sum())))
     usable = np.isfinite(adev) & (adev > 0)
     if usable.any():

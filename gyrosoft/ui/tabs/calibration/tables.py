@@ -26,8 +26,11 @@ def make_table(name: str) -> QTableWidget:
     table.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
     table.verticalHeader().setVisible(False)
     table.verticalHeader().setDefaultSectionSize(table.fontMetrics().height() + 6)
+    # Every column as wide as its contents, the last too: a stretched last column shrinks to the
+    # room left and elides its texts (the verdicts with their limits); the table scrolls instead.
     table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
-    table.horizontalHeader().setStretchLastSection(True)
+    table.horizontalHeader().setStretchLastSection(False)
+    table.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAsNeeded)
     table.setAlternatingRowColors(True)
     table.setMinimumHeight(3 * table.verticalHeader().defaultSectionSize())
     return table

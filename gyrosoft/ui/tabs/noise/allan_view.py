@@ -6,12 +6,11 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QSplitter, QVBoxLayout, QWidget
 
-from gyrosoft.analysis.noise.allan import BI_FACTOR, AllanDeviation, NoiseTerm
+from gyrosoft.analysis.noise.allan import AllanDeviation, NoiseTerm, term_line
 from gyrosoft.studies.noise import NoiseResult
 from gyrosoft.ui.language import fill
 from gyrosoft.ui.tabs.noise.figure import ExportPlace, PlotPanel
@@ -25,29 +24,7 @@ TERM_COLOURS = {
     "bias_instability": "#2ca02c",
     "acceleration_random_walk": "#ff7f0e",
 }
-LINE_REACH = 4.0  # a term's line is drawn this factor beyond the points it was read from
 UNIT_NAMES = {"g": "g", "mg": "mg", "m/s2": "m/s²"}
-
-
-def term_line(term: NoiseTerm, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-    """σ(τ) of the term's line over the τ it was read from (widened by LINE_REACH, within *tau*)."""
-    if not math.isfinite(term.value) or tau.size == 0:
-        return None
-    lo, hi = term.tau_range_s
-    if term.key == "bias_instability":
-        lo, hi = term.read_at_tau_s, term.read_at_tau_s
-    lo = max(float(tau.min()), lo / LINE_REACH)
-    hi = min(float(tau.max()), hi * LINE_REACH)
-    t = np.geomspace(lo, hi, 32) if hi > lo else np.array([lo])
-    if term.key == "quantisation":
-        s = math.sqrt(3) * term.value / t
-    elif term.key == "vrw":
-        s = term.value / np.sqrt(t)
-    elif term.key == "acceleration_random_walk":
-        s = term.value * np.sqrt(t / 3)
-    else:
-        s = np.full_like(t, BI_FACTOR * term.value)
-    return t, s
 
 
 class AllanView(QWidget):
@@ -165,7 +142,7 @@ class AllanView(QWidget):
                     t.unit,
                     *converted,
                     t.slope,
-                    t.read_at_tau_s,
+                    t.read_at_tau_s if math.isfinite(t.value) else DASH,  # not found: read nowhere
                     t.tau_range_s[0],
                     t.tau_range_s[1],
                     t.points,
