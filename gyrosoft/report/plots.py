@@ -78,7 +78,7 @@ def plot(
     legend_at: str = "top right",
 ) -> Figure:
     """A figure of *series* (each a curve, its label in the legend), axes fitted to the data;
-    the legend at the panel's "top right" or "bottom left" (where a falling curve leaves room)."""
+    the legend at the panel's "top right", or "below" the axis where it would cover the curves."""
     xs = [np.asarray(s.x, float) for s in series]
     ys = [np.asarray(s.y, float) for s in series]
     all_x = np.concatenate([_finite(x, x_log) for x in xs])
@@ -95,20 +95,25 @@ def plot(
             py = np.where(y > 0, np.log10(np.where(y > 0, y, 1.0)), np.nan) if y_log else y
         curves.append(Curve(px, py, colour, s.line, s.markers, s.dash))
     panel = Panel(LEFT, TOP, WIDTH - LEFT - RIGHT, HEIGHT - TOP - BOTTOM, axes[0], axes[1], curves)
-    svg = figure_svg(WIDTH, HEIGHT, [panel], caption)
     entries = [(s.label, colour, s.dash) for s, colour in zip(series, colours, strict=True) if s.label]
+    height = HEIGHT + (_legend_height(entries) + 4 if entries and legend_at == "below" else 0)
+    svg = figure_svg(WIDTH, height, [panel], caption)
     if entries:
         svg = svg.replace("</svg>\n", _legend(entries, legend_at) + "</svg>\n")
-    return Figure(caption, svg, WIDTH, HEIGHT)
+    return Figure(caption, svg, WIDTH, height)
+
+
+def _legend_height(entries: Sequence[tuple[str, str, bool]]) -> int:
+    return 16 * len(entries) + 6
 
 
 def _legend(entries: Sequence[tuple[str, str, bool]], where: str) -> str:
-    """The curves' names (label, colour, dashed) in a corner of the panel, each after a stroke of
-    its colour (dashed for a dashed curve)."""
+    """The curves' names (label, colour, dashed) at the panel's top right or below the figure,
+    each after a stroke of its colour (dashed for a dashed curve)."""
     width = 14 + 7 * max(len(t) for t, _, _ in entries)
-    height = 16 * len(entries) + 6
-    if where == "bottom left":
-        x0, top = LEFT + 14, HEIGHT - BOTTOM - 4 - height
+    height = _legend_height(entries)
+    if where == "below":  # under the axis, covering nothing: for many curves (the Allan terms)
+        x0, top = LEFT + 6, HEIGHT
     else:
         x0, top = WIDTH - RIGHT - width - 8, TOP + 4
     parts = [

@@ -65,7 +65,7 @@ def conversion_note(tr: Translate, j: Json) -> Paragraph | None:
         tr(
             QT_TRANSLATE_NOOP(
                 "Report",
-                "The figures are also given in g, the channel's unit: the volts divided by K = {0} V/g "
+                "The figures are also given in g: the volts divided by K = {0} V/g "
                 "(local g = {1} m/s², no bias removed); the plots are in volts.",
             )
         ).format(num(units[0], 6), num(units[1], 6))
@@ -476,7 +476,7 @@ def allan(tr: Translate, j: Json) -> Section | None:
         tr(QT_TRANSLATE_NOOP("Report", "σ(τ), V")),
         x_log=True,
         y_log=True,
-        legend_at="bottom left",
+        legend_at="below",
     )
     units = in_g(j)
     head = (

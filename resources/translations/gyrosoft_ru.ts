@@ -3844,8 +3844,8 @@ h = {0:g}°,  δ = {1:g}°</translation>
         <translation>В g</translation>
     </message>
     <message>
-        <source>The figures are also given in g, the channel's unit: the volts divided by K = {0} V/g (local g = {1} m/s², no bias removed); the plots are in volts.</source>
-        <translation>Величины даны также в g, единицах канала: вольты поделены на K = {0} В/g (местное g = {1} м/с², смещение не вычтено); графики — в вольтах.</translation>
+        <source>The figures are also given in g: the volts divided by K = {0} V/g (local g = {1} m/s², no bias removed); the plots are in volts.</source>
+        <translation>Величины даны также в g: вольты поделены на K = {0} В/g (местное g = {1} м/с², смещение не вычтено); графики — в вольтах.</translation>
     </message>
     <message>
         <source>upper bound</source>

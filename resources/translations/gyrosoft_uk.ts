@@ -3844,8 +3844,8 @@ h = {0:g}°,  δ = {1:g}°</translation>
         <translation>У g</translation>
     </message>
     <message>
-        <source>The figures are also given in g, the channel's unit: the volts divided by K = {0} V/g (local g = {1} m/s², no bias removed); the plots are in volts.</source>
-        <translation>Величини подано також у g, одиницях каналу: вольти поділено на K = {0} В/g (місцеве g = {1} м/с², зміщення не віднято); графіки — у вольтах.</translation>
+        <source>The figures are also given in g: the volts divided by K = {0} V/g (local g = {1} m/s², no bias removed); the plots are in volts.</source>
+        <translation>Величини подано також у g: вольти поділено на K = {0} В/g (місцеве g = {1} м/с², зміщення не віднято); графіки — у вольтах.</translation>
     </message>
     <message>
         <source>upper bound</source>
