@@ -25,7 +25,7 @@ from PySide6.QtWidgets import (
 )
 
 from gyrosoft.channels import CONTEXT, DEFAULT_LOAD_OHM, ChannelSpec, in_celsius, in_g, in_volts
-from gyrosoft.ui.language import fill
+from gyrosoft.ui.language import fill, localized
 
 COLUMNS = ("shown", "name", "unit", "scale", "offset", "colour", "auto", "min", "max")
 CHECKABLE = {"shown", "auto"}
@@ -121,11 +121,11 @@ class ChannelsDialog(QDialog):
         values = {
             "name": spec.name,
             "unit": spec.unit,
-            "scale": f"{spec.scale:.10g}",
-            "offset": f"{spec.offset:.10g}",
+            "scale": localized(f"{spec.scale:.10g}"),
+            "offset": localized(f"{spec.offset:.10g}"),
             "colour": "",
-            "min": f"{spec.y_min:.10g}",
-            "max": f"{spec.y_max:.10g}",
+            "min": localized(f"{spec.y_min:.10g}"),
+            "max": localized(f"{spec.y_max:.10g}"),
         }
         for col, name in enumerate(COLUMNS):
             item = QTableWidgetItem(values.get(name, ""))

@@ -3,9 +3,16 @@
 :class:`Translations` installs Gyrosoft's compiled translations (``gyrosoft_uk.qm`` …, built
 from ``resources/translations/*.ts`` by the build, see setup.py) and Qt's own (the standard
 buttons of message boxes and file dialogs), and makes the language's :class:`QLocale` the
-default, so numbers the window formats follow it (:func:`localized`). The language is chosen
+default, so numbers the window formats follow it (:func:`localized`), and gives it to the
+windows already open (their spin boxes write numbers in it). The language is chosen
 from the system locale unless the user picked one (View → Language), which the window keeps in
 its settings file.
+
+Qt's own translation (``qtbase_uk.qm``, ``qtbase_ru.qm``, shipped with PySide6 in
+:func:`qt_translations_folder`) lacks a few texts of the file dialog; :data:`QT_GAPS` marks them
+so that Gyrosoft's own translation carries them. Where Qt's file is missing (a Qt built without
+its translations), Qt's dialogs and standard buttons stay English and the rest of the window is
+still translated: only Gyrosoft's own file decides whether the language is available.
 """
 
 from __future__ import annotations
@@ -16,9 +23,18 @@ import string
 from typing import Any
 
 from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QTranslator
+from PySide6.QtWidgets import QApplication
 
 import gyrosoft.resources
-from gyrosoft.i18n import Message
+from gyrosoft.i18n import QT_TRANSLATE_NOOP, Message
+
+# Texts of Qt's file dialog that Qt's own Ukrainian and Russian translations leave English (Qt
+# 6.x: the labels with their mnemonics); looked up in Qt's context, so they are found in ours
+# when Qt's translator has none.
+QT_GAPS = (
+    QT_TRANSLATE_NOOP("QFileDialog", "&Look in:"),
+    QT_TRANSLATE_NOOP("QFileDialog", "Files of &type:"),
+)
 
 #: The languages offered: code, and the name in that language (the menu shows it untranslated).
 LANGUAGES: tuple[tuple[str, str], ...] = (("en", "English"), ("uk", "Українська"), ("ru", "Русский"))
@@ -49,6 +65,11 @@ def translations_folder():
     return importlib.resources.files(gyrosoft.resources) / "translations"
 
 
+def qt_translations_folder() -> str:
+    """Where Qt's own ``qtbase_*.qm`` are (inside PySide6, or a frozen build's copy)."""
+    return QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)
+
+
 class Translations:
     """The translators installed on the application for one language at a time."""
 
@@ -71,12 +92,18 @@ class Translations:
             if found:
                 self._installed.append(own)
             qt = QTranslator()
-            if qt.load(f"qtbase_{code}", QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)):
+            if qt.load(f"qtbase_{code}", qt_translations_folder()):  # else Qt's dialogs stay English
                 self._installed.append(qt)
         for translator in self._installed:
             app.installTranslator(translator)
         self.language = code if found else "en"
         QLocale.setDefault(QLocale(LOCALES[self.language], COUNTRIES[self.language]))
+        if isinstance(app, QApplication):
+            # A widget takes the default locale when it is made and keeps it: the windows made
+            # before (the main window itself is, before it installs the language) are given the
+            # new one, which their spin boxes and children follow.
+            for widget in app.topLevelWidgets():
+                widget.setLocale(QLocale())
         return found
 
 

@@ -29,6 +29,7 @@ from gyrosoft.analysis.envelope import Run
 from gyrosoft.channels import PALETTE, ChannelSpec
 from gyrosoft.storage.svg_figure import Axis, Curve, Panel
 from gyrosoft.ui.language import localized
+from gyrosoft.ui.shown import shown_unit
 from gyrosoft.ui.text_scale import scaled_px
 
 # Axis sizes for the default font (scaled with the font in use: :mod:`.text_scale`).
@@ -299,7 +300,7 @@ class LivePlots(pg.GraphicsLayoutWidget):
                 plot.hideAxis("bottom")  # one time axis for all: ticks on the bottom plot only
             else:
                 plot.getAxis("bottom").setHeight(scaled_px(BOTTOM_AXIS_PX))
-                plot.setLabel("bottom", self.tr("Time"), units="s")
+                plot.setLabel("bottom", self.tr("Time"), units=shown_unit("s"))
             if self.plots:
                 plot.setXLink(self.plots[0])
             plot.getViewBox().sigRangeChangedManually.connect(self._on_manual_range)

@@ -28,6 +28,7 @@ from gyrosoft.acquisition.adc import Scale
 from gyrosoft.analysis.levels import CodeStats
 from gyrosoft.channels import ChannelSpec
 from gyrosoft.ui.language import fill, localized
+from gyrosoft.ui.shown import shown_label
 
 COLUMNS = ("channel", "mean", "std", "min", "max", "p2p", "n", "t1", "t2", "code", "mean_c", "std_c", "p2p_c")
 
@@ -123,7 +124,7 @@ class Readout(QWidget):
             spec = specs[c]
             step = spec.step(lsb)
             in_unit = self._converter(spec, conversion)
-            cells = {"channel": spec.label()}
+            cells = {"channel": shown_label(spec)}
             if stats is not None and conversion is not None:
                 mean = in_unit(stats.mean[c])
                 std = abs(spec.scale) * (stats.std[c] * (lsb if lsb is not None else 1.0))

@@ -12,6 +12,7 @@ from PySide6.QtWidgets import QLabel, QStatusBar
 from gyrosoft.acquisition.engine import Status
 from gyrosoft.ui.language import fill, localized, translated
 from gyrosoft.ui.settings_dialog import format_rate
+from gyrosoft.ui.shown import shown_device
 
 ALERT_STYLE = "color: #b00020; font-weight: bold;"
 WARNING_STYLE = "color: #b35c00; font-weight: bold;"
@@ -32,7 +33,7 @@ class StatusFields(QObject):
 
     def show(self, st: Status, clipped: list[int], device: str) -> None:
         labels = self.labels
-        labels["device"].setText(device)
+        labels["device"].setText(shown_device(device))
         labels["rate"].setText(fill(self.tr("{0} S/s × {1} ch"), format_rate(st.sample_rate_hz), st.channels))
         labels["recorded"].setText(fill(self.tr("Recorded: {0}"), localized(f"{st.samples_recorded:,}")))
         labels["lost"].setText(fill(self.tr("Lost: {0}"), localized(f"{st.samples_lost:,}")))

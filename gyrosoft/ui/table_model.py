@@ -17,6 +17,7 @@ from PySide6.QtCore import QAbstractTableModel, QModelIndex, QPersistentModelInd
 from gyrosoft.acquisition.recording import RecordingView
 from gyrosoft.channels import ChannelSpec
 from gyrosoft.ui.language import fill, localized
+from gyrosoft.ui.shown import shown_label
 
 PAGE_ROWS = 512
 PAGES_KEPT = 16
@@ -150,7 +151,7 @@ class SamplesTableModel(QAbstractTableModel):
                 if self._truncated:
                     return fill(self.tr("Time, s (first {0} samples)"), f"{MAX_ROWS:,}")
                 return self.tr("Time, s")
-            return self.spec(section - 1).label()
+            return shown_label(self.spec(section - 1))
         if 0 <= section < self._rows:
             index, _, _ = self._page_of(section)
             return str(index[section % PAGE_ROWS])

@@ -84,6 +84,22 @@
         <translation>случайное блуждание ускорения K</translation>
     </message>
     <message>
+        <source>quantisation noise</source>
+        <translation>шум квантования</translation>
+    </message>
+    <message>
+        <source>velocity random walk</source>
+        <translation>случайное блуждание скорости</translation>
+    </message>
+    <message>
+        <source>bias instability</source>
+        <translation>нестабильность смещения</translation>
+    </message>
+    <message>
+        <source>acceleration random walk</source>
+        <translation>случайное блуждание ускорения</translation>
+    </message>
+    <message>
         <source>Term</source>
         <translation>Составляющая</translation>
     </message>
@@ -855,6 +871,14 @@
         <source>The range&apos;s top must be above its bottom.</source>
         <translation>Верх диапазона должен быть выше низа.</translation>
     </message>
+    <message>
+        <source>Temperature</source>
+        <translation>Температура</translation>
+    </message>
+    <message>
+        <source>Channel {0}</source>
+        <translation>Канал {0}</translation>
+    </message>
 </context>
 <context>
     <name>ChannelsDialog</name>
@@ -1314,6 +1338,25 @@
     <message>
         <source>Binary frames always carry ADC codes: this is for ASCII lines.</source>
         <translation>Двоичные кадры всегда несут коды АЦП: это для строк ASCII.</translation>
+    </message>
+</context>
+<context>
+    <name>Devices</name>
+    <message>
+        <source>Simulator (seed {0})</source>
+        <translation>Симулятор (зерно {0})</translation>
+    </message>
+    <message>
+        <source>Serial device on {0} (listen-only)</source>
+        <translation>Последовательное устройство на {0} (только прослушивание)</translation>
+    </message>
+    <message>
+        <source>Replay of {0}</source>
+        <translation>Воспроизведение {0}</translation>
+    </message>
+    <message>
+        <source>{0} on {1}</source>
+        <translation>{0} на {1}</translation>
     </message>
 </context>
 <context>
@@ -3241,6 +3284,17 @@ h = {0:g}°,  δ = {1:g}°</translation>
     <message>
         <source>Nothing to set: start a plan.</source>
         <translation>Нечего устанавливать: начните план.</translation>
+    </message>
+</context>
+<context>
+    <name>QFileDialog</name>
+    <message>
+        <source>&amp;Look in:</source>
+        <translation>&amp;Папка:</translation>
+    </message>
+    <message>
+        <source>Files of &amp;type:</source>
+        <translation>&amp;Тип файлов:</translation>
     </message>
 </context>
 <context>

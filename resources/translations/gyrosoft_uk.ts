@@ -84,6 +84,22 @@
         <translation>випадкове блукання прискорення K</translation>
     </message>
     <message>
+        <source>quantisation noise</source>
+        <translation>шум квантування</translation>
+    </message>
+    <message>
+        <source>velocity random walk</source>
+        <translation>випадкове блукання швидкості</translation>
+    </message>
+    <message>
+        <source>bias instability</source>
+        <translation>нестабільність зміщення</translation>
+    </message>
+    <message>
+        <source>acceleration random walk</source>
+        <translation>випадкове блукання прискорення</translation>
+    </message>
+    <message>
         <source>Term</source>
         <translation>Складова</translation>
     </message>
@@ -855,6 +871,14 @@
         <source>The range&apos;s top must be above its bottom.</source>
         <translation>Верх діапазону має бути вищим за низ.</translation>
     </message>
+    <message>
+        <source>Temperature</source>
+        <translation>Температура</translation>
+    </message>
+    <message>
+        <source>Channel {0}</source>
+        <translation>Канал {0}</translation>
+    </message>
 </context>
 <context>
     <name>ChannelsDialog</name>
@@ -1314,6 +1338,25 @@
     <message>
         <source>Binary frames always carry ADC codes: this is for ASCII lines.</source>
         <translation>Двійкові кадри завжди несуть коди АЦП: це для рядків ASCII.</translation>
+    </message>
+</context>
+<context>
+    <name>Devices</name>
+    <message>
+        <source>Simulator (seed {0})</source>
+        <translation>Симулятор (зерно {0})</translation>
+    </message>
+    <message>
+        <source>Serial device on {0} (listen-only)</source>
+        <translation>Послідовний пристрій на {0} (лише прослуховування)</translation>
+    </message>
+    <message>
+        <source>Replay of {0}</source>
+        <translation>Відтворення {0}</translation>
+    </message>
+    <message>
+        <source>{0} on {1}</source>
+        <translation>{0} на {1}</translation>
     </message>
 </context>
 <context>
@@ -3241,6 +3284,17 @@ h = {0:g}°,  δ = {1:g}°</translation>
     <message>
         <source>Nothing to set: start a plan.</source>
         <translation>Нічого встановлювати: почніть план.</translation>
+    </message>
+</context>
+<context>
+    <name>QFileDialog</name>
+    <message>
+        <source>&amp;Look in:</source>
+        <translation>&amp;Шукати в:</translation>
+    </message>
+    <message>
+        <source>Files of &amp;type:</source>
+        <translation>&amp;Тип файлів:</translation>
     </message>
 </context>
 <context>

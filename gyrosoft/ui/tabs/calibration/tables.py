@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import re
 from pathlib import Path
 
 from PySide6.QtCore import QCoreApplication, Qt
@@ -18,6 +19,7 @@ from PySide6.QtWidgets import (
 )
 
 from gyrosoft.storage.atomic import atomic_output
+from gyrosoft.ui.language import localized
 
 
 def make_table(name: str) -> QTableWidget:
@@ -33,6 +35,12 @@ def make_table(name: str) -> QTableWidget:
     return table
 
 
+# A cell that is a number (``-3.25``, ``1.5e-07``, ``0.501 ± 0.003``): shown in the locale's
+# decimal mark, while the table's CSV keeps the point (the cell holds its file text too).
+NUMBER = re.compile(r"[-+−≤≥]?\s?\d[\d.eE+−-]*(\s±\s\d[\d.eE+−-]*)?(\s%)?")
+FILE_TEXT = Qt.ItemDataRole.UserRole + 7
+
+
 def fill(table: QTableWidget, headers: list[str], rows: list[list[str]], right_from: int = 1) -> None:
     """Replace the table's contents (numbers right-aligned from column *right_from*)."""
     table.clear()
@@ -41,17 +49,24 @@ def fill(table: QTableWidget, headers: list[str], rows: list[list[str]], right_f
     table.setHorizontalHeaderLabels(headers)
     for r, row in enumerate(rows):
         for c, text in enumerate(row):
-            item = QTableWidgetItem(text)
+            item = QTableWidgetItem(localized(text) if NUMBER.fullmatch(text) else text)
+            item.setData(FILE_TEXT, text)
             if c >= right_from:
                 item.setTextAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
             table.setItem(r, c, item)
 
 
+def _file_text(item: QTableWidgetItem | None) -> str:
+    if item is None:
+        return ""
+    kept = item.data(FILE_TEXT)
+    return kept if isinstance(kept, str) else item.text()
+
+
 def contents(table: QTableWidget) -> tuple[list[str], list[list[str]]]:
     headers = [table.horizontalHeaderItem(c).text() for c in range(table.columnCount())]
     rows = [
-        [table.item(r, c).text() if table.item(r, c) is not None else "" for c in range(table.columnCount())]
-        for r in range(table.rowCount())
+        [_file_text(table.item(r, c)) for c in range(table.columnCount())] for r in range(table.rowCount())
     ]
     return headers, rows
 

@@ -14,6 +14,7 @@ from PySide6.QtWidgets import QSplitter, QVBoxLayout, QWidget
 from gyrosoft.analysis.noise.allan import BI_FACTOR, AllanDeviation, NoiseTerm
 from gyrosoft.studies.noise import NoiseResult
 from gyrosoft.ui.language import fill
+from gyrosoft.ui.shown import shown_unit
 from gyrosoft.ui.tabs.noise.figure import ExportPlace, PlotPanel
 from gyrosoft.ui.tabs.noise.tables import TablePanel
 from gyrosoft.ui.tabs.noise.text import DASH, count, fmt
@@ -136,7 +137,16 @@ class AllanView(QWidget):
             "acceleration_random_walk": self.tr("acceleration random walk K"),
         }
         relation = "≤" if term.upper_bound else "="
-        return f"{names.get(term.key, term.name)} {relation} {fmt(term.value, 4)} {term.unit}"
+        return f"{names.get(term.key, term.name)} {relation} {fmt(term.value, 4)} {shown_unit(term.unit)}"
+
+    def _table_name(self, term: NoiseTerm) -> str:
+        names = {
+            "quantisation": self.tr("quantisation noise"),
+            "vrw": self.tr("velocity random walk"),
+            "bias_instability": self.tr("bias instability"),
+            "acceleration_random_walk": self.tr("acceleration random walk"),
+        }
+        return names.get(term.key, term.name)
 
     def _fill_terms(self, a: AllanDeviation) -> None:
         factors = a.units.factors() if a.units is not None else {}
@@ -153,16 +163,16 @@ class AllanView(QWidget):
         for t in a.terms:
             value = ("≤ " if t.upper_bound else "") + fmt(t.value, 5) if math.isfinite(t.value) else DASH
             converted = [
-                f"{fmt(t.value * f, 5)} {t.unit.replace('V', UNIT_NAMES.get(u, u), 1)}"
+                f"{fmt(t.value * f, 5)} {shown_unit(t.unit.replace('V', UNIT_NAMES.get(u, u), 1))}"
                 if math.isfinite(t.value)
                 else DASH
                 for u, f in factors.items()
             ]
             rows.append(
                 [
-                    t.name,
+                    self._table_name(t),
                     value,
-                    t.unit,
+                    shown_unit(t.unit),
                     *converted,
                     t.slope,
                     t.read_at_tau_s,

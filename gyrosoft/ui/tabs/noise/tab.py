@@ -30,6 +30,7 @@ from gyrosoft.studies.segments import channel_segments
 from gyrosoft.ui.acquisition import Acquisition
 from gyrosoft.ui.jobs import JobCancelled, JobRunner, plain_message
 from gyrosoft.ui.language import fill
+from gyrosoft.ui.shown import shown_label, shown_name
 from gyrosoft.ui.tabs.noise import curves
 from gyrosoft.ui.tabs.noise.allan_view import AllanView
 from gyrosoft.ui.tabs.noise.figure import ExportPlace, PlotPanel
@@ -156,7 +157,7 @@ class NoiseTab(QWidget):
         combo.clear()
         for c in range(self._channel_count()):
             spec = self.workspace.channel(c)
-            combo.addItem(spec.label() if spec is not None else fill(self.tr("Channel {0}"), c + 1), c)
+            combo.addItem(shown_label(spec) if spec is not None else fill(self.tr("Channel {0}"), c), c)
         combo.setCurrentIndex(min(current, combo.count() - 1))
         combo.blockSignals(False)
 
@@ -239,7 +240,7 @@ class NoiseTab(QWidget):
     def _name(self, rec, channel: int, span) -> str:
         spec = self.workspace.channel(channel)
         where = self.tr("all") if span == (None, None) else f"{fmt(span[0], 5)}–{fmt(span[1], 5)} s"
-        return f"{rec.name or self.tr('recording')} · {spec.name if spec else channel + 1} · {where}"
+        return f"{rec.name or self.tr('recording')} · {spec.name if spec else channel} · {where}"
 
     def _analysed(self, rec, session, name: str, out, error: str, cancelled: bool) -> None:
         self.job = None
@@ -315,8 +316,8 @@ class NoiseTab(QWidget):
             fill(
                 self.tr("<b>{0}</b>, channel {1} ({2}): {3} s … {4} s, {5} samples at {6} S/s."),
                 d.recording,
-                d.channel + 1,
-                spec.name if spec is not None else "?",
+                d.channel,  # numbered from 0, as everywhere in the window
+                shown_name(spec.name) if spec is not None else "?",
                 fmt(d.span_s[0], 6),
                 fmt(d.span_s[1], 6),
                 count(d.samples_in_span),

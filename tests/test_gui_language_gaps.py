@@ -1,0 +1,172 @@
+"""What a screenshot run of the Ukrainian window found still English or written the English way:
+Qt's own dialogs, the default channel and device names, the units, the noise terms, the decimal
+mark of spin boxes and tables, and the noise tab's channel numbering. Each test reads the
+widget's text with the window in Ukrainian (or Russian)."""
+
+from __future__ import annotations
+
+import pytest
+from PySide6.QtCore import Qt
+from PySide6.QtWidgets import QDialogButtonBox, QDoubleSpinBox, QFileDialog, QLabel
+
+from gyrosoft.channels import ChannelSpec, in_celsius, in_g
+from gyrosoft.settings import AcquisitionSettings, SettingsFile
+from gyrosoft.ui.channels_dialog import ChannelsDialog
+from gyrosoft.ui.language import TRANSLATIONS
+from gyrosoft.ui.main_window import MainWindow
+from gyrosoft.ui.shown import shown_device, shown_label, shown_unit
+from gyrosoft.ui.tabs.calibration import tables
+
+
+@pytest.fixture
+def english_after():
+    yield
+    TRANSLATIONS.install("en")
+
+
+@pytest.fixture
+def ukrainian(qtbot, config_dir, monkeypatch, english_after):
+    """The main window opened in Ukrainian (as ``GYROSOFT_LANGUAGE=uk`` or the system would)."""
+    monkeypatch.setenv("GYROSOFT_LANGUAGE", "uk")
+    w = MainWindow(
+        device_spec="sim:seed=5,pace=fast", settings_file=SettingsFile(config_dir / "settings.json")
+    )
+    w.show()
+    qtbot.waitExposed(w)
+    yield w
+    w.close()
+    w.deleteLater()
+
+
+def file_dialog_labels() -> list[str]:
+    dialog = QFileDialog()
+    dialog.setOption(QFileDialog.Option.DontUseNativeDialog)
+    try:
+        return [label.text() for label in dialog.findChildren(QLabel)]
+    finally:
+        dialog.deleteLater()
+
+
+def cancel_text() -> str:
+    box = QDialogButtonBox(QDialogButtonBox.StandardButton.Cancel)
+    return box.buttons()[0].text()
+
+
+def test_qt_dialogs_are_translated_with_the_window(qtbot, english_after):
+    TRANSLATIONS.install("uk")
+    assert file_dialog_labels() == ["&Шукати в:", "&Ім'я файлу:", "&Тип файлів:"]
+    assert cancel_text() == "Скасувати"
+    TRANSLATIONS.install("ru")
+    assert file_dialog_labels() == ["&Папка:", "&Имя файла:", "&Тип файлов:"]
+    assert cancel_text() == "Отмена"
+    TRANSLATIONS.install("en")
+    assert (
+        file_dialog_labels() == ["&Look in:", "File &name:", "Files of &type:"] and cancel_text() == "Cancel"
+    )
+
+
+def test_without_qts_own_translation_its_dialogs_stay_english_and_the_window_is_translated(
+    qtbot, monkeypatch, english_after, tmp_path
+):
+    import gyrosoft.ui.language as language
+
+    monkeypatch.setattr(language, "qt_translations_folder", lambda: str(tmp_path))  # no qtbase_uk.qm
+    assert TRANSLATIONS.install("uk") and TRANSLATIONS.language == "uk"
+    assert cancel_text() == "Cancel"  # Qt's own text, from the missing file
+    assert file_dialog_labels()[0] == "&Шукати в:"  # Gyrosoft's own file carries this one
+    assert shown_label(ChannelSpec("Temperature")) == "Температура, В"
+
+
+def test_default_names_and_devices_are_shown_translated_and_kept_english(ukrainian, qtbot):
+    window = ukrainian
+    window.apply_settings(AcquisitionSettings(step_ms=100, points=100, channels=3))
+    header = [window.table_model.headerData(c, Qt.Orientation.Horizontal) for c in range(4)]
+    assert header == ["Час, с", "AT-1104, В", "Температура, В", "AT-1104 #2, В"]
+    assert window.workspace.channel(1).name == "Temperature"  # what is stored stays English
+    assert window.status.labels["device"].text() == "Симулятор"
+    window.action_start.trigger()
+    qtbot.waitUntil(lambda: window.running and window.recording.n_samples > 0, timeout=5000)
+    qtbot.waitUntil(lambda: window.status.labels["device"].text() == "Симулятор (зерно 5)", timeout=3000)
+    window.action_stop.trigger()
+    qtbot.waitUntil(lambda: not window.running, timeout=5000)
+    assert window.recording.info.device.description.startswith("Simulator (seed ")
+    assert shown_label(ChannelSpec("Channel 7", unit="")) == "Канал 7"
+    assert (
+        shown_device("Serial device on COM3 (listen-only)")
+        == "Послідовний пристрій на COM3 (лише прослуховування)"
+    )
+    assert shown_device("Replay of lab.gyro") == "Відтворення lab.gyro"
+    assert shown_device("Gyrosoft AT-1104 board on /dev/ttyACM0") == "Gyrosoft AT-1104 board на /dev/ttyACM0"
+    assert shown_device("something else") == "something else"  # a text it does not know, as it is
+
+
+def test_units_are_written_as_ukrainian_writes_them(ukrainian):
+    window = ukrainian
+    assert window.plots.plots[-1].getAxis("bottom").labelUnits == "с"
+    assert [shown_unit(u) for u in ("V", "mV", "Hz", "V/g", "g", "°C", "V²/Hz", "V·√s")] == [
+        "В",
+        "мВ",
+        "Гц",
+        "В/g",
+        "g",
+        "°C",
+        "В²/Гц",
+        "В·√с",
+    ]
+    specs = window.workspace.channels
+    window.apply_channels((in_g(specs[0]), in_celsius(specs[1]), *specs[2:]))
+    readout = window.acq_tab.readout.table
+    assert [readout.item(r, 0).text() for r in range(readout.rowCount())] == ["AT-1104, g", "Температура, °C"]
+    assert window.workspace.channel(0).unit == "g" and window.workspace.channel(1).unit == "°C"
+
+
+def test_numbers_in_spin_boxes_and_tables_follow_the_language(ukrainian, qtbot, tmp_path):
+    window = ukrainian
+    # The window is made before it installs the language: its spin boxes follow it all the same.
+    boxes = {b.objectName(): b for b in window.findChildren(QDoubleSpinBox)}
+    assert boxes["noise_confidence"].text() == "68,3 %" and boxes["head_h"].text() == "0,0000 °"
+    window.set_language("en")
+    assert boxes["noise_confidence"].text() == "68.3 %" and boxes["head_h"].text() == "0.0000 °"
+    window.set_language("uk")
+    assert boxes["task_length"].text().startswith("5,0")
+
+    specs = window.workspace.channels
+    dialog = ChannelsDialog((specs[0], in_celsius(specs[1])), window)
+    try:
+        assert dialog.table.item(1, 3).text() == "125" and dialog.table.item(1, 4).text() == "357,5"
+        assert dialog.channels()[1].offset == 357.5  # read back from the comma as typed
+    finally:
+        dialog.deleteLater()
+
+    table = tables.make_table("check")
+    tables.fill(table, ["f, Hz", "ratio", "source"], [["20", "0.9875", "sim, 20 Hz (f_Hz=20)"]], right_from=0)
+    assert [table.item(0, c).text() for c in range(3)] == ["20", "0,9875", "sim, 20 Hz (f_Hz=20)"]
+    assert tables.contents(table)[1] == [["20", "0.9875", "sim, 20 Hz (f_Hz=20)"]]  # the CSV keeps the point
+    tables.write_csv(tmp_path / "check.csv", *tables.contents(table))
+    assert "0.9875" in (tmp_path / "check.csv").read_text(encoding="utf-8-sig")
+
+
+def test_the_noise_tab_names_terms_and_channels_in_ukrainian(ukrainian, qtbot):
+    window = ukrainian
+    window.apply_settings(AcquisitionSettings(step_ms=500, points=50, channels=2, length_s=20))
+    window.start()
+    qtbot.waitUntil(
+        lambda: not window.running and window.recording is not None and window.recording.n_samples == 2000,
+        timeout=20_000,
+    )
+    tab = window.noise_tab
+    window.tabs.setCurrentWidget(tab)
+    with qtbot.waitSignal(tab.result_shown, timeout=30_000):
+        qtbot.mouseClick(tab.form.analyse, Qt.MouseButton.LeftButton)
+    assert ", канал 0 (AT-1104):" in tab.title.text()  # numbered from 0, as the table and plots
+    assert [tab.form.channel.itemText(i) for i in range(2)] == ["AT-1104, В", "Температура, В"]
+    terms = tab.allan_view.terms
+    names = [row[0] for row in terms.texts()]
+    assert names == [
+        "шум квантування",
+        "випадкове блукання швидкості",
+        "нестабільність зміщення",
+        "випадкове блукання прискорення",
+    ]
+    units = [row[terms.headers().index("Одиниця")] for row in terms.texts()]
+    assert units == ["В·с", "В·√с", "В", "В/√с"]
