@@ -128,7 +128,11 @@ def test_numbers_in_spin_boxes_and_tables_follow_the_language(ukrainian, qtbot, 
     window.set_language("en")
     assert boxes["noise_confidence"].text() == "68.3 %" and boxes["head_h"].text() == "0.0000 °"
     window.set_language("uk")
-    assert boxes["task_length"].text().startswith("5,0")
+    assert boxes["task_length"].text() == "5,0 с" and boxes["bandwidth_reference"].text() == "20,0 Гц"
+    assert boxes["method_nominal"].text() == "1,000000 В/g" and boxes["noise_confidence"].suffix() == " %"
+    window.set_language("en")
+    assert boxes["task_length"].text() == "5.0 s" and boxes["bandwidth_reference"].text() == "20.0 Hz"
+    window.set_language("uk")
 
     specs = window.workspace.channels
     dialog = ChannelsDialog((specs[0], in_celsius(specs[1])), window)

@@ -50,6 +50,7 @@ from gyrosoft.ui.recording_browser import RecordingBrowser
 from gyrosoft.ui.retranslate import switch
 from gyrosoft.ui.session_manager import IMPORT_SUFFIXES, SessionManager
 from gyrosoft.ui.settings_dialog import SettingsDialog
+from gyrosoft.ui.shown import show_suffixes
 from gyrosoft.ui.status_bar import StatusFields
 from gyrosoft.ui.tabs.calibration.tab import CalibrationTab
 from gyrosoft.ui.tabs.noise.tab import NoiseTab
@@ -98,6 +99,7 @@ class MainWindow(QMainWindow):
         self._load_channels()
         self._restore_geometry()
         self._update_title()
+        show_suffixes(self)  # the spin boxes' units in the language's symbols
         self._update_actions()
         self._show_idle_status()
         self._show_empty()
@@ -341,6 +343,7 @@ class MainWindow(QMainWindow):
 
     def retranslate(self) -> None:
         """Write again the texts filled in with values, which the switch cannot match."""
+        show_suffixes(self)
         for action in self.findChildren(QAction):
             if not action.shortcut().isEmpty():
                 _tip_with_shortcut(action)

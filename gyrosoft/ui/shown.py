@@ -12,10 +12,11 @@ from __future__ import annotations
 import re
 
 from PySide6.QtCore import QCoreApplication
+from PySide6.QtWidgets import QDoubleSpinBox, QSpinBox, QWidget
 
 from gyrosoft.channels import ChannelSpec
 from gyrosoft.i18n import QT_TRANSLATE_NOOP
-from gyrosoft.report.units import unit
+from gyrosoft.report.units import SYMBOLS, unit
 from gyrosoft.ui.language import fill
 
 # The default channel names (gyrosoft.channels.default_channels) the window translates; a name
@@ -33,6 +34,11 @@ _DEVICES = (
     (re.compile(r"Replay of (.+)"), QT_TRANSLATE_NOOP("Devices", "Replay of {0}")),
     (re.compile(r"(.+) on (\S+)"), QT_TRANSLATE_NOOP("Devices", "{0} on {1}")),
 )
+
+
+# A spin box's suffix that is a unit (" s", " V/g", " Hz"): its symbols are known ones, or g.
+_UNIT_SUFFIX = re.compile(r" ?[A-Za-zµ°/·√²³%Ω\d]+")
+_LATIN = "latin_suffix"
 
 
 def _report(text: str) -> str:
@@ -67,3 +73,22 @@ def shown_device(description: str) -> str:
         if found:
             return QCoreApplication.translate("Devices", text).format(*found.groups())
     return description
+
+
+def _is_unit(suffix: str) -> bool:
+    words = re.findall(r"[A-Za-zµ]+", suffix)
+    return bool(_UNIT_SUFFIX.fullmatch(suffix)) and all(w in SYMBOLS or w == "g" for w in words)
+
+
+def show_suffixes(root: QWidget) -> None:
+    """The unit suffixes of *root*'s spin boxes (``5,0 с``, ``20,0 Гц``) in the language's symbols.
+    The Latin suffix the code gave is kept on the box, so that every switch starts from it; a
+    suffix that is a word (translated with ``tr``) is left to the switch."""
+    for box in root.findChildren(QSpinBox) + root.findChildren(QDoubleSpinBox):
+        latin = box.property(_LATIN)
+        if latin is None:
+            latin = box.suffix()
+            if not _is_unit(latin.strip()):
+                continue
+            box.setProperty(_LATIN, latin)
+        box.setSuffix(latin.replace(latin.strip(), shown_unit(latin.strip())))

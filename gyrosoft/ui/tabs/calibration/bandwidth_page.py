@@ -36,6 +36,7 @@ from gyrosoft.studies.store import BANDWIDTH, restore_bandwidth, save_bandwidth
 from gyrosoft.ui.acquisition import Acquisition
 from gyrosoft.ui.jobs import JobRunner, plain_message
 from gyrosoft.ui.language import fill
+from gyrosoft.ui.shown import shown_unit
 from gyrosoft.ui.tabs.calibration import tables
 from gyrosoft.ui.tabs.calibration.host import Host
 from gyrosoft.ui.tabs.calibration.prompt import PromptPanel
@@ -407,7 +408,7 @@ class BandwidthPage(QWidget):
             self.tr("amplitude, V"),
             "± 1σ",
             self.tr("ratio"),
-            "dB",
+            shown_unit("dB"),
             self.tr("phase, °"),
             self.tr("source"),
         ]
