@@ -174,3 +174,19 @@ def test_the_noise_tab_names_terms_and_channels_in_ukrainian(ukrainian, qtbot):
     ]
     units = [row[terms.headers().index("Одиниця")] for row in terms.texts()]
     assert units == ["В·с", "В·√с", "В", "В/√с"]
+
+
+def test_the_fitted_models_are_written_in_the_languages_units(qtbot, english_after):
+    from gyrosoft.analysis.noise.fitting import Fit
+    from gyrosoft.ui.tabs.noise.models_view import _figures, params_text
+
+    TRANSLATIONS.install("uk")
+    white = Fit(
+        "white", "psd", {"a": 3.96e-08}, {"a": 2.3e-10}, float("nan"), float("nan"), 17687.0, 2.18, 500, 1
+    )
+    assert params_text(white) == "a = 3,96e-08 ± 2,3e-10 В²/Гц"
+    assert _figures(white, 0.0)[3] == "дБ"
+    fixed = Fit(
+        "white", "acf", {"a": 0.5}, {"a": float("nan")}, float("nan"), float("nan"), 1.0, 1.0, 50, 0, ("a",)
+    )
+    assert params_text(fixed) == "a = 0,5 (фіксовано)" and _figures(fixed, None)[3] == "В²"

@@ -2422,6 +2422,10 @@ The lab program for the AT-1104 accelerometer on an optical dividing head: acqui
 <context>
     <name>ModelsView</name>
     <message>
+        <source>{0} = {1:g} (fixed)</source>
+        <translation>{0} = {1:g} (фіксовано)</translation>
+    </message>
+    <message>
         <source>Models fitted (tasks 11–12)</source>
         <extracomment>The user chose the model to draw (its name).</extracomment>
         <translation>Апроксимовані моделі (завдання 11–12)</translation>

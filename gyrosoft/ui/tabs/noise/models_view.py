@@ -7,13 +7,14 @@ from __future__ import annotations
 
 import math
 
-from PySide6.QtCore import Signal
+from PySide6.QtCore import QCoreApplication, Signal
 from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QVBoxLayout, QWidget
 
 from gyrosoft.analysis.noise import models
 from gyrosoft.analysis.noise.fitting import Fit
 from gyrosoft.studies.noise import NoiseResult
 from gyrosoft.ui.language import fill
+from gyrosoft.ui.shown import shown_unit
 from gyrosoft.ui.tabs.noise.figure import ExportPlace
 from gyrosoft.ui.tabs.noise.tables import TablePanel
 from gyrosoft.ui.tabs.noise.text import DASH, pm, problem_text
@@ -31,9 +32,11 @@ def params_text(fit: Fit | None) -> str:
     for key in models.SYMBOLS[fit.model]:
         value = fit.params.get(key, math.nan)
         unit = models.UNITS[key]
-        unit = "" if unit == "1" else f" {unit}"
+        unit = "" if unit == "1" else f" {shown_unit(unit)}"
         if key in fit.fixed:
-            parts.append(f"{SYMBOL_TEXT[key]} = {value:g} (fixed)")
+            parts.append(
+                fill(QCoreApplication.translate("ModelsView", "{0} = {1:g} (fixed)"), SYMBOL_TEXT[key], value)
+            )
         else:
             parts.append(f"{SYMBOL_TEXT[key]} = {pm(value, fit.stderr.get(key, math.nan))}{unit}")
     return "; ".join(parts)
@@ -143,5 +146,5 @@ def _floor(fit: Fit) -> str:
 
 def _figures(fit: Fit, delta_aic: float | None) -> list:
     """AIC, ΔAIC, residual RMS and its unit, the floor, the parameters: a row's figures."""
-    unit = "dB" if fit.target == "psd" else "V²"
+    unit = shown_unit("dB" if fit.target == "psd" else "V²")
     return [fit.aic, delta_aic, fit.residual_rms, unit, _floor(fit), params_text(fit)]
