@@ -146,8 +146,11 @@ def test_numbers_in_spin_boxes_and_tables_follow_the_language(ukrainian, qtbot, 
     tables.fill(table, ["f, Hz", "ratio", "source"], [["20", "0.9875", "sim, 20 Hz (f_Hz=20)"]], right_from=0)
     assert [table.item(0, c).text() for c in range(3)] == ["20", "0,9875", "sim, 20 Hz (f_Hz=20)"]
     assert tables.contents(table)[1] == [["20", "0.9875", "sim, 20 Hz (f_Hz=20)"]]  # the CSV keeps the point
+    tables.fill(table, ["quantity", "value", "unit"], [["K1", "1.01247", "V/g"]], units=2)
+    assert [table.item(0, c).text() for c in range(3)] == ["K1", "1,01247", "В/g"]
+    assert tables.contents(table)[1] == [["K1", "1.01247", "V/g"]]
     tables.write_csv(tmp_path / "check.csv", *tables.contents(table))
-    assert "0.9875" in (tmp_path / "check.csv").read_text(encoding="utf-8-sig")
+    assert "1.01247,V/g" in (tmp_path / "check.csv").read_text(encoding="utf-8-sig")
 
 
 def test_the_noise_tab_names_terms_and_channels_in_ukrainian(ukrainian, qtbot):
@@ -164,6 +167,7 @@ def test_the_noise_tab_names_terms_and_channels_in_ukrainian(ukrainian, qtbot):
         qtbot.mouseClick(tab.form.analyse, Qt.MouseButton.LeftButton)
     assert ", канал 0 (AT-1104):" in tab.title.text()  # numbered from 0, as the table and plots
     assert [tab.form.channel.itemText(i) for i in range(2)] == ["AT-1104, В", "Температура, В"]
+    assert tab.stats_view.table.headers()[1] == "В"
     terms = tab.allan_view.terms
     names = [row[0] for row in terms.texts()]
     assert names == [

@@ -91,7 +91,9 @@ class ResultView(QWidget):
         self.summary.setText(self.text.summary(run))
         notes = self.text.notes(run)
         self.notes.setText("\n".join(f"• {n}" for n in notes))
-        tables.fill(self.parameters, self.text.headers(), [row.cells() for row in self.text.rows(run)])
+        tables.fill(
+            self.parameters, self.text.headers(), [row.cells() for row in self.text.rows(run)], units=3
+        )
         self._fit_parameters()
         res = self.text.residuals(run)
         tables.fill(self.residuals, list(res.headers), res.rows)
@@ -110,7 +112,7 @@ class ResultView(QWidget):
             self.split.setSizes([height, total - height])
 
     def parameter(self, quantity: str) -> list[str] | None:
-        """The cells of the parameter row named *quantity*, as shown (for tests and screen readers)."""
+        """The cells of the parameter row named *quantity*, as the CSV has them (for tests)."""
         _, rows = tables.contents(self.parameters)
         return next((row for row in rows if row and row[0] == quantity), None)
 

@@ -20,6 +20,7 @@ from PySide6.QtWidgets import (
 
 from gyrosoft.storage.atomic import atomic_output
 from gyrosoft.ui.language import localized
+from gyrosoft.ui.shown import shown_unit
 
 
 def make_table(name: str) -> QTableWidget:
@@ -41,15 +42,23 @@ NUMBER = re.compile(r"[-+−≤≥]?\s?\d[\d.eE+−-]*(\s±\s\d[\d.eE+−-]*)?(\
 FILE_TEXT = Qt.ItemDataRole.UserRole + 7
 
 
-def fill(table: QTableWidget, headers: list[str], rows: list[list[str]], right_from: int = 1) -> None:
-    """Replace the table's contents (numbers right-aligned from column *right_from*)."""
+def fill(
+    table: QTableWidget,
+    headers: list[str],
+    rows: list[list[str]],
+    right_from: int = 1,
+    units: int | None = None,
+) -> None:
+    """Replace the table's contents (numbers right-aligned from column *right_from*; the cells of
+    column *units* are units, shown in the language's symbols and kept Latin for the CSV)."""
     table.clear()
     table.setColumnCount(len(headers))
     table.setRowCount(len(rows))
     table.setHorizontalHeaderLabels(headers)
     for r, row in enumerate(rows):
         for c, text in enumerate(row):
-            item = QTableWidgetItem(localized(text) if NUMBER.fullmatch(text) else text)
+            shown = shown_unit(text) if c == units else localized(text) if NUMBER.fullmatch(text) else text
+            item = QTableWidgetItem(shown)
             item.setData(FILE_TEXT, text)
             if c >= right_from:
                 item.setTextAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)

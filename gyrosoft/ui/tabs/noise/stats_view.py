@@ -14,6 +14,7 @@ from PySide6.QtWidgets import QHBoxLayout, QLabel, QVBoxLayout, QWidget
 from gyrosoft.channels import ChannelSpec
 from gyrosoft.studies.noise import NoiseResult
 from gyrosoft.ui.language import fill
+from gyrosoft.ui.shown import shown_unit
 from gyrosoft.ui.tabs.noise.figure import ExportPlace, PlotPanel
 from gyrosoft.ui.tabs.noise.tables import TablePanel
 from gyrosoft.ui.tabs.noise.text import count, fmt, problem_text
@@ -72,9 +73,9 @@ class StatsView(QWidget):
     def show_result(self, result: NoiseResult, spec: ChannelSpec | None) -> None:
         s = result.stats
         values = s.values_v()
-        columns: list[tuple[str, dict[str, float]]] = [("V", values)]
+        columns: list[tuple[str, dict[str, float]]] = [(shown_unit("V"), values)]
         if channel_unit_column(spec):
-            columns.append((spec.unit or self.tr("value"), in_channel_unit(spec, values)))
+            columns.append((shown_unit(spec.unit) or self.tr("value"), in_channel_unit(spec, values)))
         for unit, converted in s.in_units().items():
             columns.append((UNIT_NAMES.get(unit, unit), converted))
         labels = {
