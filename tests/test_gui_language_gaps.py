@@ -158,11 +158,17 @@ def test_the_noise_tab_names_terms_and_channels_in_ukrainian(ukrainian, qtbot):
     window.apply_settings(AcquisitionSettings(step_ms=500, points=50, channels=2, length_s=20))
     window.start()
     qtbot.waitUntil(
-        lambda: not window.running and window.recording is not None and window.recording.n_samples == 2000,
+        lambda: (
+            not window.running
+            and not window.workspace.live
+            and window.recording is not None
+            and window.recording.n_samples == 2000
+        ),
         timeout=20_000,
     )
     tab = window.noise_tab
     window.tabs.setCurrentWidget(tab)
+    qtbot.waitUntil(tab.form.analyse.isEnabled, timeout=5000)
     with qtbot.waitSignal(tab.result_shown, timeout=30_000):
         qtbot.mouseClick(tab.form.analyse, Qt.MouseButton.LeftButton)
     assert ", канал 0 (AT-1104):" in tab.title.text()  # numbered from 0, as the table and plots
