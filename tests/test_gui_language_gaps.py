@@ -173,7 +173,7 @@ def test_the_noise_tab_names_terms_and_channels_in_ukrainian(ukrainian, qtbot):
         qtbot.mouseClick(tab.form.analyse, Qt.MouseButton.LeftButton)
     assert ", канал 0 (AT-1104):" in tab.title.text()  # numbered from 0, as the table and plots
     assert [tab.form.channel.itemText(i) for i in range(2)] == ["AT-1104, В", "Температура, В"]
-    assert tab.stats_view.table.headers()[1] == "В"
+    assert tab.stats_view.table.headers()[:2] == ["Показник", "В"]  # the statistics, not a picture
     terms = tab.allan_view.terms
     names = [row[0] for row in terms.texts()]
     assert names == [

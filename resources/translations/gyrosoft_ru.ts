@@ -4818,7 +4818,7 @@ Samples per second per channel:</source>
     </message>
     <message>
         <source>Figure</source>
-        <translation>Рисунок</translation>
+        <translation>Показатель</translation>
     </message>
     <message>
         <source>normal, mean 0, σ = {0} V</source>
