@@ -200,3 +200,14 @@ def test_the_fitted_models_are_written_in_the_languages_units(qtbot, english_aft
         "white", "acf", {"a": 0.5}, {"a": float("nan")}, float("nan"), float("nan"), 1.0, 1.0, 50, 0, ("a",)
     )
     assert params_text(fixed) == "a = 0,5 (фіксовано)" and _figures(fixed, None)[3] == "В²"
+
+
+def test_the_calibration_summary_writes_its_units_in_the_language(qtbot, english_after):
+    from gyrosoft.ui.tabs.calibration.texts import pm
+
+    assert pm(1.01194, 0.00051, "V/g").endswith(" V/g")
+    TRANSLATIONS.install("uk")
+    assert pm(1.01194, 0.00051, "V/g").endswith(" В/g") and "," in pm(1.01194, 0.00051, "V/g")
+    assert pm(0.0021, 0.0003, "rad").endswith(" рад") and pm(3.6, 0.4, "mg").endswith(
+        " мg"
+    )  # as the report writes it

@@ -9,6 +9,7 @@ from PySide6.QtCore import QCoreApplication
 
 from gyrosoft.ui.language import fill, localized
 from gyrosoft.ui.language import translated as translated  # the tab's modules take it from here
+from gyrosoft.ui.shown import shown_unit
 
 CONTEXT = "CalibrationTab"
 
@@ -43,10 +44,10 @@ def uncertainty(value: float | None, std: float | None) -> str:
 
 
 def pm(value: float | None, std: float | None, unit: str = "") -> str:
-    """``value ± std unit``."""
+    """``value ± std unit``, the unit in the language's symbols (``1,0119 ± 0,0005 В/g``)."""
     if value is None or not math.isfinite(value):
         return QCoreApplication.translate("CalibrationTab", "not determined")
-    unit = f" {unit}" if unit else ""
+    unit = f" {shown_unit(unit)}" if unit else ""
     spread = uncertainty(value, std)
     return f"{number(value, std)} ± {spread}{unit}" if spread else f"{number(value, std)}{unit}"
 
