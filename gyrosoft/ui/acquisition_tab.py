@@ -129,6 +129,13 @@ class AcquisitionTab(QWidget):
         for col, text in enumerate(self.table_model.widest_texts()):
             header.resizeSection(col, metrics.horizontalAdvance(text) + 24)
 
+    def retranslate(self) -> None:
+        """What the language switch cannot match: the plots' channel labels and time unit, the
+        table's headers and number marks, the statistics."""
+        self.plots.retranslate()
+        self.table_model.retranslate()
+        self.update_readout()
+
     # --- the display timer -------------------------------------------------------------------
     def tick(self, running: bool) -> bool:
         """One display update; True if the plot was redrawn."""

@@ -29,6 +29,7 @@ from gyrosoft.analysis.envelope import Run
 from gyrosoft.channels import PALETTE, ChannelSpec
 from gyrosoft.storage.svg_figure import Axis, Curve, Panel
 from gyrosoft.ui.language import localized
+from gyrosoft.ui.shown import shown_label, shown_name, shown_unit
 from gyrosoft.ui.text_scale import scaled_px
 
 # Axis sizes for the default font (scaled with the font in use: :mod:`.text_scale`).
@@ -299,7 +300,7 @@ class LivePlots(pg.GraphicsLayoutWidget):
                 plot.hideAxis("bottom")  # one time axis for all: ticks on the bottom plot only
             else:
                 plot.getAxis("bottom").setHeight(scaled_px(BOTTOM_AXIS_PX))
-                plot.setLabel("bottom", self.tr("Time"), units="s")
+                plot.setLabel("bottom", self.tr("Time"), units=shown_unit("s"))
             if self.plots:
                 plot.setXLink(self.plots[0])
             plot.getViewBox().sigRangeChangedManually.connect(self._on_manual_range)
@@ -333,14 +334,24 @@ class LivePlots(pg.GraphicsLayoutWidget):
         self.apply_axes(self.axes)
 
     def _label_plots(self, shown: list[int]) -> None:
+        """Each plot's channel name and unit, as the interface language writes them (the
+        default names and the units; a name the operator typed is shown as typed)."""
         if self.axes.overlay and self.labels:
-            units = {self.spec(c).unit for c in shown}
-            text = " · ".join(self.spec(c).name for c in shown)
+            units = {shown_unit(self.spec(c).unit) for c in shown}
+            text = " · ".join(shown_name(self.spec(c).name) for c in shown)
             self.labels[0].setText(text + (f"  [{units.pop()}]" if len(units) == 1 else ""))
             return
         for label, c in zip(self.labels, shown, strict=False):
-            label.setText(self.spec(c).label())
+            label.setText(shown_label(self.spec(c)))
             label.setColor(QColor(self.spec(c).colour).darker(130))
+
+    def retranslate(self) -> None:
+        """The channels' labels and the time axis's unit in the language just chosen."""
+        if not self.plots:
+            return
+        shown = [c for c, p in enumerate(self._plot_of) if p >= 0]
+        self._label_plots(shown)
+        self.plots[-1].setLabel("bottom", self.tr("Time"), units=shown_unit("s"))
 
     # --- axes ----------------------------------------------------------------------------------
     def apply_axes(self, axes: AxesConfig) -> None:
