@@ -191,3 +191,31 @@ def test_samples_pushed_out_of_the_ring_are_drawn_from_the_levels():
     b = bin_size_for(10_000, 1_000)
     x, y = minmax_envelope(data[90_000:95_000], 90_000, b)
     assert np.array_equal(held.index, x) and np.array_equal(held.codes, y)
+
+
+def test_the_rows_found_for_an_index_are_kept_while_the_recording_grows(short_recording):
+    """The live readout asks the same indices four times a second; each binary search is a few
+    dozen reads (from the file, once the ring has let them go): asked again, none is made, and
+    what it gives is still the samples of those indices."""
+    from gyrosoft.storage.spans import RowFinder, codes_in
+
+    rec = short_recording
+    reads = []
+    real_rows = rec.rows
+
+    def counted(r0, r1):
+        reads.append((r0, r1))
+        return real_rows(r0, r1)
+
+    rec.rows = counted
+    finder = RowFinder(rec)
+    first = finder.codes_in(100, 160)
+    searches = len(reads)
+    assert searches > 10  # two binary searches and the read
+    reads.clear()
+    again = finder.codes_in(100, 160)
+    assert len(reads) == 1  # the read alone
+    np.testing.assert_array_equal(first, again)
+    np.testing.assert_array_equal(again, codes_in(rec, 100, 160))
+    beyond = finder.first_row_at(rec.next_index + 10)  # not recorded yet: not kept
+    assert beyond == rec.n_samples and rec.next_index + 10 not in finder._rows

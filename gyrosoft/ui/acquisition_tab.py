@@ -17,7 +17,7 @@ from gyrosoft.acquisition.adc import Scale
 from gyrosoft.acquisition.recording import HEAD_EVENT, RecordingView, position_name
 from gyrosoft.acquisition.ring import RingBuffer
 from gyrosoft.analysis.levels import CodeStats, StatsAccumulator, code_stats
-from gyrosoft.storage.spans import codes_in, rows_of_indices
+from gyrosoft.storage.spans import RowFinder, rows_of_indices
 from gyrosoft.ui.jobs import JobCancelled, JobRunner
 from gyrosoft.ui.language import fill
 from gyrosoft.ui.plots import LivePlots, Marker
@@ -100,6 +100,7 @@ class AcquisitionTab(QWidget):
 
     def show_live(self, ring: RingBuffer, rate: float, conversion: Scale, channels: int, rec) -> None:
         self.ring, self.recording, self.conversion, self.rate = ring, rec, conversion, rate
+        self._rows = RowFinder(rec)
         self.plots.set_source(ring, rate, conversion, channels)
         self.table_model.set_recording(rec)
         self._size_columns()
@@ -107,6 +108,7 @@ class AcquisitionTab(QWidget):
 
     def show_stored(self, rec: RecordingView) -> None:
         self.ring, self.recording, self.conversion, self.rate = None, rec, rec.conversion, rec.sample_rate_hz
+        self._rows = RowFinder(rec)
         self.plots.set_source(rec, rec.sample_rate_hz, rec.conversion, rec.channels)
         self.table_model.set_recording(rec)
         self._size_columns()
@@ -191,7 +193,7 @@ class AcquisitionTab(QWidget):
         i0, i1 = math.floor(span[0] * self.rate + 0.5), math.floor(span[1] * self.rate + 0.5)
         at = (self._sample_at(span[0]), self._sample_at(span[1])) if cursors else (None, None)
         if self.ring is not None:
-            stats = self.ring.stats(i0, i1, lambda a, z: codes_in(rec, a, z))
+            stats = self.ring.stats(i0, i1, self._rows.codes_in)
             self.readout.show_stats(specs, conv, stats, span, cursors, at)
             return
         r0, r1 = rows_of_indices(rec, i0, i1)
@@ -237,7 +239,7 @@ class AcquisitionTab(QWidget):
             held = self.ring.raw(i, i + 1)
             if held is not None:
                 return held[0] if held.shape[0] else None
-        codes = codes_in(rec, i, i + 1)
+        codes = self._rows.codes_in(i, i + 1)
         return codes[0] if codes.shape[0] else None
 
 
