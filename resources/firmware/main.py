@@ -119,28 +119,22 @@ class AdcDma:
             count=1,
             ctrl=self.b.pack_ctrl(size=2, inc_read=False, inc_write=False),
         )
-        self.ctrl = self.a.pack_ctrl(
-            size=1,
-            inc_read=False,
-            inc_write=True,
-            ring_size=DMA_RING_BITS,
-            ring_sel=True,
-            treq_sel=DREQ_ADC,
-            chain_to=self.b.channel,
-            high_pri=True,
-        )
+        def ring_ctrl(chain_to):
+            return self.a.pack_ctrl(
+                size=1,
+                inc_read=False,
+                inc_write=True,
+                ring_size=DMA_RING_BITS,
+                ring_sel=True,
+                treq_sel=DREQ_ADC,
+                chain_to=chain_to,
+                high_pri=True,
+            )
+
+        self.ctrl = ring_ctrl(self.b.channel)
         # The same, chained to nothing: set before an abort, so that aborting A cannot set off
         # B, which would restart A (the RP2040's errata warn of an abort triggering the chain).
-        self.unchained = self.a.pack_ctrl(
-            size=1,
-            inc_read=False,
-            inc_write=True,
-            ring_size=DMA_RING_BITS,
-            ring_sel=True,
-            treq_sel=DREQ_ADC,
-            chain_to=self.a.channel,
-            high_pri=True,
-        )
+        self.unchained = ring_ctrl(self.a.channel)
 
     def _idle_adc(self):
         mem32 = self.mem32
